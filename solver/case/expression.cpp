@@ -37,13 +37,38 @@ class Parser {
     }
     return false;
   }
+  // An overflowing sum or product (1e300*1e300) is an error like division by zero: a case
+  // value must be a finite number.
+  static double finite(double v, std::size_t at, const char* what) {
+    if (!std::isfinite(v))
+      throw ExpressionError(fmt::format("{} is not finite at position {}", what, at), at);
+    return v;
+  }
+  // Nesting depth (parentheses, unary signs): bounded so that a hostile attribute cannot
+  // overflow the stack of this recursive parser.
+  struct Nest {
+    explicit Nest(Parser& p) : p_(p) {
+      if (++p_.depth_ > kMaxDepth)
+        throw ExpressionError(fmt::format("expression nested deeper than {} levels at position {}",
+                                          kMaxDepth, p_.pos_),
+                              p_.pos_);
+    }
+    ~Nest() { --p_.depth_; }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+    Parser& p_;
+  };
+  static constexpr int kMaxDepth = 200;
+
   double expr() {
+    const Nest nest(*this);
     double v = term();
     for (;;) {
+      const std::size_t at = pos_;
       if (eat('+'))
-        v += term();
+        v = finite(v + term(), at, "sum");
       else if (eat('-'))
-        v -= term();
+        v = finite(v - term(), at, "difference");
       else
         return v;
     }
@@ -51,19 +76,21 @@ class Parser {
   double term() {
     double v = unary();
     for (;;) {
+      const std::size_t op = pos_;
       if (eat('*')) {
-        v *= unary();
+        v = finite(v * unary(), op, "product");
       } else if (eat('/')) {
         const std::size_t at = pos_;
         const double d = unary();
         if (d == 0.0) throw ExpressionError(fmt::format("division by zero at position {}", at), at);
-        v /= d;
+        v = finite(v / d, op, "quotient");
       } else {
         return v;
       }
     }
   }
   double unary() {
+    const Nest nest(*this);
     if (eat('-')) return -unary();
     if (eat('+')) return unary();
     return power();
@@ -207,6 +234,7 @@ class Parser {
   std::string_view s_;
   const ExpressionVars& vars_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
