@@ -7,7 +7,13 @@
 //    coefh 1.5) with three boundary layers on each side wall (the seed's 3D case is
 //    y-periodic, which this solver does not implement); and a 5 cm extrusion for the block
 //    size sweep and the CPU figure.
-// Usage: bench_solver_gpu [--quick] [--cpu-threads N] [--skip-3d-full]
+//  - any case file (--case FILE.xml, e.g. bench/cases/flume3d_seed_nofloat_dp0.002.xml, the
+//    seed's 3D 20 cm flume without its floating sphere), for --steps steps.
+// Each variant is a CudaOptions set (lanes per particle, exact or fast-math pair loop, cell
+// reach, block size, CUDA Graph); the default options are timed twice (first and last) so
+// that the run's own spread is in the output.
+// Usage: bench_solver_gpu [--quick] [--cpu-threads N] [--skip-3d-full] [--skip-3d]
+//          [--flume2d FILE.xml] [--case FILE.xml] [--steps N] [--warmup N] [--case-only]
 // Prints one line per measurement and a JSON line per case ("json: {...}").
 #include <chrono>
 #include <cmath>
@@ -16,6 +22,7 @@
 #include <string>
 #include <thread>
 
+#include "wavetank/solver/case/read_case.hpp"
 #include "wavetank/solver/case_builder.hpp"
 #include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/simulation.hpp"
@@ -95,7 +102,8 @@ double time_cpu(const Case& c, int warmup, int steps, int threads, std::size_t& 
   return wall * 1e9 / (double(n) * steps);
 }
 
-void report(const char* label, const GpuFigure& f, const std::string& extra) {
+void report(const std::string& label_s, const GpuFigure& f, const std::string& extra) {
+  const char* label = label_s.c_str();
   const double mean_dt = f.sim_time / double(f.steps);
   const double sps = double(f.steps) / f.wall;
   std::printf(
@@ -112,89 +120,144 @@ void report(const char* label, const GpuFigure& f, const std::string& extra) {
   std::fflush(stdout);
 }
 
+struct Variant {
+  const char* label;
+  int lanes;  ///< 0: automatic
+  bool fast;
+  int reach;  ///< 0: the CPU's cells
+  int block;
+  bool graph;
+};
+
+CudaOptions options_of(const Variant& v) {
+  CudaOptions o;
+  o.lanes = v.lanes;
+  o.fast_math = v.fast;
+  o.cell_reach = v.reach;
+  o.block_size = v.block;
+  o.use_graph = v.graph;
+  return o;
+}
+
+std::string extra_of(const Variant& v) {
+  char b[160];
+  std::snprintf(b, sizeof b,
+                ", \"lanes\": %d, \"fast_math\": %s, \"cell_reach\": %d, \"block\": %d, "
+                "\"graph\": %s",
+                v.lanes, v.fast ? "true" : "false", v.reach, v.block, v.graph ? "true" : "false");
+  return b;
+}
+
+void sweep(const std::string& name, const Case& c, int warmup, int steps, const Variant* v,
+           std::size_t nv) {
+  for (std::size_t k = 0; k < nv; ++k)
+    report(name + " " + v[k].label, time_gpu(c, warmup, steps, options_of(v[k]), true),
+           extra_of(v[k]));
+}
+
+std::string arg_after(int argc, char** argv, const char* flag, const char* fallback) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (!std::strcmp(argv[i], flag)) return argv[i + 1];
+  return fallback;
+}
+
+bool has(int argc, char** argv, const char* flag) {
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], flag)) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, full3d = true;
-  int cpu_threads = int(std::thread::hardware_concurrency());
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    if (!std::strcmp(argv[i], "--skip-3d-full")) full3d = false;
-    if (!std::strcmp(argv[i], "--cpu-threads") && i + 1 < argc) cpu_threads = std::atoi(argv[++i]);
-  }
+  const bool quick = has(argc, argv, "--quick");
+  const bool full3d = !has(argc, argv, "--skip-3d-full");
+  const bool do3d = !has(argc, argv, "--skip-3d");
+  const bool case_only = has(argc, argv, "--case-only");
+  const int cpu_threads =
+      std::atoi(arg_after(argc, argv, "--cpu-threads",
+                          std::to_string(std::thread::hardware_concurrency()).c_str())
+                    .c_str());
+  const std::string flume_xml = arg_after(argc, argv, "--flume2d", "");
+  const std::string case_xml = arg_after(argc, argv, "--case", "");
+  const int case_steps = std::atoi(arg_after(argc, argv, "--steps", "20").c_str());
+  const int case_warmup = std::atoi(arg_after(argc, argv, "--warmup", "3").c_str());
   std::string why;
   if (cuda_device_count(&why) == 0) {
     std::fprintf(stderr, "bench_solver_gpu: no CUDA device: %s\n", why.c_str());
     return 1;
   }
   try {
-    FlumeSpec fs;
-    fs.dp = 0.002;
-    const Case flume = make_flume_case(fs);
-    {
-      CudaSimulation probe(flume);
-      std::printf("device: %s\n", probe.device_name().c_str());
-    }
-    const int steps2d = quick ? 500 : 3000;
-    CudaOptions o;  // defaults: lanes 1, cells as the CPU's
-    report("flume2d_dp0.002 graph default", time_gpu(flume, 200, steps2d, o, true), "");
-    struct V {
-      const char* label;
-      int reach, lanes, block;
-      bool graph;
-    };
-    const V v2[] = {{"flume2d_dp0.002 reach1 lanes1", 1, 1, 128, true},
-                    {"flume2d_dp0.002 reach1 lanes8", 1, 8, 128, true},
-                    {"flume2d_dp0.002 reach2 lanes8", 2, 8, 128, true},
-                    {"flume2d_dp0.002 reach2 lanes16", 2, 16, 256, true},
-                    {"flume2d_dp0.002 reach2 lanes4", 2, 4, 128, true},
-                    {"flume2d_dp0.002 reach2 lanes8 no-graph", 2, 8, 128, false}};
-    for (const V& v : v2) {
-      CudaOptions ob;
-      ob.cell_reach = v.reach;
-      ob.lanes = v.lanes;
-      ob.block_size = v.block;
-      ob.use_graph = v.graph;
-      report(v.label, time_gpu(flume, 100, steps2d / 2, ob, true), "");
-    }
-    std::size_t n = 0;
-    const double cpu2d = time_cpu(flume, 5, quick ? 10 : 40, cpu_threads, n);
-    std::printf("cpu flume2d_dp0.002 %zu particles, %d threads: %.1f ns/particle-step\n", n,
-                cpu_threads, cpu2d);
-    std::printf(
-        "json: {\"case\": \"cpu flume2d_dp0.002\", \"threads\": %d, \"particles\": %zu, "
-        "\"ns_per_particle_step\": %.2f}\n",
-        cpu_threads, n, cpu2d);
-    std::fflush(stdout);
+    // Default options first and last (the run's spread), then lanes x exact/fast-math at the
+    // default cells (1.1 h searched two deep), then other cells, blocks and no graph.
+    const Variant v2[] = {{"default", 0, true, 0, 128, true},
+                          {"lanes1 exact", 1, false, 0, 128, true},
+                          {"lanes4 exact", 4, false, 0, 128, true},
+                          {"lanes8 exact", 8, false, 0, 128, true},
+                          {"lanes1 fast", 1, true, 0, 128, true},
+                          {"lanes4 fast", 4, true, 0, 128, true},
+                          {"lanes8 fast", 8, true, 0, 128, true},
+                          {"lanes16 fast", 16, true, 0, 256, true},
+                          {"lanes8 fast b256", 8, true, 0, 256, true},
+                          {"lanes8 fast b64", 8, true, 0, 64, true},
+                          {"lanes8 fast reach1", 8, true, 1, 128, true},
+                          {"lanes8 fast reach3", 8, true, 3, 128, true},
+                          {"lanes8 fast no-graph", 8, true, 0, 128, false},
+                          {"default again", 0, true, 0, 128, true}};
+    const Variant v3[] = {{"default", 0, true, 0, 128, true},
+                          {"lanes1 exact", 1, false, 0, 128, true},
+                          {"lanes4 exact", 4, false, 0, 128, true},
+                          {"lanes8 exact", 8, false, 0, 128, true},
+                          {"lanes1 fast", 1, true, 0, 128, true},
+                          {"lanes4 fast", 4, true, 0, 128, true},
+                          {"lanes8 fast", 8, true, 0, 128, true},
+                          {"lanes2 fast", 2, true, 0, 128, true},
+                          {"lanes4 fast reach3", 4, true, 3, 128, true},
+                          {"lanes4 fast b256", 4, true, 0, 256, true},
+                          {"default again", 0, true, 0, 128, true}};
+    if (!case_only) {
+      FlumeSpec fs;
+      fs.dp = 0.002;
+      const Case flume = flume_xml.empty() ? make_flume_case(fs) : read_case(flume_xml);
+      const std::string name = flume_xml.empty() ? "flume2d_dp0.002(builder)" : "flume2d_xml";
+      {
+        CudaSimulation probe(flume);
+        std::printf("device: %s\n", probe.device_name().c_str());
+      }
+      const int steps2d = quick ? 1000 : 3000;
+      sweep(name, flume, 200, steps2d, v2, sizeof v2 / sizeof v2[0]);
+      std::size_t n = 0;
+      const double cpu2d = time_cpu(flume, 5, quick ? 10 : 40, cpu_threads, n);
+      std::printf("cpu %s %zu particles, %d threads: %.1f ns/particle-step\n", name.c_str(), n,
+                  cpu_threads, cpu2d);
+      std::printf(
+          "json: {\"case\": \"cpu %s\", \"threads\": %d, \"particles\": %zu, "
+          "\"ns_per_particle_step\": %.2f}\n",
+          name.c_str(), cpu_threads, n, cpu2d);
+      std::fflush(stdout);
 
-    const Case f5 = extrude(flume, 0.05);
-    const V v3[] = {{"flume3d_w0.05_dp0.002 reach1 lanes1", 1, 1, 128, true},
-                    {"flume3d_w0.05_dp0.002 reach2 lanes1", 2, 1, 128, true},
-                    {"flume3d_w0.05_dp0.002 reach2 lanes1 b256", 2, 1, 256, true},
-                    {"flume3d_w0.05_dp0.002 reach2 lanes4", 2, 4, 128, true},
-                    {"flume3d_w0.05_dp0.002 reach3 lanes1", 3, 1, 128, true}};
-    for (const V& v : v3) {
-      CudaOptions ob;
-      ob.cell_reach = v.reach;
-      ob.lanes = v.lanes;
-      ob.block_size = v.block;
-      report(v.label, time_gpu(f5, 5, quick ? 20 : 60, ob, true), "");
+      if (do3d) {
+        FlumeSpec fs3 = fs;
+        const Case f2 = make_flume_case(fs3);
+        const Case f5 = extrude(f2, 0.05);
+        sweep("flume3d_w0.05_dp0.002", f5, 3, quick ? 20 : 60, v3, sizeof v3 / sizeof v3[0]);
+        if (full3d) {
+          const Case f20 = extrude(f2, 0.2);
+          const Variant vf[] = {{"default", 0, true, 0, 128, true}};
+          sweep("flume3d_w0.20_dp0.002", f20, 3, quick ? 20 : 40, vf, 1);
+        }
+      }
     }
-    const double cpu3d = time_cpu(f5, 1, 1, cpu_threads, n);
-    std::printf("cpu flume3d_w0.05_dp0.002 %zu particles, %d threads: %.1f ns/particle-step\n", n,
-                cpu_threads, cpu3d);
-    std::printf(
-        "json: {\"case\": \"cpu flume3d_w0.05_dp0.002\", \"threads\": %d, "
-        "\"particles\": %zu, \"ns_per_particle_step\": %.2f}\n",
-        cpu_threads, n, cpu3d);
-    std::fflush(stdout);
-    if (full3d) {
-      const Case f20 = extrude(flume, 0.2);
-      CudaOptions ob;
-      ob.cell_reach = 2;
-      ob.lanes = 1;
-      report("flume3d_w0.20_dp0.002 reach2 lanes1", time_gpu(f20, 5, quick ? 20 : 40, ob, true),
-             "");
+    if (!case_xml.empty()) {
+      const auto t0 = clk::now();
+      const Case c = read_case(case_xml);
+      std::printf("case %s: %zu particles, read in %.1f s\n", case_xml.c_str(), c.particles.size(),
+                  seconds(t0));
+      std::fflush(stdout);
+      const Variant vc[] = {{"default", 0, true, 0, 128, true},
+                            {"lanes4 fast", 4, true, 0, 128, true},
+                            {"lanes1 exact", 1, false, 0, 128, true}};
+      sweep("case", c, case_warmup, case_steps, vc, quick ? 1 : sizeof vc / sizeof vc[0]);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_solver_gpu: %s\n", e.what());

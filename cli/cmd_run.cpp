@@ -42,8 +42,6 @@ void run_run(const RunCliOptions& o) {
   if (o.device == "cuda") {
     std::string why;
     if (sv::cuda_device_count(&why) == 0) throw UsageError("run: --device cuda: " + why);
-    if (!o.resume.empty())
-      throw UsageError("run: --resume needs --device cpu (the CUDA backend writes no checkpoints)");
   }
   if (o.threads < 1) throw UsageError("run: --threads must be >= 1");
   if (o.out.empty() && o.resume.empty()) throw UsageError("run: give -o OUT (or --resume OUT)");

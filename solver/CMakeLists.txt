@@ -32,6 +32,9 @@ if(TARGET wavetank_solver AND NOT WAVETANK_SOLVER_SOURCES STREQUAL "")
     target_compile_definitions(wavetank_solver PUBLIC WAVETANK_HAVE_CUDA=1)
     target_compile_options(wavetank_solver PRIVATE
       $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo -Xptxas=-v>)
+    # The fast-math twin of the interaction kernel (CudaOptions::fast_math).
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cuda/interaction_fast.cu
+                                PROPERTIES COMPILE_OPTIONS "--use_fast_math")
     # C++17 for the device code where this CMake does not know nvcc's C++20 flag.
     if(CMAKE_VERSION VERSION_LESS 3.28)
       set_target_properties(wavetank_solver PROPERTIES CUDA_STANDARD 17)

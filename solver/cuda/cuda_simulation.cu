@@ -6,7 +6,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <istream>
 #include <limits>
+#include <ostream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -100,6 +103,14 @@ struct CudaSimulation::Impl {
       }
   }
 
+  /// The interaction pass, exact or fast-math (CudaOptions::fast_math).
+  void interact(Fields to, int pass, bool force, cudaStream_t s) {
+    if (o.fast_math)
+      launch_interact_fast(p, g, to, w, d_ctl, pass, o.block_size, lanes, force, s);
+    else
+      launch_interact(p, g, to, w, d_ctl, pass, o.block_size, lanes, force, s);
+  }
+
   void enqueue_step(int par, cudaStream_t s) {
     Fields from = f[par], to = f[1 - par];
     launch_begin_step(d_ctl, d_bounds, has_motion, s);
@@ -107,18 +118,18 @@ struct CudaSimulation::Impl {
     launch_sort(p, g, from, to, w, sort_temp, sort_bytes, key_bits, s);  // 2. cells
     launch_mdbc(p, g, to, w, st, d_ctl, false, s);                       // 3. mDBC
     launch_pack(p, g, to, w, d_ctl, false, s);
-    launch_interact(p, g, to, w, d_ctl, 0, o.block_size, lanes, false, s);  // 4. predictor pass
-    launch_predictor(p, to, w, d_ctl, s);                                   // 7a.
-    launch_move(p, to, st, mt, d_ctl, 0.5, s);                              // 1. at t + dt/2
-    launch_mdbc(p, g, to, w, st, d_ctl, false, s);                          // 3.
+    interact(to, 0, false, s);                      // 4. predictor pass
+    launch_predictor(p, to, w, d_ctl, s);           // 7a.
+    launch_move(p, to, st, mt, d_ctl, 0.5, s);      // 1. at t + dt/2
+    launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3.
     launch_pack(p, g, to, w, d_ctl, false, s);
-    launch_interact(p, g, to, w, d_ctl, 1, o.block_size, lanes, false, s);  // 4. corrector pass
-    launch_corrector(p, to, w, d_ctl, s);                                   // 7b.
-    launch_damping(p, to, d_ctl, s);                                        // 6.
-    launch_move(p, to, st, mt, d_ctl, 1.0, s);                              // 1. at t + dt
-    launch_finish_step(p, d_ctl, s);                                        // 7c. dt, t
-    launch_exclude(p, to, d_ctl, s);                                        // exclusion
-    launch_gauges(p, g, to, w, gs, d_ctl, false, true, s);                  // gauges, peaks
+    interact(to, 1, false, s);                              // 4. corrector pass
+    launch_corrector(p, to, w, d_ctl, s);                   // 7b.
+    launch_damping(p, to, d_ctl, s);                        // 6.
+    launch_move(p, to, st, mt, d_ctl, 1.0, s);              // 1. at t + dt
+    launch_finish_step(p, d_ctl, s);                        // 7c. dt, t
+    launch_exclude(p, to, d_ctl, s);                        // exclusion
+    launch_gauges(p, g, to, w, gs, d_ctl, false, true, s);  // gauges, peaks
   }
 
   void launch_step() {
@@ -480,7 +491,7 @@ PassExtrema CudaSimulation::interact() {
   launch_sort(m.p, m.g, from, to, m.w, m.sort_temp, m.sort_bytes, m.key_bits, s);
   launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, true, s);
   launch_pack(m.p, m.g, to, m.w, m.d_ctl, true, s);
-  launch_interact(m.p, m.g, to, m.w, m.d_ctl, 0, m.o.block_size, m.lanes, true, s);
+  m.interact(to, 0, true, s);
   m.cur = 1 - m.cur;
   m.read_control();
   PassExtrema e;
@@ -721,6 +732,135 @@ std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) co
   std::vector<Vec3> r(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) r[k] = {v[3 * k], v[3 * k + 1], v[3 * k + 2]};
   return r;
+}
+
+}  // namespace wavetank::solver
+
+// Checkpoints of the device state (cuda_backend.hpp):
+//   "WTGPUCK1" | u32 version | u64 payload bytes | payload | u64 FNV-1a 64 (payload)
+// payload: u64 case particles, dp [m], h [m], u64 sizeof(Control), the control block as it
+// is on the device (t, dt, counters), u64 n, then x, y, z (double), vx, vy, vz, rho (float),
+// id (u32), kind (u8) of the current buffer in its current order. The same format idea as the
+// CPU's io/checkpoint.cpp; the arrays differ (float velocities, excluded particles kept).
+namespace wavetank::solver {
+
+namespace {
+constexpr char kGpuMagic[8] = {'W', 'T', 'G', 'P', 'U', 'C', 'K', '1'};
+constexpr std::uint32_t kGpuVersion = 1;
+
+std::uint64_t fnv1a64(const std::string& s) {  // FNV-1a, 64 bit (Fowler, Noll, Vo)
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : s) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+}  // namespace
+
+void CudaSimulation::save(std::ostream& out) const {
+  Impl& m = *impl_;
+  m.read_control();
+  std::string buf;
+  auto put = [&buf](const void* p, std::size_t bytes) {
+    buf.append(static_cast<const char*>(p), bytes);
+  };
+  auto put64 = [&put](std::uint64_t v) { put(&v, sizeof v); };
+  put64(m.c.particles.size());
+  put(&m.c.dp, sizeof(double));
+  put(&m.c.constants.h, sizeof(double));
+  put64(sizeof(Control));
+  put(m.h_ctl, sizeof(Control));
+  const std::size_t n = std::size_t(m.p.n);
+  put64(n);
+  const Fields& f = m.f[m.cur];
+  auto arr = [&](const auto* d) {
+    const auto v = m.down(d, n);
+    put(v.data(), v.size() * sizeof(v[0]));
+  };
+  arr(f.x);
+  arr(f.y);
+  arr(f.z);
+  arr(f.vx);
+  arr(f.vy);
+  arr(f.vz);
+  arr(f.rho);
+  arr(f.id);
+  arr(f.kind);
+  out.write(kGpuMagic, sizeof kGpuMagic);
+  out.write(reinterpret_cast<const char*>(&kGpuVersion), sizeof kGpuVersion);
+  const std::uint64_t bytes = buf.size(), sum = fnv1a64(buf);
+  out.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+  out.write(buf.data(), std::streamsize(bytes));
+  out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
+  if (!out) throw std::runtime_error("checkpoint: write failed");
+}
+
+void CudaSimulation::load(std::istream& in) {
+  Impl& m = *impl_;
+  char magic[8];
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kGpuMagic, sizeof magic) != 0)
+    throw std::runtime_error(
+        "checkpoint: not a CUDA-backend checkpoint (bad magic; a CPU checkpoint resumes only "
+        "with --device cpu)");
+  std::uint32_t ver = 0;
+  in.read(reinterpret_cast<char*>(&ver), sizeof ver);
+  if (!in || ver != kGpuVersion)
+    throw std::runtime_error("checkpoint: version " + std::to_string(ver) +
+                             " not supported (expected " + std::to_string(kGpuVersion) + ")");
+  std::uint64_t bytes = 0;
+  in.read(reinterpret_cast<char*>(&bytes), sizeof bytes);
+  if (!in || bytes > (std::uint64_t(1) << 40)) throw std::runtime_error("checkpoint: bad size");
+  std::string buf(bytes, '\0');
+  in.read(buf.data(), std::streamsize(bytes));
+  std::uint64_t sum = 0;
+  in.read(reinterpret_cast<char*>(&sum), sizeof sum);
+  if (!in) throw std::runtime_error("checkpoint: file is truncated");
+  if (sum != fnv1a64(buf)) throw std::runtime_error("checkpoint: checksum mismatch (corrupt)");
+  std::size_t pos = 0;
+  auto get = [&](void* p, std::size_t nb) {
+    if (pos + nb > buf.size()) throw std::runtime_error("checkpoint: payload ends early");
+    std::memcpy(p, buf.data() + pos, nb);
+    pos += nb;
+  };
+  std::uint64_t np = 0, ctl_bytes = 0, n = 0;
+  double dp = 0.0, h = 0.0;
+  get(&np, sizeof np);
+  get(&dp, sizeof dp);
+  get(&h, sizeof h);
+  if (np != m.c.particles.size() || dp != m.c.dp || h != m.c.constants.h)
+    throw std::runtime_error(
+        "checkpoint: written for another case (particle count, dp or h differ from this "
+        "case's)");
+  get(&ctl_bytes, sizeof ctl_bytes);
+  if (ctl_bytes != sizeof(Control))
+    throw std::runtime_error("checkpoint: written by another build of the CUDA backend");
+  Control ctl{};
+  get(&ctl, sizeof ctl);
+  get(&n, sizeof n);
+  if (n != std::uint64_t(m.p.n)) throw std::runtime_error("checkpoint: particle count differs");
+  const Fields& f = m.f[0];
+  auto arr = [&](auto* d) {
+    using T = std::remove_pointer_t<decltype(d)>;
+    std::vector<T> v(n);
+    get(v.data(), n * sizeof(T));
+    WT_CUDA(cudaMemcpy(d, v.data(), n * sizeof(T), cudaMemcpyHostToDevice));
+  };
+  arr(f.x);
+  arr(f.y);
+  arr(f.z);
+  arr(f.vx);
+  arr(f.vy);
+  arr(f.vz);
+  arr(f.rho);
+  arr(f.id);
+  arr(f.kind);
+  if (pos != buf.size()) throw std::runtime_error("checkpoint: trailing bytes in the payload");
+  m.cur = 0;
+  *m.h_ctl = ctl;
+  WT_CUDA(cudaMemcpy(m.d_ctl, m.h_ctl, sizeof(Control), cudaMemcpyHostToDevice));
+  WT_CUDA(cudaDeviceSynchronize());
 }
 
 }  // namespace wavetank::solver

@@ -33,6 +33,8 @@ const Case& CudaSimulation::case_def() const {
   throw std::runtime_error("CUDA backend: not built");
 }
 std::string CudaSimulation::device_name() const { return {}; }
+void CudaSimulation::save(std::ostream&) const {}
+void CudaSimulation::load(std::istream&) {}
 void CudaSimulation::set_gauges(const std::vector<Gauge>&) {}
 void CudaSimulation::measure_gauges() {}
 std::vector<CudaGaugeReading> CudaSimulation::readings() const { return {}; }

@@ -147,6 +147,9 @@ void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control
                  cudaStream_t s);
 void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
                      int block, int lanes, bool force, cudaStream_t s);
+/// The same pass compiled with --use_fast_math (interaction_fast.cu).
+void launch_interact_fast(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
+                          int block, int lanes, bool force, cudaStream_t s);
 void launch_predictor(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
 void launch_corrector(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
 void launch_damping(const Params& p, Fields f, const Control* ctl, cudaStream_t s);

@@ -6,6 +6,10 @@
 // that builds the float copies the pass reads (CPU: PassData::fill): float4 (x - origin,
 // pressure) and float4 (v, rho with the sign marking boundaries), 32 bytes per neighbour in
 // two 16-byte loads.
+//
+// interaction_fast.cu compiles this file a second time with WT_FAST_PAIRS defined and nvcc's
+// --use_fast_math (approximate division, reciprocal and square root, denormals flushed to
+// zero): only the interaction kernel, as launch_interact_fast (CudaOptions::fast_math).
 #include "cuda/device_data.cuh"
 #include "cuda/grid.cuh"
 #include "cuda/reduce.cuh"
@@ -17,6 +21,7 @@ namespace wavetank::solver::cuda {
 
 namespace {
 
+#ifndef WT_FAST_PAIRS
 int blocks(int n, int b) { return (n + b - 1) / b; }
 
 struct PackArgs {
@@ -39,6 +44,7 @@ __global__ void pack_kernel(PackArgs a) {
                            float(a.f.z[i] - a.g.oz), float(eos.pressure(rho)));
   a.w.vel[i] = make_float4(a.f.vx[i], a.f.vy[i], a.f.vz[i], bound ? -a.f.rho[i] : a.f.rho[i]);
 }
+#endif
 
 struct InteractArgs {
   Params p;
@@ -158,6 +164,7 @@ __global__ void interact_kernel(InteractArgs a) {
   warp_atomic_max(&red[2], vel2);
 }
 
+#ifndef WT_FAST_PAIRS
 struct MdbcArgs {
   Params p;
   Grid g;
@@ -200,9 +207,11 @@ __global__ void mdbc_kernel(MdbcArgs a) {
   double rho = 0.0;
   if (sums.density(nx, ny, nz, a.p.rho0, rho)) a.f.rho[i] = float(rho);
 }
+#endif
 
 }  // namespace
 
+#ifndef WT_FAST_PAIRS
 void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control* ctl, bool force,
                  cudaStream_t s) {
   if (p.n == 0) return;
@@ -210,8 +219,15 @@ void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control
   WT_CUDA_LAUNCH("pack_kernel");
 }
 
+#endif
+
+#ifdef WT_FAST_PAIRS
+void launch_interact_fast(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
+                          int block, int lanes, bool force, cudaStream_t s) {
+#else
 void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
                      int block, int lanes, bool force, cudaStream_t s) {
+#endif
   if (p.n == 0) return;
   const InteractArgs args{p, g, f, w, ctl, pass, lanes, force};
   const int grid = int((std::int64_t(p.n) * lanes + block - 1) / block);
@@ -229,6 +245,7 @@ void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* 
   WT_CUDA_LAUNCH("interact_kernel");
 }
 
+#ifndef WT_FAST_PAIRS
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,
                  bool force, cudaStream_t s) {
   if (!p.mdbc || p.n == 0) return;
@@ -247,5 +264,6 @@ void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, co
   }
   WT_CUDA_LAUNCH("mdbc_kernel");
 }
+#endif
 
 }  // namespace wavetank::solver::cuda

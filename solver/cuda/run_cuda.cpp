@@ -3,13 +3,21 @@
 // stops after the first step that reaches the output time); the gauges and probes are
 // measured on the device after every step (for the interval peaks) and read at output
 // times; snapshots copy the state back. The outputs have run.cpp's names and columns.
-// Not here: checkpoints and --resume (the CPU backend has them).
+// Checkpoints (CudaSimulation::save, the CUDA backend's own format) are written right after
+// an output row, once `checkpoint_minutes` of wall time have passed and at the end, so that
+// the gauge peaks (not saved) restart as they do after any row; --resume drops the CSV rows
+// written after the checkpoint's time and continues. No checkpoint is written when a step
+// fails (the device state is then past the last good step); the last one stays.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
@@ -59,13 +67,60 @@ void write_snapshot(const fs::path& out, const CudaSimulation& sim, std::uint64_
                 {{"velocity", vel}});
 }
 
+/// Keeps the header and the rows whose time is <= t_keep (the rule of run.cpp's
+/// truncate_csv: times are written to 9 significant digits).
+void truncate_rows(const fs::path& file, double t_keep) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("--resume: no " + file.string() + " to continue");
+  std::vector<std::string> keep;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (keep.empty() || std::strtod(line.c_str(), nullptr) <= t_keep * (1.0 + 1e-8) + 1e-12)
+      keep.push_back(line);
+  }
+  in.close();
+  std::ofstream out(file, std::ios::trunc);
+  for (const auto& l : keep) out << l << '\n';
+}
+
+constexpr char kRunMagic[8] = {'W', 'T', 'G', 'R', 'U', 'N', 'C', '1'};
+
+void write_checkpoint(const fs::path& out, const CudaSimulation& sim, std::uint64_t snapshot) {
+  const fs::path tmp = out / "checkpoint.bin.tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("checkpoint: cannot write " + tmp.string());
+    sim.save(f);
+    f.write(kRunMagic, sizeof kRunMagic);
+    f.write(reinterpret_cast<const char*>(&snapshot), sizeof snapshot);
+    if (!f) throw std::runtime_error("checkpoint: write failed: " + tmp.string());
+  }
+  fs::rename(tmp, out / "checkpoint.bin");
+}
+
+std::uint64_t read_checkpoint(const fs::path& out, CudaSimulation& sim) {
+  const fs::path file = out / "checkpoint.bin";
+  std::ifstream f(file, std::ios::binary);
+  if (!f) throw std::runtime_error("--resume: no checkpoint at " + file.string());
+  try {
+    sim.load(f);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+  char magic[8];
+  std::uint64_t snapshot = 0;
+  f.read(magic, sizeof magic);
+  f.read(reinterpret_cast<char*>(&snapshot), sizeof snapshot);
+  if (!f || std::memcmp(magic, kRunMagic, sizeof magic) != 0)
+    throw std::runtime_error(file.string() + ": the run block of the checkpoint is missing");
+  return snapshot;
+}
+
 }  // namespace
 
 RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& co) {
   using clock = std::chrono::steady_clock;
-  if (o.resume)
-    throw std::invalid_argument(
-        "--resume: checkpoints are not implemented on the CUDA backend (use --device cpu)");
   RunResult res;
   CudaSimulation sim(c, co);
   const bool two_d = c.two_d;
@@ -104,31 +159,42 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   sim.set_gauges(all);
 
   fs::create_directories(o.out);
-  std::ofstream gout(o.out / "gauges.csv", std::ios::trunc),
-      pout(o.out / "probes.csv", std::ios::trunc);
+  std::uint64_t snapshot = 0;
+  if (o.resume) {
+    snapshot = read_checkpoint(o.out, sim);
+    const double t_ck = sim.time();
+    truncate_rows(o.out / "gauges.csv", t_ck);
+    truncate_rows(o.out / "probes.csv", t_ck);
+  }
+  const auto mode = o.resume ? std::ios::app : std::ios::trunc;
+  std::ofstream gout(o.out / "gauges.csv", mode), pout(o.out / "probes.csv", mode);
   if (!gout || !pout) throw std::runtime_error("run: cannot write in " + o.out.string());
   gout.precision(9);
   pout.precision(9);
-  gout << "t [s]";
+  std::ostringstream gh, ph;  // headers (written only to a new run's files)
+  gh << "t [s]";
   for (const Gauge& g : elevation) {
     const std::string w = where(g.point0, two_d, false);
     const std::string q = g.type == Gauge::Type::maxz ? "zmax" : "eta";
-    gout << "," << q << "(" << w << ") [m]," << q << "_peak(" << w << ") [m]";
+    gh << "," << q << "(" << w << ") [m]," << q << "_peak(" << w << ") [m]";
   }
-  gout << '\n';
-  pout << "t [s]";
+  gh << '\n';
+  ph << "t [s]";
   for (const Gauge& g : probes) {
     const std::string w = where(g.point0, two_d, true);
-    pout << ",u(" << w << ") [m/s]";
-    if (!two_d) pout << ",v(" << w << ") [m/s]";
-    pout << ",w(" << w << ") [m/s],speed_peak(" << w << ") [m/s]";
+    ph << ",u(" << w << ") [m/s]";
+    if (!two_d) ph << ",v(" << w << ") [m/s]";
+    ph << ",w(" << w << ") [m/s],speed_peak(" << w << ") [m/s]";
   }
-  pout << '\n';
+  ph << '\n';
 
+  if (!o.resume) {
+    gout << gh.str();
+    pout << ph.str();
+  }
   const double t_end = o.t_max >= 0.0 ? o.t_max : c.parameters.time_max;
   const double t_out = c.parameters.time_out;
   if (!(t_out > 0.0)) throw std::invalid_argument("parameter TimeOut: must be > 0");
-  std::uint64_t snapshot = 0;
   auto write_row = [&](double t) {
     const auto r = sim.readings();
     gout << t;
@@ -148,11 +214,15 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
     ++snapshot;
     ++res.outputs;
   };
-  sim.measure_gauges();
-  write_row(sim.time());
+  if (o.resume) {
+    sim.reset_peaks();
+  } else {
+    sim.measure_gauges();
+    write_row(sim.time());
+  }
 
   const auto start = clock::now();
-  auto last_prog = start;
+  auto last_prog = start, last_ck = start;
   double t = sim.time();
   std::uint64_t steps_at_prog = 0;
   double t_at_prog = t;
@@ -161,8 +231,17 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
       const double next_out = (std::floor(t / t_out + 1e-9) + 1.0) * t_out;
       sim.advance(std::numeric_limits<std::uint64_t>::max(), std::min(next_out, t_end));
       t = sim.time();
-      if (t >= next_out - 1e-12) write_row(t);
       const auto now = clock::now();
+      if (t >= next_out - 1e-12) {
+        write_row(t);
+        if (o.checkpoint_minutes > 0.0 &&
+            std::chrono::duration<double>(now - last_ck).count() >= 60.0 * o.checkpoint_minutes) {
+          gout.flush();
+          pout.flush();
+          write_checkpoint(o.out, sim, snapshot);
+          last_ck = now;
+        }
+      }
       const double since = std::chrono::duration<double>(now - last_prog).count();
       if (o.on_progress && since >= o.progress_seconds) {
         const Diagnostics d = sim.diagnostics();
@@ -185,8 +264,13 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
     gout.flush();
     pout.flush();
     throw SimulationError(std::string(e.what()) + "; outputs up to t = " + num(t) +
-                          " s written (no checkpoint on the CUDA backend)");
+                          " s written; the last checkpoint (if any) is " +
+                          (o.out / "checkpoint.bin").string() +
+                          " (none is written from a failed step on the CUDA backend)");
   }
+  gout.flush();
+  pout.flush();
+  write_checkpoint(o.out, sim, snapshot);
   const Diagnostics d = sim.diagnostics();
   res.t_end = t;
   res.steps = d.steps;

@@ -12,7 +12,9 @@
 //  - the piston follows sample_motion exactly (within 1e-9 m) on the device;
 //  - the graph replay is bitwise the plain launch sequence;
 //  - a particle shot out of the domain is excluded on both backends.
-// (The flume and exclusion cases use the automatic lanes; the random block runs lanes 1 and 8.)
+// (The flume and exclusion cases use the default options; the random block runs lanes 1 and 8,
+// each with the exact and the fast-math interaction pass: --use_fast_math's division and
+// square root are within a few ulp, far under the tolerances above.)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -85,12 +87,13 @@ auto fluid_only(const ParticleState& s, std::size_t i, std::array<double, 3> v) 
   return s.kind[i] == ParticleKind::fluid ? v : std::array<double, 3>{0.0, 0.0, 0.0};
 }
 
-void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes) {
+void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes, bool fast) {
   const Case c = random_block(two_d, bnd, seed);
   SCOPED_TRACE(std::string(two_d ? "2D" : "3D") + (bnd == BoundaryMethod::mdbc ? " mDBC" : " DBC") +
-               " lanes " + std::to_string(lanes));
+               " lanes " + std::to_string(lanes) + (fast ? " fast-math" : " exact"));
   CudaOptions opt;
   opt.lanes = lanes;
+  opt.fast_math = fast;
   CpuBackend cpu(c);
   CudaBackend gpu(c, opt);
   cpu.interact();
@@ -105,8 +108,8 @@ void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes) 
   });
   ::testing::Test::RecordProperty("rms_rel_acceleration", std::to_string(da / na));
   ::testing::Test::RecordProperty("rms_rel_density_rate", std::to_string(dr / nr));
-  std::printf("[cpu-vs-gpu] %s lanes %d: rates RMS rel. diff: a %.3g, drho/dt %.3g\n",
-              two_d ? "2D" : "3D", lanes, da / na, dr / nr);
+  std::printf("[cpu-vs-gpu] %s lanes %d %s: rates RMS rel. diff: a %.3g, drho/dt %.3g\n",
+              two_d ? "2D" : "3D", lanes, fast ? "fast-math" : "exact", da / na, dr / nr);
   EXPECT_GT(na, 0.0);
   EXPECT_LT(da, 1e-4 * na);
   EXPECT_LT(dr, 1e-4 * nr);
@@ -139,12 +142,13 @@ void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes) 
 
 TEST(CpuVsGpu, OneStepOfARandomBlock) {
   WT_REQUIRE_CUDA();
-  for (int lanes : {1, 8}) {
-    compare_one_step(true, BoundaryMethod::dbc, 11, lanes);
-    compare_one_step(true, BoundaryMethod::mdbc, 12, lanes);
-    compare_one_step(false, BoundaryMethod::dbc, 13, lanes);
-    compare_one_step(false, BoundaryMethod::mdbc, 14, lanes);
-  }
+  for (int lanes : {1, 8})
+    for (bool fast : {false, true}) {
+      compare_one_step(true, BoundaryMethod::dbc, 11, lanes, fast);
+      compare_one_step(true, BoundaryMethod::mdbc, 12, lanes, fast);
+      compare_one_step(false, BoundaryMethod::dbc, 13, lanes, fast);
+      compare_one_step(false, BoundaryMethod::mdbc, 14, lanes, fast);
+    }
 }
 
 TEST(CpuVsGpu, FlumeGaugeSeries) {

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,9 +42,12 @@ struct CudaOptions {
   /// support, more ranges), 3 = cells of 0.73h.
   int cell_reach = 0;
   /// Threads per particle in the interaction pass (power of two <= 32); 0: automatic (more
-  /// lanes for small cases, up to 8, so that about 2^20 threads run). Lanes above 1 are
-  /// built and tested by the gpu tests but were not yet timed on a GPU: default 1.
-  int lanes = 1;
+  /// lanes for small cases, up to 8, so that about 2^20 threads run). Timings on an H100:
+  /// bench/RESULTS.md.
+  int lanes = 0;
+  /// The interaction pass compiled with --use_fast_math (approximate division and square
+  /// root in the pair loop); false: IEEE float division and square root.
+  bool fast_math = true;
 };
 
 /// One gauge's reading on the device: swl and maxz give value[2] = surface z [m] and the
@@ -79,6 +83,16 @@ class CudaSimulation {
   ParticleState state() const;
   Diagnostics diagnostics() const;
   const Case& case_def() const;
+
+  /// Checkpoint of the device state: time, next dt, counters and the particle arrays in
+  /// their current order, so that a restored run continues bitwise (the same step sequence
+  /// on the same device and build). Its own format ("WTGPUCK1", version, payload, FNV-1a
+  /// 64 checksum): not interchangeable with the CPU backend's. Gauge peaks are not saved
+  /// (run_case_cuda checkpoints right after an output row, where they start again).
+  /// load() throws std::runtime_error for another case, another build layout, a truncated
+  /// or corrupt file.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
   std::string device_name() const;
 
   /// Gauges measured on the device after every step (swl, maxz and velocity, the
@@ -97,8 +111,10 @@ class CudaSimulation {
 };
 
 /// run_case (run.hpp) on the CUDA backend: the same outputs (gauges.csv, probes.csv,
-/// snapshots) except checkpoints; RunOptions::resume and threads are not used (resume is an
-/// std::invalid_argument). Throws std::runtime_error without a usable device.
+/// snapshots, checkpoint.bin in the CUDA backend's own format, written after the output row
+/// that follows each `checkpoint_minutes` of wall time and at the end); RunOptions::resume
+/// continues from out/checkpoint.bin (rows after its time are dropped and rewritten);
+/// threads is not used. Throws std::runtime_error without a usable device.
 RunResult run_case_cuda(const Case& c, const RunOptions& options, const CudaOptions& cuda = {});
 
 }  // namespace wavetank::solver
