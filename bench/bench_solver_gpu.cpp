@@ -127,6 +127,7 @@ struct Variant {
   int reach;  ///< 0: the CPU's cells
   int block;
   bool graph;
+  bool trim = true;  ///< CudaOptions::trim_ranges
 };
 
 CudaOptions options_of(const Variant& v) {
@@ -136,15 +137,17 @@ CudaOptions options_of(const Variant& v) {
   o.cell_reach = v.reach;
   o.block_size = v.block;
   o.use_graph = v.graph;
+  o.trim_ranges = v.trim;
   return o;
 }
 
 std::string extra_of(const Variant& v) {
-  char b[160];
+  char b[192];
   std::snprintf(b, sizeof b,
                 ", \"lanes\": %d, \"fast_math\": %s, \"cell_reach\": %d, \"block\": %d, "
-                "\"graph\": %s",
-                v.lanes, v.fast ? "true" : "false", v.reach, v.block, v.graph ? "true" : "false");
+                "\"graph\": %s, \"trim_ranges\": %s",
+                v.lanes, v.fast ? "true" : "false", v.reach, v.block, v.graph ? "true" : "false",
+                v.trim ? "true" : "false");
   return b;
 }
 
@@ -191,6 +194,10 @@ int main(int argc, char** argv) {
     // Default options first and last (the run's spread), then lanes x exact/fast-math at the
     // default cells (1.1 h searched two deep), then other cells, blocks and no graph.
     const Variant v2[] = {{"default", 0, true, 0, 128, true},
+                          {"lanes1 exact no-trim", 1, false, 0, 128, true, false},
+                          {"lanes4 exact no-trim", 4, false, 0, 128, true, false},
+                          {"lanes8 exact no-trim", 8, false, 0, 128, true, false},
+                          {"lanes8 fast no-trim", 8, true, 0, 128, true, false},
                           {"lanes1 exact", 1, false, 0, 128, true},
                           {"lanes4 exact", 4, false, 0, 128, true},
                           {"lanes8 exact", 8, false, 0, 128, true},
@@ -205,6 +212,9 @@ int main(int argc, char** argv) {
                           {"lanes8 fast no-graph", 8, true, 0, 128, false},
                           {"default again", 0, true, 0, 128, true}};
     const Variant v3[] = {{"default", 0, true, 0, 128, true},
+                          {"lanes1 exact no-trim", 1, false, 0, 128, true, false},
+                          {"lanes4 exact no-trim", 4, false, 0, 128, true, false},
+                          {"lanes1 fast no-trim", 1, true, 0, 128, true, false},
                           {"lanes1 exact", 1, false, 0, 128, true},
                           {"lanes4 exact", 4, false, 0, 128, true},
                           {"lanes8 exact", 8, false, 0, 128, true},
@@ -256,7 +266,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       const Variant vc[] = {{"default", 0, true, 0, 128, true},
                             {"lanes4 fast", 4, true, 0, 128, true},
-                            {"lanes1 exact", 1, false, 0, 128, true}};
+                            {"lanes1 exact no-trim", 1, false, 0, 128, true, false}};
       sweep("case", c, case_warmup, case_steps, vc, quick ? 1 : sizeof vc / sizeof vc[0]);
     }
   } catch (const std::exception& e) {

@@ -106,9 +106,9 @@ struct CudaSimulation::Impl {
   /// The interaction pass, exact or fast-math (CudaOptions::fast_math).
   void interact(Fields to, int pass, bool force, cudaStream_t s) {
     if (o.fast_math)
-      launch_interact_fast(p, g, to, w, d_ctl, pass, o.block_size, lanes, force, s);
+      launch_interact_fast(p, g, to, w, d_ctl, pass, o.block_size, lanes, o.trim_ranges, force, s);
     else
-      launch_interact(p, g, to, w, d_ctl, pass, o.block_size, lanes, force, s);
+      launch_interact(p, g, to, w, d_ctl, pass, o.block_size, lanes, o.trim_ranges, force, s);
   }
 
   void enqueue_step(int par, cudaStream_t s) {

@@ -145,11 +145,12 @@ void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, co
                  bool force, cudaStream_t s);
 void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control* ctl, bool force,
                  cudaStream_t s);
+/// trim: search grid.cuh's for_each_range_near (rows and cells beyond the support skipped).
 void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
-                     int block, int lanes, bool force, cudaStream_t s);
+                     int block, int lanes, bool trim, bool force, cudaStream_t s);
 /// The same pass compiled with --use_fast_math (interaction_fast.cu).
 void launch_interact_fast(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
-                          int block, int lanes, bool force, cudaStream_t s);
+                          int block, int lanes, bool trim, bool force, cudaStream_t s);
 void launch_predictor(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
 void launch_corrector(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
 void launch_damping(const Params& p, Fields f, const Control* ctl, cudaStream_t s);

@@ -54,6 +54,7 @@ struct InteractArgs {
   Control* ctl;
   int pass;
   int lanes;  ///< threads per particle: 1, 2, 4, 8, 16 or 32
+  bool trim;  ///< for_each_range_near instead of the whole cell block
   bool force;
 };
 
@@ -109,9 +110,18 @@ __global__ void interact_kernel(InteractArgs a) {
       return true;
     };
     const std::uint32_t step = std::uint32_t(lanes);
+    // Rows and cells farther than the support are skipped (trim), with a margin over the
+    // float rounding of the cell faces and of sqrt: no candidate inside it is dropped.
+    const float radius = 2.f * hf * (1.f + 1e-4f) + 1e-3f * float(a.g.size);
+    auto ranges = [&](auto&& fn) {
+      if (a.trim)
+        for_each_range_near(a.g, a.w.start, cc, pi4.x, pi4.y, pi4.z, radius, D == 2, fn);
+      else
+        for_each_range(a.g, a.w.start, cc, fn);
+    };
     if (bi) {
       if (!p.mdbc) {
-        for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e) {
+        ranges([&](std::uint32_t b, std::uint32_t e) {
           for (std::uint32_t j = b + lane; j < e; j += step) {
             if (__ldg(&a.w.vel[j]).w < 0.f) continue;  // fluid neighbours only
             physics::PairView q;
@@ -120,7 +130,7 @@ __global__ void interact_kernel(InteractArgs a) {
         });
       }
     } else {
-      for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e) {
+      ranges([&](std::uint32_t b, std::uint32_t e) {
         for (std::uint32_t j = b + lane; j < e; j += step) {
           physics::PairView q;
           if (view(j, q)) physics::add_fluid_pair(p.pair, q, s);
@@ -223,13 +233,13 @@ void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control
 
 #ifdef WT_FAST_PAIRS
 void launch_interact_fast(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
-                          int block, int lanes, bool force, cudaStream_t s) {
+                          int block, int lanes, bool trim, bool force, cudaStream_t s) {
 #else
 void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
-                     int block, int lanes, bool force, cudaStream_t s) {
+                     int block, int lanes, bool trim, bool force, cudaStream_t s) {
 #endif
   if (p.n == 0) return;
-  const InteractArgs args{p, g, f, w, ctl, pass, lanes, force};
+  const InteractArgs args{p, g, f, w, ctl, pass, lanes, trim, force};
   const int grid = int((std::int64_t(p.n) * lanes + block - 1) / block);
   if (p.two_d) {
     if (p.wendland)

@@ -151,6 +151,41 @@ TEST(CpuVsGpu, OneStepOfARandomBlock) {
     }
 }
 
+// The trimmed candidate ranges (CudaOptions::trim_ranges) drop only candidates outside the
+// support: with one lane per particle the sums run in the same order, so the rates are
+// bitwise those of the whole cell block; with 8 lanes the lanes' partial sums regroup
+// (rounding only).
+TEST(CpuVsGpu, TrimmedRangesKeepEveryNeighbour) {
+  WT_REQUIRE_CUDA();
+  for (bool two_d : {true, false})
+    for (int lanes : {1, 8}) {
+      const Case c = random_block(two_d, BoundaryMethod::dbc, two_d ? 21u : 22u);
+      CudaOptions on, off;
+      on.lanes = off.lanes = lanes;
+      on.fast_math = off.fast_math = false;
+      off.trim_ranges = false;
+      CudaBackend a(c, on), b(c, off);
+      a.interact();
+      b.interact();
+      const ParticleState sa = a.state(), sb = b.state();
+      ASSERT_EQ(sa.size(), sb.size());
+      double dmax = 0.0, amax = 0.0;
+      for (std::size_t i = 0; i < sa.size(); ++i) {
+        ASSERT_EQ(sa.id[i], sb.id[i]);
+        dmax = std::max({dmax, std::abs(sa.ax[i] - sb.ax[i]), std::abs(sa.az[i] - sb.az[i]),
+                         std::abs(sa.ar[i] - sb.ar[i])});
+        amax = std::max({amax, std::abs(sb.ax[i]), std::abs(sb.az[i]), std::abs(sb.ar[i])});
+      }
+      std::printf("[cpu-vs-gpu] trimmed ranges %s lanes %d: max |diff| %.3g of max %.3g\n",
+                  two_d ? "2D" : "3D", lanes, dmax, amax);
+      EXPECT_GT(amax, 0.0);
+      if (lanes == 1)
+        EXPECT_NEAR(dmax, 0.0, 0.0);
+      else
+        EXPECT_LT(dmax, 1e-5 * amax);
+    }
+}
+
 TEST(CpuVsGpu, FlumeGaugeSeries) {
   WT_REQUIRE_CUDA();
   FlumeSpec f;

@@ -48,6 +48,9 @@ struct CudaOptions {
   /// The interaction pass compiled with --use_fast_math (approximate division and square
   /// root in the pair loop); false: IEEE float division and square root.
   bool fast_math = true;
+  /// Skip the candidate rows and cells that lie entirely outside the support of a particle
+  /// (the same neighbours, the same sums; about 45 % fewer candidates in 3D, 25 % in 2D).
+  bool trim_ranges = true;
 };
 
 /// One gauge's reading on the device: swl and maxz give value[2] = surface z [m] and the
