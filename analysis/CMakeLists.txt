@@ -16,7 +16,7 @@ wavetank_module(analysis
   src/report.cpp
 )
 target_link_libraries(wavetank_analysis PUBLIC wavetank::wavetheory
-                      PRIVATE fccp::fccp fftw3::fftw3 Eigen3::Eigen fmt::fmt)
+                      PRIVATE fftw3::fftw3 Eigen3::Eigen fmt::fmt)
 # gnuplot found by cmake/WavetankDependencies.cmake: default of ReportOptions::gnuplot.
 if(GNUPLOT_EXECUTABLE)
   target_compile_definitions(wavetank_analysis PRIVATE WAVETANK_GNUPLOT_EXECUTABLE="${GNUPLOT_EXECUTABLE}")

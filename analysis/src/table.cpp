@@ -1,27 +1,55 @@
-// Private reader helpers: io::LineReader (fast-cpp-csv-parser) for the lines, and the checks
-// shared by every format.
+// Private reader helpers: the lines of a file or of text in memory, and the checks shared by
+// every format.
 #include "table.hpp"
 
-#include <libfccp/csv.h>
-
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace wavetank::analysis::detail {
 
+// The line rules of fast-cpp-csv-parser's io::LineReader (a UTF-8 BOM skipped, lines split at
+// '\n', one trailing '\r' removed, a last line without '\n' kept), in one pass over the text.
+// LineReader itself allocates a 48 MB buffer per file, which made the readers 250 times slower
+// under AddressSanitizer (fuzzing) and silently cut a line at a NUL byte; here a NUL byte is an
+// error naming the line (a binary file read as text).
 std::vector<Line> read_lines(const std::string& name, const std::string* text) {
+  std::string file_text;
+  if (!text) {
+    if (std::filesystem::is_directory(name))
+      throw std::runtime_error(name + ": is a folder, not a file");
+    std::ifstream in(name, std::ios::binary);
+    if (!in)
+      throw std::runtime_error(name + ": cannot open the file (" + std::strerror(errno) + ")");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw std::runtime_error(name + ": read error");
+    file_text = ss.str();
+    text = &file_text;
+  }
+  const std::string& t = *text;
   std::vector<Line> lines;
-  try {
-    auto reader =
-        text ? std::make_unique<io::LineReader>(name, text->data(), text->data() + text->size())
-             : std::make_unique<io::LineReader>(name);
-    while (char* l = reader->next_line()) {
-      lines.push_back({reader->get_file_line(), std::string(l)});
-    }
-  } catch (const io::error::base& e) {
-    throw std::runtime_error(name + ": " + e.what());
+  std::size_t b = t.size() >= 3 && t.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  unsigned number = 0;
+  while (b < t.size()) {
+    std::size_t e = t.find('\n', b);
+    const std::size_t next = e == std::string::npos ? t.size() : e + 1;
+    if (e == std::string::npos) e = t.size();
+    ++number;
+    std::size_t end = e;
+    if (end > b && t[end - 1] == '\r') --end;
+    if (const void* nul = std::memchr(t.data() + b, '\0', end - b))
+      fail(name, number,
+           static_cast<std::size_t>(static_cast<const char*>(nul) - (t.data() + b)) + 1,
+           "a NUL byte: this is not a text file");
+    lines.push_back({number, t.substr(b, end - b)});
+    b = next;
   }
   return lines;
 }

@@ -1,4 +1,4 @@
-// Private helpers of the readers: lines through fast-cpp-csv-parser's io::LineReader, field
+// Private helpers of the readers: lines of a file or of text (LineReader's rules), field
 // splitting, number parsing and the "FILE:LINE:COLUMN: message" errors.
 #pragma once
 
