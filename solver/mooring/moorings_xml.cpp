@@ -4,6 +4,7 @@
 #include "wavetank/solver/mooring/moorings_xml.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -220,6 +221,16 @@ LineConfig read_line(const XmlWhere& x, const pugi::xml_node& ln, const RawProps
     x.fail(ln, fmt::format("a line needs exactly one <fixconnection> (anchor) and one "
                            "<vesselconnection> (fairlead); found {} and {}",
                            fixes, vessels));
+  // A line shorter than its span starts stretched: the first step sees EA * strain at once, an
+  // impulse no tank experiment has (issue 8's catalogue: refused, not warned).
+  const double dx = lc.fairlead[0] - lc.anchor[0], dy = lc.fairlead[1] - lc.anchor[1],
+               dz = lc.fairlead[2] - lc.anchor[2];
+  const double span = std::sqrt(dx * dx + dy * dy + dz * dz);
+  if (lc.props.length < span)
+    x.fail(ln, fmt::format("{}: unstretched <length> {:g} m is shorter than the anchor-fairlead "
+                           "distance {:.6g} m (the line would start stretched); expected a "
+                           "length >= {:.6g} m",
+                           lc.name, lc.props.length, span, span));
   return lc;
 }
 
