@@ -30,4 +30,11 @@ if [ "${WAVETANK_SKIP_SANITIZE:-0}" != "1" ]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit --timeout 1800
 fi
+if [ "${WAVETANK_SKIP_FUZZ:-0}" != "1" ]; then
+  # Every parser's libFuzzer target from its seed corpus (tests/fuzz, docs/fuzzing.md); a crash,
+  # leak, hang or sanitizer report fails the test command (reproducer in build-fuzz/findings/).
+  # WAVETANK_SKIP_FUZZ=1 skips it; WAVETANK_FUZZ_SECONDS sets the time per target.
+  echo "== fuzzing: each parser for ${WAVETANK_FUZZ_SECONDS:-20} s (scripts/fuzz.sh) =="
+  WAVETANK_JOBS="$jobs" scripts/fuzz.sh "${WAVETANK_FUZZ_SECONDS:-20}"
+fi
 echo "== all tests passed =="

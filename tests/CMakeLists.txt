@@ -15,9 +15,9 @@ function(wavetank_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(WAVETANK_TEST_MODULES wavetheory analysis solver tracking pipeline)
+set(WAVETANK_TEST_MODULES wavetheory analysis solver tracking pipeline fuzz)
 if(NOT WAVETANK_UNIT_TESTS_ONLY)
-  list(APPEND WAVETANK_TEST_MODULES cli)  # these run the `wavetank` executable
+  list(APPEND WAVETANK_TEST_MODULES cli bad_inputs)  # these run the `wavetank` executable
 endif()
 foreach(module ${WAVETANK_TEST_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
