@@ -213,17 +213,12 @@ int main(int argc, char** argv) {
                           {"default again", 0, true, 0, 128, true}};
     const Variant v3[] = {{"default", 0, true, 0, 128, true},
                           {"lanes1 exact no-trim", 1, false, 0, 128, true, false},
-                          {"lanes4 exact no-trim", 4, false, 0, 128, true, false},
                           {"lanes1 fast no-trim", 1, true, 0, 128, true, false},
+                          {"lanes4 exact no-trim", 4, false, 0, 128, true, false},
                           {"lanes1 exact", 1, false, 0, 128, true},
-                          {"lanes4 exact", 4, false, 0, 128, true},
-                          {"lanes8 exact", 8, false, 0, 128, true},
                           {"lanes1 fast", 1, true, 0, 128, true},
-                          {"lanes4 fast", 4, true, 0, 128, true},
-                          {"lanes8 fast", 8, true, 0, 128, true},
                           {"lanes2 fast", 2, true, 0, 128, true},
-                          {"lanes4 fast reach3", 4, true, 3, 128, true},
-                          {"lanes4 fast b256", 4, true, 0, 256, true},
+                          {"lanes4 fast", 4, true, 0, 128, true},
                           {"default again", 0, true, 0, 128, true}};
     if (!case_only) {
       FlumeSpec fs;
@@ -265,7 +260,6 @@ int main(int argc, char** argv) {
                   seconds(t0));
       std::fflush(stdout);
       const Variant vc[] = {{"default", 0, true, 0, 128, true},
-                            {"lanes4 fast", 4, true, 0, 128, true},
                             {"lanes1 exact no-trim", 1, false, 0, 128, true, false}};
       sweep("case", c, case_warmup, case_steps, vc, quick ? 1 : sizeof vc / sizeof vc[0]);
     }

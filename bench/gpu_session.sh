@@ -40,19 +40,23 @@ cd $SRC
 B=$SRC/build-gpu
 (cmake -S . -B $B -G Ninja -DCMAKE_PREFIX_PATH="$WT_DEPS" -DCMAKE_BUILD_TYPE=Release \
   -DWAVETANK_WITH_TRACKING=OFF -DWAVETANK_REQUIRE_CUDA=ON &&
-  timeout "$(limit 300)" ninja -C $B -j16 test_solver_gpu bench_solver_gpu wavetank) \
+  timeout "$(limit 300)" ninja -C $B -j16 test_solver_gpu bench_solver_gpu) \
   >"$OUT/build.log" 2>&1 || {
   grep -B3 -A20 -m5 "error" "$OUT/build.log" | head -80
   exit 1
 }
 echo "build done at ${SECONDS} s" | tee -a "$S"
+# The CLI builds in the background (niced, 12 jobs) while the GPU benchmarks run.
+(timeout "$(limit 300)" nice -n 10 ninja -C $B -j12 wavetank >>"$OUT/build.log" 2>&1
+  echo "cli build rc=$? at ${SECONDS} s" >>"$S") &
+CLI_PID=$!
 RUNS=/tmp/wt_runs
 mkdir -p $RUNS
 for step in "$@"; do
   echo "== $step at ${SECONDS} s (left $(left) s)" | tee -a "$S"
   case $step in
   bench)
-    timeout "$(limit 200)" $B/bench/bench_solver_gpu --quick \
+    timeout "$(limit 200)" $B/bench/bench_solver_gpu --quick --skip-3d-full \
       --flume2d data/flume2d/flume2d_waveC_dp0.002.xml >"$OUT/bench.log" 2>&1
     echo "rc=$?" >>"$OUT/bench.log"
     grep -v '^json' "$OUT/bench.log" | tee -a "$S"
@@ -70,6 +74,7 @@ for step in "$@"; do
       "$OUT/tests.log" | head -80 | tee -a "$S"
     ;;
   wavec5 | wavec2)
+    wait $CLI_PID 2>/dev/null
     dp=0.005
     [ "$step" = wavec2 ] && dp=0.002
     d=$RUNS/waveC_dp$dp
@@ -82,6 +87,7 @@ for step in "$@"; do
     tail -c 300 $d.err | tee -a "$S"
     ;;
   resume)
+    wait $CLI_PID 2>/dev/null
     d=$RUNS/resume
     c=data/flume2d/flume2d_waveC_dp0.005.xml
     {
