@@ -35,10 +35,12 @@ std::string num(double v) {
   return b;
 }
 
+/// The point of a column name, "x=1.035 z=-0.05": space-separated, since a comma inside an
+/// unquoted CSV header name splits the column (the analysis readers then refuse the file).
 std::string where(const Vec3& p, bool two_d, bool with_z) {
   std::string s = "x=" + num(p[0]);
-  if (!two_d) s += ",y=" + num(p[1]);
-  if (with_z) s += ",z=" + num(p[2]);
+  if (!two_d) s += " y=" + num(p[1]);
+  if (with_z) s += " z=" + num(p[2]);
   return s;
 }
 
