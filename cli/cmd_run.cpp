@@ -44,6 +44,13 @@ void run_run(const RunCliOptions& o) {
     if (sv::cuda_device_count(&why) == 0) throw UsageError("run: --device cuda: " + why);
   }
   if (o.threads < 1) throw UsageError("run: --threads must be >= 1");
+  // -1 is the "not given" value of --tmax; any other value must be a real end time.
+  if (o.tmax != -1.0 && !(o.tmax > 0.0))
+    throw UsageError(fmt::format("run: --tmax must be > 0 s, got {}", o.tmax));
+  if (!(o.checkpoint_minutes >= 0.0))
+    throw UsageError(
+        fmt::format("run: --checkpoint-every must be >= 0 minutes (0: only at the end), got {}",
+                    o.checkpoint_minutes));
   if (o.out.empty() && o.resume.empty()) throw UsageError("run: give -o OUT (or --resume OUT)");
   if (!o.out.empty() && !o.resume.empty() && o.out != o.resume)
     throw UsageError("run: --resume continues in its own folder; -o and --resume differ");
@@ -116,7 +123,7 @@ void add_run(CLI::App& app) {
   sub->add_option("--gauge", o->gauges, "Free-surface gauge at x = X [m] (X,Y in 3D); repeatable");
   sub->add_option("--probe", o->probes, "Velocity probe at X,Z [m] (X,Y,Z in 3D); repeatable");
   sub->add_option("--checkpoint-every", o->checkpoint_minutes,
-                  "Wall-time minutes between checkpoints (default 10)");
+                  "Wall-time minutes between checkpoints (default 10; 0: only at the end)");
   sub->add_flag("--no-snapshots", o->no_snapshots, "Do not write .vtu snapshots");
   sub->add_flag("--json", o->json, "Print a JSON summary (SI units)");
   sub->footer(
