@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "wavetank/analysis/readers.hpp"
+#include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/mooring/moorings_xml.hpp"
 #include "wavetank/solver/mooring/prescribed_motion.hpp"
@@ -55,18 +56,12 @@ mr::PrescribedMotion read_motion(const std::string& path) {
 }
 
 void write_header(std::ofstream& tens, std::ofstream& nodes, const mr::MooringSystem& sys) {
-  tens << "t [s]";
+  tens << solver::io::tensions_header(sys) << '\n';
   nodes << "t [s]";
-  for (std::size_t i = 0; i < sys.line_count(); ++i) {
-    tens << fmt::format(
-        ",line{0}_fairlead_tension [N],line{0}_anchor_tension [N],"
-        "line{0}_fairlead_peak [N],line{0}_anchor_peak [N]",
-        i);
+  for (std::size_t i = 0; i < sys.line_count(); ++i)
     for (int k = 0; k <= sys.line(i).segments(); ++k)
       nodes << fmt::format(",line{0}_node{1}_x [m],line{0}_node{1}_y [m],line{0}_node{1}_z [m]", i,
                            k);
-  }
-  tens << '\n';
   nodes << '\n';
 }
 

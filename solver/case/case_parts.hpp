@@ -12,11 +12,22 @@
 
 namespace wavetank::solver::detail {
 
+/// A <floating> as written, before its particles exist.
+struct FloatingSpec {
+  FloatingDef def;  ///< mkbound, DOF, initial velocities, centre/inertia when given
+  std::optional<double> massbody, rhopbody, masspart;  ///< [kg], [kg/m^3], [kg]
+  bool masspart_distributed = false;                   ///< masspart = massbody / N
+  bool centre_given = false, inertia_given = false;
+  pugi::xml_node node;
+};
+
 struct ReaderContext {
   const XmlSource& src;
   ExpressionVars vars;
   std::filesystem::path base_dir;
   Case& out;
+  std::vector<FloatingSpec> floatings = {};
+  pugi::xml_node moorings = {};  ///< <special><moorings>, read once the bodies are resolved
 };
 
 /// An mk list such as "10" or "5-7,10" (DualSPHysics's JRangeFilter syntax).
@@ -30,6 +41,14 @@ pugi::xml_node read_special(ReaderContext& ctx, pugi::xml_node special);
 /// <initialize> boundnormal_* operations, on ctx.out.particles.
 void compute_normals(ReaderContext& ctx, const Geometry& g, pugi::xml_node normals,
                      pugi::xml_node initialize);
+/// <floatings>: one FloatingSpec per body (an mkbound list gives one body per mk).
+void read_floatings(ReaderContext& ctx, pugi::xml_node floatings);
+/// Whether an mkbound is declared floating.
+bool is_floating_mk(const ReaderContext& ctx, std::uint32_t mkbound);
+/// After the particles exist: mass, centre, inertia of each body into ctx.out.floatings.
+void resolve_floatings(ReaderContext& ctx);
+/// The <moorings> block (if any) against the resolved bodies, into ctx.out.moorings.
+void resolve_moorings(ReaderContext& ctx, pugi::xml_node moorings);
 /// Gauge defaults that depend on resolved constants (mass limit, point spacing).
 void resolve_gauges(ReaderContext& ctx);
 /// Time series file (time + up to three displacement columns).

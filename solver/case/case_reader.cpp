@@ -14,6 +14,7 @@
 #include <fmt/core.h>
 
 #include "case_parts.hpp"
+#include "motion_travel.hpp"
 #include "wavetank/solver/case/read_case.hpp"
 
 namespace wavetank::solver {
@@ -156,7 +157,20 @@ void read_parameters(ReaderContext& ctx, pugi::xml_node n) {
     } else if (key == "Shifting") {
       if (code() != 0) bad("shifting is not implemented (use 0)");
     } else if (key == "RigidAlgorithm") {
-      if (code() == 3) bad("Chrono (3) is not supported");
+      // 0: bodies interact with the fluid only; 1 (SPH) adds body-wall and body-body SPH
+      // contact, which is not modelled here (only the fluid acts on bodies): said as a warning.
+      const int v = code();
+      if (v == 2) bad("DEM (2) is not supported (use 0 or 1)");
+      if (v == 3) bad("Chrono (3) is not supported (use 0 or 1)");
+      if (v != 0 && v != 1) bad("expected 0 (free) or 1 (SPH)");
+      if (v == 1)
+        ctx.out.warnings.push_back(
+            src.where(e) +
+            ": RigidAlgorithm 1: floating bodies feel the fluid only; contact of a body with walls "
+            "or other bodies is not modelled");
+    } else if (key == "FtPause") {
+      p.ft_pause = num();
+      if (p.ft_pause < 0) bad("must be >= 0 s");
     } else if (key == "CoefDtMin") {
       p.coef_dt_min = num();
     } else if (key == "DtIni") {
@@ -192,8 +206,8 @@ void read_parameters(ReaderContext& ctx, pugi::xml_node n) {
     } else if (key.rfind("DomainFixed", 0) == 0) {
       bad("deprecated; use <simulationdomain>");
     } else if (key == "SavePosDouble" || key == "PosDouble" || key == "VerletSteps" ||
-               key == "ShiftCoef" || key == "ShiftTFS" || key == "FtPause" ||
-               key == "FtIgnoreRadius" || key == "WrnPartsOut") {
+               key == "ShiftCoef" || key == "ShiftTFS" || key == "FtIgnoreRadius" ||
+               key == "WrnPartsOut") {
       // Output precision, or options of features that are off (Verlet, shifting, floatings).
     } else {
       src.fail(e, "key", fmt::format("parameter \"{}\" is not supported", key));
@@ -282,9 +296,7 @@ Case read_case_text(const std::string& xml, const std::string& name,
     } else if (k == "geometry") {
       geometry_node = e;
     } else if (k == "floatings") {
-      src.fail(e,
-               "floating bodies are not supported yet (they come with the floating-bodies "
-               "issue)");
+      read_floatings(ctx, e);
     } else if (k == "motion") {
       read_motion(ctx, e);
     } else if (k == "normals") {
@@ -346,6 +358,13 @@ Case read_case_text(const std::string& xml, const std::string& name,
       mk[c] = m.mk + out.mk_bound_first;
       for (const Motion& mo : out.motions)
         if (mo.mkbound == m.mk) kind[c] = ParticleKind::moving;
+      if (is_floating_mk(ctx, m.mk)) {
+        if (kind[c] == ParticleKind::moving)
+          src.fail(casedef, fmt::format("mkbound {} is both a floating and a moving boundary "
+                                        "(<motion>)",
+                                        m.mk));
+        kind[c] = ParticleKind::floating;
+      }
     }
   }
   std::vector<std::size_t> count(g.palette.size(), 0);
@@ -446,6 +465,8 @@ Case read_case_text(const std::string& xml, const std::string& name,
   // 5. Normals, gauges, domain.
   compute_normals(ctx, g, normals_node, initialize_node);
   resolve_gauges(ctx);
+  resolve_floatings(ctx);
+  resolve_moorings(ctx, ctx.moorings);
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   if (total > 0) {
     lo = hi = P.position[0];
@@ -456,6 +477,7 @@ Case read_case_text(const std::string& xml, const std::string& name,
       }
   }
   read_domain(ctx, params_node, lo, hi);
+  check_motion_travel(src, out);  // a paddle driven out of the domain: refused here
   if (total == 0) out.warnings.push_back("the case generates no particles");
   if (std::any_of(out.parameters.periodic.begin(), out.parameters.periodic.end(),
                   [](bool b) { return b; }))

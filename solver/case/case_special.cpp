@@ -325,15 +325,14 @@ pugi::xml_node read_special(ReaderContext& ctx, pugi::xml_node special) {
     } else if (name == "initialize") {
       initialize = s;
     } else if (name == "moorings") {
-      src.fail(s,
-               "floating bodies are not supported yet: moorings need the floating-bodies "
-               "issue");
+      ctx.moorings = s;  // read once the floating bodies are resolved
     } else if (name == "inout") {
       src.fail(s, "inlet/outlet conditions are not supported");
     } else if (name == "chrono") {
       src.fail(s, "Chrono coupling is not supported");
     } else {
-      src.fail(s, "special feature not supported (wavepaddles, damping, gauges, initialize)");
+      src.fail(
+          s, "special feature not supported (wavepaddles, damping, gauges, initialize, moorings)");
     }
   }
   return initialize;

@@ -23,6 +23,7 @@ class XmlSource {
 
   pugi::xml_node root() const { return doc_.document_element(); }
   const std::string& name() const { return name_; }
+  const std::string& text() const { return text_; }
 
   /// "FILE:LINE:COL: <elem>" and "FILE:LINE:COL: <elem> attribute 'a'".
   std::string where(pugi::xml_node n) const;

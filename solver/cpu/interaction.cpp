@@ -25,6 +25,11 @@ void PassData::fill(const ParticleState& s, const Case& c, const double origin[3
   const std::size_t n = s.size();
   for (auto* v : {&px, &py, &pz, &vx, &vy, &vz, &rho, &inv_rho, &press, &mass}) v->resize(n);
   bound.resize(n);
+  floating.resize(n);
+  // Floating particles weigh what their body's masspart says (massbound by default).
+  std::vector<std::pair<std::uint32_t, float>> ft_mass;
+  for (const FloatingDef& f : c.floatings)
+    ft_mass.emplace_back(f.mkbound + c.mk_bound_first, float(f.particle_mass));
   const physics::TaitEos<double> eos(c.constants.rho0, c.constants.c0, c.constants.gamma);
   const long nn = long(n);
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -40,7 +45,11 @@ void PassData::fill(const ParticleState& s, const Case& c, const double origin[3
     press[i] = float(eos.pressure(s.rho[i]));
     const bool b = s.kind[i] != ParticleKind::fluid;
     bound[i] = b ? 1 : 0;
+    floating[i] = s.kind[i] == ParticleKind::floating ? 1 : 0;
     mass[i] = float(b ? c.constants.massbound : c.constants.massfluid);
+    if (floating[i])
+      for (const auto& [mk, m] : ft_mass)
+        if (s.mk[i] == mk) mass[i] = m;
   }
 }
 
@@ -79,6 +88,7 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
   const float* press = d.press.data();
   const float* mass = d.mass.data();
   const std::uint8_t* bound = d.bound.data();
+  const std::uint8_t* floating = d.floating.data();
   const int nx = cells.grid.n[0], ny = cells.grid.n[1];
 
 #pragma omp parallel for schedule(dynamic, 512) num_threads(threads) \
@@ -118,8 +128,10 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
     std::uint32_t rb[CellList::kMaxRanges], re[CellList::kMaxRanges];
     const int nr = cells.ranges(cc, rb, re);
     if (bi) {
-      // Boundary particle (DBC): continuity from fluid neighbours only.
-      if (!k.mdbc) {
+      // Boundary particle: continuity from fluid neighbours (DBC only); a floating-body
+      // particle also gathers the fluid's force on it (its body sums them, bodies/floating).
+      const bool fi = floating[i] != 0;
+      if (!k.mdbc || fi) {
         for (int r = 0; r < nr; ++r)
           for (std::uint32_t j = rb[r]; j < re[r]; ++j) {
             if (bound[j]) continue;
@@ -127,12 +139,20 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
             const float dy = D == 3 ? yi - py[j] : 0.f;
             const float r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= k.support2 || r2 < 1e-18f) continue;
-            physics::add_boundary_pair(pc, view(j, dx, dy, dz, r2), ps);
+            const physics::PairView q = view(j, dx, dy, dz, r2);
+            if (!k.mdbc) physics::add_boundary_pair(pc, q, ps);
+            if (fi) physics::add_body_pair(pc, q, ps);
           }
       }
-      s.ax[std::size_t(i)] = 0.0;
-      s.ay[std::size_t(i)] = 0.0;
-      s.az[std::size_t(i)] = 0.0;
+      s.ax[std::size_t(i)] = fi ? double(ps.acx) : 0.0;
+      s.ay[std::size_t(i)] = fi && D == 3 ? double(ps.acy) : 0.0;
+      s.az[std::size_t(i)] = fi ? double(ps.acz) : 0.0;
+      if (fi) {
+        const double v2 = s.vx[std::size_t(i)] * s.vx[std::size_t(i)] +
+                          s.vy[std::size_t(i)] * s.vy[std::size_t(i)] +
+                          s.vz[std::size_t(i)] * s.vz[std::size_t(i)];
+        vel_max2 = std::max(vel_max2, v2);  // DualSPHysics: dt from fluid and floatings
+      }
       s.ar[std::size_t(i)] = double(ps.arc);
       visc_max = std::max(visc_max, double(ps.vmax));
       continue;

@@ -1,8 +1,9 @@
 // Checkpoints of the simulation state: a versioned binary block with an FNV-1a 64-bit
 // checksum of its payload, so that a truncated or altered file is refused.
 //   "WTSIMCK1" | u32 version | u64 payload bytes | payload | u64 FNV-1a(payload)
-// The payload is the time, the next dt, the counters and every persistent particle array in
-// its current (cell) order, so a restored run continues bitwise as if never stopped.
+// The payload is the time, the next dt, the counters, every persistent particle array in
+// its current (cell) order, and the floating bodies with their mooring lines, so a restored
+// run continues bitwise as if never stopped.
 #include <cstring>
 #include <istream>
 #include <ostream>
@@ -15,7 +16,7 @@ namespace wavetank::solver {
 
 namespace {
 constexpr char kMagic[8] = {'W', 'T', 'S', 'I', 'M', 'C', 'K', '1'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: floating bodies and mooring lines
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -81,6 +82,7 @@ void Simulation::save(std::ostream& out) const {
   w.put(diag_.last_dt);
   w.put(diag_.max_fluid_speed);
   for_each_persistent_array(s_, [&w](const auto& v) { w.put_vec(v); });
+  w.put_vec(bodies_.checkpoint());
   out.write(kMagic, sizeof(kMagic));
   const std::uint32_t ver = kVersion;
   out.write(reinterpret_cast<const char*>(&ver), sizeof(ver));
@@ -131,6 +133,9 @@ void Simulation::load(std::istream& in) {
   diag_.max_fluid_speed = r.get<double>();
   ParticleState s;
   for_each_persistent_array(s, [&r](auto& v) { r.get_vec(v); });
+  std::vector<double> bodies;
+  r.get_vec(bodies);
+  bodies_.set_checkpoint(bodies);
   const std::size_t m = s.x.size();
   for (auto* v : {&s.x0, &s.y0, &s.z0, &s.vx0, &s.vy0, &s.vz0, &s.rho0, &s.ax, &s.ay, &s.az, &s.ar})
     v->assign(m, 0.0);

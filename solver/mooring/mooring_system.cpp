@@ -157,22 +157,78 @@ void MooringSystem::substeps(double t, double dt, const std::vector<BodyPose>& p
 
 std::vector<BodyLoad> MooringSystem::step(double t, double dt, const std::vector<BodyPose>& poses) {
   substeps(t, dt, poses, true);
+  // The poses at t + dt, their points moved linearly as in the sub-steps.
+  std::vector<BodyPose> end = poses;
+  for (BodyPose& p : end) p.position = p.position + dt * p.velocity;
+  return loads(t + dt, end);
+}
+
+std::vector<BodyLoad> MooringSystem::loads(double t, const std::vector<BodyPose>& poses) const {
   double factor = 1.0;
-  const double t_end = t + dt;
-  if (t_end < config_.start_time)
+  if (t < config_.start_time)
     factor = 0.0;
   else if (config_.ramp_time > 0.0)
-    factor = std::min(1.0, (t_end - config_.start_time) / config_.ramp_time);
-  std::vector<BodyLoad> loads(config_.bodies.size());
+    factor = std::min(1.0, (t - config_.start_time) / config_.ramp_time);
+  std::vector<BodyLoad> out(config_.bodies.size());
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     if (broken_[i]) continue;
     const std::size_t b = line_body_[i];
     const Vec3 f = factor * lines_[i].fairlead_force();
-    const Vec3 arm = lines_[i].positions().back() - (poses[b].position + dt * poses[b].velocity);
-    loads[b].force += f;
-    loads[b].moment += cross(arm, f);
+    const Vec3 arm = lines_[i].positions().back() - poses.at(b).position;
+    out[b].force += f;
+    out[b].moment += cross(arm, f);
   }
-  return loads;
+  return out;
+}
+
+std::vector<double> MooringSystem::state() const {
+  std::vector<double> s;
+  s.push_back(double(lines_.size()));
+  s.push_back(last_time_);
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const Line& l = lines_[i];
+    s.push_back(double(l.positions().size()));
+    for (const Vec3& r : l.positions()) s.insert(s.end(), r.begin(), r.end());
+    for (const Vec3& v : l.velocities()) s.insert(s.end(), v.begin(), v.end());
+    const EndTensions& e = tensions_[i];
+    s.insert(s.end(), {e.fairlead, e.anchor, e.fairlead_peak, e.anchor_peak, e.fairlead_peak_time,
+                       e.anchor_peak_time, double(broken_[i])});
+  }
+  return s;
+}
+
+void MooringSystem::set_state(const std::vector<double>& s) {
+  std::size_t k = 0;
+  auto next = [&]() {
+    if (k >= s.size()) throw std::runtime_error("mooring state: ends early");
+    return s[k++];
+  };
+  if (std::size_t(next()) != lines_.size())
+    throw std::runtime_error("mooring state: written for another number of lines");
+  const double last = next();
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const std::size_t n = std::size_t(next());
+    if (n != lines_[i].positions().size())
+      throw std::runtime_error("mooring state: written for another line discretisation");
+    std::vector<Vec3> r(n), v(n);
+    for (Vec3& x : r)
+      for (double& c : x) c = next();
+    for (Vec3& x : v)
+      for (double& c : x) c = next();
+    lines_[i].set_state(r, v);
+    std::vector<Vec3> accel;
+    lines_[i].evaluate(accel);  // the end forces of the restored state
+    EndTensions& e = tensions_[i];
+    e.fairlead = next();
+    e.anchor = next();
+    e.fairlead_peak = next();
+    e.anchor_peak = next();
+    e.fairlead_peak_time = next();
+    e.anchor_peak_time = next();
+    broken_[i] = next() != 0.0 ? 1 : 0;
+  }
+  last_time_ = last;
+  if (k != s.size()) throw std::runtime_error("mooring state: longer than this configuration's");
 }
 
 RelaxationReport MooringSystem::relax() {

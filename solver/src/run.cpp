@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "wavetank/solver/gauges.hpp"
+#include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
+#include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/physics/eos.hpp"
 
 namespace wavetank::solver {
@@ -209,19 +211,40 @@ RunResult run_case(const Case& c, const RunOptions& o) {
 
   fs::create_directories(o.out);
   const fs::path gfile = o.out / "gauges.csv", pfile = o.out / "probes.csv";
+  const fs::path bfile = o.out / "bodies.csv", mfile = o.out / "mooring.csv";
+  const FloatingBodies& bodies = sim.bodies();
+  const bool with_bodies = !bodies.empty(), with_lines = bodies.moorings() != nullptr;
   Schedule sch;
   if (o.resume) {
     read_checkpoint(o.out, sim, sch, se);
     truncate_csv(gfile, sim.time());
     truncate_csv(pfile, sim.time());
+    if (with_bodies) truncate_csv(bfile, sim.time());
+    if (with_lines) truncate_csv(mfile, sim.time());
   } else {
     std::ofstream(gfile, std::ios::trunc) << gauge_header(se, two_d) << '\n';
     std::ofstream(pfile, std::ios::trunc) << probe_header(se, two_d) << '\n';
+    if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(bodies) << '\n';
+    if (with_lines)
+      std::ofstream(mfile, std::ios::trunc) << io::tensions_header(*bodies.moorings()) << '\n';
   }
   std::ofstream gout(gfile, std::ios::app), pout(pfile, std::ios::app);
   if (!gout || !pout) throw std::runtime_error("run: cannot write " + gfile.string());
+  std::ofstream bout, mout;
+  if (with_bodies) bout.open(bfile, std::ios::app);
+  if (with_lines) mout.open(mfile, std::ios::app);
+  if ((with_bodies && !bout) || (with_lines && !mout))
+    throw std::runtime_error("run: cannot write " + bfile.string());
   gout.precision(9);
   pout.precision(9);
+  bout.precision(9);
+  mout.precision(9);
+  if (with_lines) {
+    const auto& rel = bodies.relaxation();
+    if (rel.ran && !rel.converged)
+      res.warnings.push_back(
+          "the mooring lines' dynamic relaxation did not converge within tmaxIC");
+  }
 
   const double t_end = o.t_max >= 0.0 ? o.t_max : c.parameters.time_max;
   const double t_out = c.parameters.time_out;
@@ -252,6 +275,11 @@ RunResult run_case(const Case& c, const RunOptions& o) {
       pout << ',' << vel[p][2] << ',' << se.speed_peak[p];
     }
     pout << '\n';
+    if (with_bodies) io::write_bodies_row(bout, sim.time(), bodies);
+    if (with_lines) {
+      io::write_tensions_row(mout, sim.time(), *bodies.moorings());
+      sim.bodies().moorings()->reset_peaks();
+    }
     std::fill(se.eta_peak.begin(), se.eta_peak.end(), -1e300);
     std::fill(se.speed_peak.begin(), se.speed_peak.end(), 0.0);
     if (o.snapshots) write_snapshot(o.out, sim, sch.snapshot);
@@ -270,6 +298,8 @@ RunResult run_case(const Case& c, const RunOptions& o) {
   auto checkpoint = [&] {
     gout.flush();
     pout.flush();
+    bout.flush();
+    mout.flush();
     write_checkpoint(o.out, sim, sch, se);
   };
   try {
@@ -311,6 +341,8 @@ RunResult run_case(const Case& c, const RunOptions& o) {
   res.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   res.particles = sim.state().size();
   res.diagnostics = sim.diagnostics();
+  if (with_lines)
+    for (const std::string& w : bodies.moorings()->warnings()) res.warnings.push_back(w);
   if (res.diagnostics.dt_min_hits > 0)
     res.warnings.push_back(std::to_string(res.diagnostics.dt_min_hits) +
                            " steps had their dt raised to DtMin");

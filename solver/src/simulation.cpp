@@ -36,11 +36,9 @@ Simulation::Simulation(const Case& c, SimulationOptions options) : case_(c), opt
   if (p.step != StepAlgorithm::symplectic)
     throw std::invalid_argument(
         "parameter StepAlgorithm: only 2 (Symplectic) is implemented, Verlet (1) is not");
-  for (const auto kind : c.particles.kind)
-    if (kind == ParticleKind::floating)
-      throw std::invalid_argument(
-          "floatings: floating bodies are not implemented yet (floating-bodies issue)");
   s_ = make_state(c);
+  bodies_ = FloatingBodies(c);
+  bodies_.place(s_);
   // Simulation domain: the case's, or the particles' bounding box (DualSPHysics's default).
   const bool given = c.parameters.domain_min != c.parameters.domain_max;
   if (given) {
@@ -99,7 +97,18 @@ void Simulation::check_finite(const PassExtrema& e, const char* stage) const {
                           std::to_string(diag_.steps + 1) + ")");
 }
 
+void Simulation::floating_bodies(const StepContext& ctx) {
+  if (bodies_.empty()) return;
+  bodies_.reduce(s_);
+  if (ctx.stage == Stage::predictor)
+    bodies_.predictor(ctx.t, ctx.dt);
+  else
+    bodies_.corrector(ctx.t - 0.5 * ctx.dt, ctx.dt);
+  bodies_.place(s_);
+}
+
 void Simulation::restore_step_start() {
+  bodies_.restore_step_start();
   s_.x = s_.x0;
   s_.y = s_.y0;
   s_.z = s_.z0;
@@ -117,7 +126,8 @@ double Simulation::step() {
   boundary_state(pre);                   // 3. mDBC ghost nodes (DBC: nothing)
   const PassExtrema ep = interact(pre);  // 4. fused interaction pass
   check_finite(ep, "predictor");
-  predictor(pre);  // 7a. x, v, rho at t + dt/2
+  predictor(pre);        // 7a. x, v, rho at t + dt/2
+  floating_bodies(pre);  // 5. body forces -> bodies at t + dt/2 -> their particles
   const StepContext cor{t_ + 0.5 * dt, dt, Stage::corrector};
   move_boundaries(cor);                  // 1. imposed boundaries at t + dt/2
   boundary_state(cor);                   // 3.
@@ -126,8 +136,9 @@ double Simulation::step() {
     restore_step_start();
     check_finite(ec, "corrector");
   }
-  corrector(cor);  // 7b. x, v, rho at t + dt
-  damping(cor);    // 6. damping zones
+  corrector(cor);        // 7b. x, v, rho at t + dt
+  floating_bodies(cor);  // 5. bodies (and mooring lines) at t + dt
+  damping(cor);          // 6. damping zones
   move_boundaries({t_ + dt, dt, Stage::corrector});
   check_state_finite();  // NaN: back to the step's start, stop
   // 7c. next dt: the smaller of both passes' estimates, never below DtMin.

@@ -85,19 +85,53 @@ TEST(CaseErrors, UnsupportedParameters) {
   }
 }
 
-TEST(CaseErrors, FloatingsAndMooringsAreNotSupportedYet) {
-  CaseText t = base();
-  t.casedef_extra =
-      "<floatings>\n<floating mkbound=\"15\"><massbody value=\"0.06\" />"
-      "</floating></floatings>";
-  std::string s = t.str();
-  expect_error(s,
-               {line_of(s, "<floatings>"), "<floatings>", "floating bodies are not supported yet"});
+TEST(CaseErrors, FloatingErrorsNameTheElement) {
+  // A floating needs particles, a mass, and only what is implemented.
+  struct Bad {
+    const char* floating;
+    const char* needle;
+    const char* says;
+  };
+  const Bad bad[] = {
+      {"<floating mkbound=\"3\"><massbody value=\"1\" /></floating>", "<floating mkbound=\"3\"",
+       "no particles were drawn with mkbound 3"},
+      {"<floating mkbound=\"1\" />", "<floating mkbound=\"1\"", "needs <massbody> or rhopbody"},
+      {"<floating mkbound=\"1\" rhopbody=\"500\"><massbody value=\"1\" /></floating>",
+       "<floating mkbound", "either massbody or rhopbody"},
+      {"<floating mkbound=\"1\" property=\"pvc\"><massbody value=\"1\" /></floating>",
+       "<floating mkbound", "DEM or Chrono"},
+      {"<floating mkbound=\"1\"><massbody value=\"1\" /><linearforce /></floating>", "<linearforce",
+       "external forces"},
+      {"<floating mkbound=\"1\"><massbody value=\"1\" /><colour /></floating>", "<colour",
+       "not supported in <floating>"},
+      {"<floating mkbound=\"1\"><massbody value=\"-2\" /></floating>", "<floating mkbound",
+       "massbody must be > 0"},
+      {"<floating mkbound=\"1\"><massbody value=\"1\" /><rotationDOF x=\"2\" /></floating>",
+       "<rotationDOF", "expected 0 (locked) or 1 (free)"},
+  };
+  for (const Bad& b : bad) {
+    CaseText t = base();
+    t.commands += R"(<setmkbound mk="1" /><drawbox><boxfill>solid</boxfill>
+      <point x="1" y="0" z="0" /><size x="0.2" y="0" z="0.2" /></drawbox>)";
+    t.casedef_extra = std::string("<floatings>\n") + b.floating + "</floatings>";
+    const std::string s = t.str();
+    expect_error(s, {line_of(s, b.needle), b.says});
+  }
+  // A floating that also has a <motion>.
+  CaseText m = base();
+  m.commands += R"(<setmkbound mk="1" /><drawbox><boxfill>solid</boxfill>
+      <point x="1" y="0" z="0" /><size x="0.2" y="0" z="0.2" /></drawbox>)";
+  m.casedef_extra =
+      "<floatings><floating mkbound=\"1\"><massbody value=\"1\" /></floating></floatings>"
+      "<motion><objreal ref=\"1\"><begin mov=\"1\" start=\"0\" /><mvnull id=\"1\" />"
+      "</objreal></motion>";
+  expect_error(m.str(), {"mkbound 1 is both a floating and a moving boundary"});
+  // Moorings attached to a body that is not a floating.
   CaseText u = base();
-  u.special = "\n<moorings><mooredfloatings /></moorings>";
-  s = u.str();
-  expect_error(s,
-               {line_of(s, "<moorings>"), "<moorings>", "floating bodies are not supported yet"});
+  u.special =
+      "\n<moorings><mooredfloatings><floating mkbound=\"7\" /></mooredfloatings></moorings>";
+  const std::string s = u.str();
+  expect_error(s, {line_of(s, "<moorings>")});
 }
 
 TEST(CaseErrors, UnsupportedSpecialElements) {

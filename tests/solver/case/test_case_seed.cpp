@@ -1,6 +1,5 @@
-// The seed's own case (../shared/cases/nanociem_moored_waveC.xml): it reads up to its floating
-// body and stops with an error naming <floatings>; without floatings and moorings (and at a
-// coarser dp, for speed) it reads fully.
+// The seed's own case (../shared/cases/nanociem_moored_waveC.xml) reads fully, its floating
+// buoy and mooring line included (at a coarser dp, for speed); without them it reads too.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -8,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "case_text.hpp"
+#include "wavetank/solver/mooring/mooring_config.hpp"
 
 namespace wavetank::solver::test {
 namespace {
@@ -28,17 +28,37 @@ std::string cut(std::string s, const std::string& open, const std::string& close
   return s.erase(a, b + close.size() - a);
 }
 
-TEST(CaseSeed, FloatingsAreReportedByName) {
+TEST(CaseSeed, ItsFloatingBuoyAndMooringAreRead) {
+  // The seed case as it is, at dp = 0.01 m for speed (the geometry scales with Dp).
   if (!std::ifstream(kSeed)) GTEST_SKIP() << kSeed << " not present";
-  try {
-    read_case(kSeed);
-    FAIL() << "the seed case has a floating body, which is not supported yet";
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("nanociem_moored_waveC.xml:96:"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("<floatings>"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("floating bodies are not supported yet"), std::string::npos) << msg;
-  }
+  std::string s = slurp(kSeed);
+  const auto at = s.find("dp=\"0.002\"");
+  ASSERT_NE(at, std::string::npos);
+  s.replace(at, 10, "dp=\"0.01\"");
+  const Case c = read_case_text(s, "seed_dp0.01.xml", "/work/shared/cases");
+  ASSERT_EQ(c.floatings.size(), 1u);
+  const FloatingDef& f = c.floatings[0];
+  EXPECT_EQ(f.mkbound, 15u);
+  EXPECT_NEAR(f.mass, 0.06078, 1e-12);  // <massbody value="0.06078" />
+  EXPECT_EQ(f.count, count_kind(c, ParticleKind::floating));
+  // A solid sphere of radius 0.0308 - dp/2 on the lattice: about (4/3) pi r^3 / dp^3 particles.
+  const double r = 0.0616 / 2 - 0.005;
+  const double n_expected = 4.0 / 3.0 * M_PI * r * r * r / 1e-6;
+  EXPECT_NEAR(double(f.count), n_expected, 0.25 * n_expected);
+  // The lattice is symmetric about the sphere's centre (0.925, 0, 0), so the particles' mean is it.
+  EXPECT_NEAR(f.centre[0], 0.925, 1e-9);
+  EXPECT_NEAR(f.centre[1], 0.0, 1e-9);
+  EXPECT_NEAR(f.centre[2], 0.0, 1e-9);
+  // Inertia from the particles: close to a solid sphere's 2/5 M R^2 with the particles' radius
+  // of gyration; symmetric, so the off-diagonal terms vanish.
+  EXPECT_NEAR(f.inertia[0][1], 0.0, 1e-12);
+  EXPECT_NEAR(f.inertia[0][0], f.inertia[2][2], 1e-9 * f.inertia[0][0]);
+  EXPECT_GT(f.inertia[0][0], 0.0);
+  ASSERT_TRUE(c.moorings);
+  // The mooring line of Table 6.4 (REFERENCE.md: EA = E pi d^2 / 4 = 4995 N), on body 15.
+  ASSERT_EQ(c.moorings->lines.size(), 1u);
+  EXPECT_NEAR(c.moorings->lines[0].props.ea, 1.59e9 * M_PI / 4.0 * 0.002 * 0.002, 1e-6);
+  EXPECT_EQ(c.moorings->lines[0].body_ref, 15u);
 }
 
 TEST(CaseSeed, WithoutFloatingsItReadsFully) {

@@ -2,6 +2,8 @@
 // their own schedules (DESIGN.md step 8). Outputs in the folder `out`:
 //   gauges.csv   t [s], then per elevation gauge its surface z and the interval's maximum [m]
 //   probes.csv   t [s], then per velocity probe u, (v,) w and the interval's peak speed [m/s]
+//   bodies.csv   floating bodies (io/body_series.hpp), when the case has floatings
+//   mooring.csv  mooring line end tensions and their peaks per interval, with moorings
 //   snapshots/part_NNNN.vtu   the particles every TimeOut (ParaView)
 //   checkpoint.bin            restart file (every `checkpoint_minutes` of wall time, at exit
 //                             and before stopping on an error)

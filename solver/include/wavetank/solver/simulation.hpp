@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "wavetank/solver/bodies/floating.hpp"
 #include "wavetank/solver/case/case.hpp"
 #include "wavetank/solver/cell_list.hpp"
 #include "wavetank/solver/particle_state.hpp"
@@ -60,7 +61,8 @@ struct PassExtrema {
 class Simulation {
  public:
   /// Throws std::invalid_argument naming the parameter when the case asks for something
-  /// not implemented (Verlet, floatings) or is inconsistent (h, c0 or dp not positive).
+  /// not implemented (Verlet) or is inconsistent (h, c0 or dp not positive), and what the
+  /// floating bodies or their mooring lines refuse (FloatingBodies).
   explicit Simulation(const Case& c, SimulationOptions options = {});
 
   /// One symplectic step of size next_dt(); returns the dt used [s]. Throws SimulationError.
@@ -72,6 +74,8 @@ class Simulation {
   const CellList& cells() const;  ///< valid for the current positions (re-sorted if stale)
   const Case& case_def() const { return case_; }
   const Diagnostics& diagnostics() const { return diag_; }
+  const FloatingBodies& bodies() const { return bodies_; }
+  FloatingBodies& bodies() { return bodies_; }
   int threads() const { return options_.threads; }
 
   /// Checkpoint: the complete dynamic state, so that a restored run continues bitwise.
@@ -90,6 +94,10 @@ class Simulation {
   /// reads x0, v0, rho0, a, ar; writes x, v, rho (fluid), rho (boundaries).
   void predictor(const StepContext& ctx);
   void corrector(const StepContext& ctx);
+  /// Floating bodies (DESIGN.md step 5): reads kind, mk, x, ax, ay, az of body particles;
+  /// integrates the bodies (and their lines) over the stage; writes x, v and the normals of
+  /// body particles.
+  void floating_bodies(const StepContext& ctx);
   /// reads x; writes v of fluid particles in damping zones.
   void damping(const StepContext& ctx);
   /// reads x, rho; removes excluded fluid particles; throws past PartsOutMax.
@@ -105,6 +113,7 @@ class Simulation {
   Case case_;
   SimulationOptions options_;
   ParticleState s_;
+  FloatingBodies bodies_;
   mutable CellList cells_;
   mutable bool cells_stale_ = true;
   double t_ = 0.0;

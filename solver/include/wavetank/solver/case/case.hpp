@@ -5,11 +5,16 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace wavetank::solver {
+
+namespace mooring {
+struct MooringConfig;
+}
 
 using Vec3 = std::array<double, 3>;
 
@@ -75,6 +80,7 @@ struct Parameters {
   /// shift of the other coordinates across that period [m]. The seed's 3D case is y-periodic.
   std::array<bool, 3> periodic{false, false, false};
   std::array<Vec3, 3> periodic_increment{};
+  double ft_pause = 0.0;  ///< FtPause: floating bodies held still until this time [s]
 };
 
 /// A moving boundary motion of one mk (the <motion> element).
@@ -122,6 +128,25 @@ struct Gauge {
   double time_start = 0.0, time_end = -1.0, time_out = -1.0;  ///< [s] (-1: case defaults)
 };
 
+/// A floating rigid body made of the boundary particles of one mkbound (DualSPHysics
+/// <floatings><floating>). Resolved by the reader: mass, centre and inertia are always set
+/// (from the particles where the case does not give them, as GenCase does). In 2D the mass
+/// and inertia are per metre of width, like the particle masses rho0 dp^2.
+struct FloatingDef {
+  std::uint32_t mkbound = 0;  ///< the user's mkbound
+  double mass = 0.0;          ///< [kg] (2D: [kg/m])
+  /// Mass of each of its particles in the SPH sums (masspart; massbound unless given) [kg]
+  double particle_mass = 0.0;
+  Vec3 centre{};                  ///< centre of mass at t = 0 [m]
+  std::array<Vec3, 3> inertia{};  ///< about the centre, case axes, by rows [kg m^2]
+  std::array<bool, 3> translation_free{true, true, true};  ///< translationDOF x, y, z
+  std::array<bool, 3> rotation_free{true, true, true};     ///< rotationDOF x, y, z
+  Vec3 velocity{};                                         ///< initial linear velocity [m/s]
+  Vec3 omega{};                                            ///< initial angular velocity [rad/s]
+  std::size_t first = 0, count = 0;  ///< its particles: [first, first + count) of the case
+  std::string where;                 ///< FILE:LINE of its <floating>, for messages
+};
+
 struct Case {
   std::string name;               ///< file stem
   std::string source;             ///< the path it was read from
@@ -134,6 +159,9 @@ struct Case {
   std::vector<Motion> motions;
   std::vector<DampingZone> damping;
   std::vector<Gauge> gauges;
+  std::vector<FloatingDef> floatings;
+  /// The <moorings> block (lines attached to floatings), or null when the case has none.
+  std::shared_ptr<const mooring::MooringConfig> moorings;
   std::vector<std::string> warnings;  ///< things the reader accepted but the user should know
   /// DualSPHysics's mk numbering (mkconfig): particle mk = mkfluid + mk_fluid_first for fluid,
   /// mkbound + mk_bound_first for boundaries, with mk_bound_first = fluidcount + 1 (GenCase).

@@ -89,6 +89,16 @@ class MooringSystem {
   /// lines at t + dt, times the start/ramp factor.
   std::vector<BodyLoad> step(double t, double dt, const std::vector<BodyPose>& poses);
 
+  /// The lines' force and moment on each body at their current state, for the bodies' poses
+  /// `poses` at time t [s] (start/ramp factor applied): what step() returns, without a step.
+  std::vector<BodyLoad> loads(double t, const std::vector<BodyPose>& poses) const;
+
+  /// The complete dynamic state (node positions and velocities, tensions and peaks, broken
+  /// flags) as numbers, for checkpoints; set_state() restores it exactly.
+  std::vector<double> state() const;
+  /// Throws std::runtime_error if `s` was not written by state() of the same configuration.
+  void set_state(const std::vector<double>& s);
+
   std::vector<EndTensions> tensions() const { return tensions_; }
   /// Starts a new peak interval (the peaks become the current values).
   void reset_peaks();

@@ -94,6 +94,21 @@ WAVETANK_HD inline void add_fluid_pair(const PairConstants& k, const PairView& q
   }
 }
 
+/// Adds fluid neighbour j to floating-body particle i: the momentum terms of add_fluid_pair
+/// with the fluid-boundary viscosity, which is what fluid particle j computes for this pair
+/// seen from its side (with m_i), so that m_i a_i is exactly minus the force i exerts on j and
+/// the body's total force is the reaction of the fluid (Newton's third law).
+WAVETANK_HD inline void add_body_pair(const PairConstants& k, const PairView& q, PairSums& s) {
+  const float prs = (q.pi + q.pj) * (q.irhoi * q.irhoj);
+  const float dot = q.dvx * q.dx + q.dvy * q.dy + q.dvz * q.dz;
+  const float dot_rr2 = dot / (q.r2 + k.eta2);
+  const float piv = k.visc_bound.pi(dot, dot_rr2, q.rhoi, q.rhoj);
+  const float coef = -(prs + piv) * q.mj * q.fac;
+  s.acx += coef * q.dx;
+  s.acy += coef * q.dy;
+  s.acz += coef * q.dz;
+}
+
 /// Adds fluid neighbour j to boundary particle i (DBC continuity, viscous dt). Only DBC
 /// boundaries integrate a density; with mDBC the ghost-node density replaces it.
 WAVETANK_HD inline void add_boundary_pair(const PairConstants& k, const PairView& q, PairSums& s) {

@@ -1,0 +1,2 @@
+wavetank_test(test_solver_bodies unit test_rigid_body.cpp LIBS wavetank::solver)
+wavetank_test(test_solver_bodies_fluid validation test_buoyancy.cpp LIBS wavetank::solver)
