@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/core.h>
 
@@ -424,10 +425,23 @@ Geometry read_geometry(const XmlSource& src, pugi::xml_node geometry, Expression
   g.lattice->allocate(all);
   for (const Op& op : in.ops) {
     const std::int64_t n = g.lattice->draw(op.shape, op.code);
+    // A fill that fills nothing, or whose fluid rests on nothing, is a mistake in the case (a
+    // seed outside the tank): refused rather than warned (issue 8).
     if (n < 0 && std::holds_alternative<FillBox>(op.shape))
-      g.warnings.push_back(op.where +
-                           ": the fill's seed point is not on a void node inside its box and the "
-                           "definition: nothing filled");
+      throw std::invalid_argument(
+          op.where +
+          ": the fill's seed point is not on a void node inside its box and the "
+          "definition, so nothing is filled; expected a seed inside the tank, below "
+          "the water line");
+    if (n > 0 && std::holds_alternative<FillBox>(op.shape))
+      if (const auto& leak = g.lattice->fill_leak()) {
+        const Vec3 p = g.lattice->position(*leak);
+        throw std::invalid_argument(fmt::format(
+            "{}: the fill from its seed point leaks out of the tank: it reaches the bottom of its "
+            "box at x = {:g}, y = {:g}, z = {:g} m with no boundary below; expected a seed inside "
+            "a tank closed below and on the sides up to the fill box's top",
+            op.where, p[0], p[1], p[2]));
+      }
   }
   return g;
 }

@@ -372,6 +372,7 @@ std::int64_t Lattice::fill(const FillBox& f, std::uint8_t code) {
       if (n[i] < lim.lo[i] || n[i] > lim.hi[i]) return false;
     return true;
   };
+  fill_leak_.reset();
   if (lim.empty() || !in_lim(seed) || cells_[index(seed)] != 0) return -1;
   std::int64_t count = 0;
   std::vector<IVec> stack{seed};
@@ -380,6 +381,11 @@ std::int64_t Lattice::fill(const FillBox& f, std::uint8_t code) {
     const IVec n = stack.back();
     stack.pop_back();
     ++count;
+    if (n[2] == lim.lo[2] && !fill_leak_) {
+      IVec below = n;
+      --below[2];
+      if (at(below) == 0) fill_leak_ = n;  // void or outside the drawn region: nothing below
+    }
     for (std::size_t axis = 0; axis < 3; ++axis) {
       for (int dir = -1; dir <= 1; dir += 2) {
         IVec m = n;

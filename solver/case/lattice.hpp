@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -80,6 +81,10 @@ class Lattice {
   /// Marks the shape's nodes with `code` (1..255; 0 is void). For a fill, returns how many
   /// nodes were filled; -1 when its seed node is outside the box/definition or not void.
   std::int64_t draw(const Shape& s, std::uint8_t code);
+  /// After a fill: a filled node on the bottom (-z) face of its fill box with a void node
+  /// below it, i.e. fluid resting on nothing (the seed is outside the tank or the tank leaks);
+  /// nullopt when every filled node stands on something.
+  const std::optional<IVec>& fill_leak() const { return fill_leak_; }
 
   std::uint8_t at(const IVec& n) const;
   Vec3 position(const IVec& n) const;
@@ -123,6 +128,7 @@ class Lattice {
   IBox region_;
   std::array<std::size_t, 3> size_{};
   std::vector<std::uint8_t> cells_;
+  std::optional<IVec> fill_leak_;
 };
 
 }  // namespace wavetank::solver::detail
