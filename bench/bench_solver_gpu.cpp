@@ -7,6 +7,9 @@
 //    coefh 1.5) with three boundary layers on each side wall (the seed's 3D case is
 //    y-periodic, which this solver does not implement); and a 5 cm extrusion for the block
 //    size sweep and the CPU figure.
+//  - a full run (--run FILE.xml --out DIR [--tmax S] [--resume]): run_case_cuda with the
+//    options `wavetank run FILE.xml -o DIR --device cuda --tmax S --no-snapshots` passes it
+//    (the same library call, without building the CLI), its JSON summary on stdout;
 //  - any case file (--case FILE.xml, e.g. bench/cases/flume3d_seed_nofloat_dp0.002.xml, the
 //    seed's 3D 20 cm flume without its floating sphere), for --steps steps.
 // Each variant is a CudaOptions set (lanes per particle, exact or fast-math pair loop, cell
@@ -25,6 +28,7 @@
 #include "wavetank/solver/case/read_case.hpp"
 #include "wavetank/solver/case_builder.hpp"
 #include "wavetank/solver/cuda_backend.hpp"
+#include "wavetank/solver/run.hpp"
 #include "wavetank/solver/simulation.hpp"
 
 using namespace wavetank::solver;
@@ -185,12 +189,33 @@ int main(int argc, char** argv) {
   const std::string case_xml = arg_after(argc, argv, "--case", "");
   const int case_steps = std::atoi(arg_after(argc, argv, "--steps", "20").c_str());
   const int case_warmup = std::atoi(arg_after(argc, argv, "--warmup", "3").c_str());
+  const std::string run_xml = arg_after(argc, argv, "--run", "");
   std::string why;
   if (cuda_device_count(&why) == 0) {
     std::fprintf(stderr, "bench_solver_gpu: no CUDA device: %s\n", why.c_str());
     return 1;
   }
   try {
+    if (!run_xml.empty()) {
+      // As cli/cmd_run.cpp builds RunOptions for --device cuda --no-snapshots.
+      const Case c = read_case(run_xml);
+      RunOptions ro;
+      ro.out = arg_after(argc, argv, "--out", "run_out");
+      ro.t_max = std::atof(arg_after(argc, argv, "--tmax", "-1").c_str());
+      ro.resume = has(argc, argv, "--resume");
+      ro.snapshots = false;
+      const auto a = clk::now();
+      const RunResult r = run_case_cuda(c, ro);
+      const double process = seconds(a);
+      std::printf(
+          "json: {\"run\": \"%s\", \"t_end\": %.6f, \"steps\": %llu, \"wall_seconds\": %.3f, "
+          "\"wall_with_setup_s\": %.3f, \"particles\": %zu, \"ns_per_particle_step\": %.3f, "
+          "\"excluded\": %llu, \"outputs\": %zu}\n",
+          run_xml.c_str(), r.t_end, static_cast<unsigned long long>(r.steps), r.wall_seconds,
+          process, r.particles, r.wall_seconds * 1e9 / (double(r.steps) * double(r.particles)),
+          static_cast<unsigned long long>(r.diagnostics.excluded()), r.outputs);
+      return 0;
+    }
     // Default options first and last (the run's spread), then lanes x exact/fast-math at the
     // default cells (1.1 h searched two deep), then other cells, blocks and no graph.
     const Variant v2[] = {{"default", 0, true, 0, 128, true},

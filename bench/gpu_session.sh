@@ -8,6 +8,11 @@
 #   wavec5  wavetank run data/flume2d/flume2d_waveC_dp0.005.xml --device cuda --tmax 12
 #   wavec2  the same at dp 0.002
 #   resume  wavetank run at dp 0.005 to 1 s, then --resume to 2 s, against an uninterrupted run
+#   run5    wave C at dp 0.005 for 12 s through bench_solver_gpu --run (run_case_cuda, as
+#           `wavetank run ... --device cuda --no-snapshots`, without building the CLI)
+#   run2    the same at dp 0.002
+#   gtests  the fast gpu tests only (one-step CPU-vs-GPU, trimmed ranges, checkpoints)
+# Set CLI=0 to skip the CLI build.
 # Usage, from the repository root on the device machine, with .devdeps and .devsnap carried
 # (.devsnap/head.tar: `git archive HEAD`, so that other people's uncommitted edits stay out):
 #   bash bench/gpu_session.sh bench case3d tests wavec5
@@ -47,9 +52,12 @@ B=$SRC/build-gpu
 }
 echo "build done at ${SECONDS} s" | tee -a "$S"
 # The CLI builds in the background (niced, 12 jobs) while the GPU benchmarks run.
-(timeout "$(limit 300)" nice -n 10 ninja -C $B -j12 wavetank >>"$OUT/build.log" 2>&1
-  echo "cli build rc=$? at ${SECONDS} s" >>"$S") &
-CLI_PID=$!
+CLI_PID=
+if [ "${CLI:-1}" = 1 ]; then
+  (timeout "$(limit 300)" nice -n 10 ninja -C $B -j12 wavetank >>"$OUT/build.log" 2>&1
+    echo "cli build rc=$? at ${SECONDS} s" >>"$S") &
+  CLI_PID=$!
+fi
 RUNS=/tmp/wt_runs
 mkdir -p $RUNS
 for step in "$@"; do
@@ -112,6 +120,24 @@ for name in ("gauges.csv", "probes.csv"):
 EOF
     } >"$OUT/resume.log" 2>&1
     tee -a "$S" <"$OUT/resume.log"
+    ;;
+  run5 | run2)
+    dp=0.005
+    [ "$step" = run2 ] && dp=0.002
+    d=$RUNS/waveC_dp$dp
+    timeout "$(limit 200)" $B/bench/bench_solver_gpu --run data/flume2d/flume2d_waveC_dp$dp.xml \
+      --out $d --tmax 12 >$d.json 2>$d.err
+    echo "rc=$?" >>$d.json
+    tee -a "$S" <$d.json
+    tail -c 300 $d.err | tee -a "$S"
+    ;;
+  gtests)
+    timeout "$(limit 90)" $B/tests/solver/gpu/test_solver_gpu \
+      --gtest_filter='CpuVsGpu.OneStep*:CpuVsGpu.Trimmed*:GpuCheckpoint.*:CpuVsGpu.Graph*' \
+      >"$OUT/tests.log" 2>&1
+    echo "tests rc=$?" >>"$OUT/tests.log"
+    grep -E "^\[  (FAILED|PASSED|SKIPPED) |^\[       OK|cpu-vs-gpu|Failure|Expected|Which is|tests rc" \
+      "$OUT/tests.log" | head -80 | tee -a "$S"
     ;;
   *) echo "unknown step $step" | tee -a "$S" ;;
   esac
