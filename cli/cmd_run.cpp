@@ -1,6 +1,8 @@
 // `wavetank run`: runs an SPH case (DualSPHysics/GenCase XML) on the CPU and writes gauges,
 // probes, snapshots and checkpoints into the output folder.
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "wavetank/solver/case/read_case.hpp"
 #include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/run.hpp"
+#include "wavetank/solver/stop.hpp"
 
 namespace wavetank::cli {
 
@@ -31,6 +34,20 @@ struct RunCliOptions {
   bool no_snapshots = false;
   bool json = false;
 };
+
+// SIGINT/SIGTERM: ask the run to stop after its step (checkpoint and outputs written there);
+// SA_RESETHAND makes a second signal kill at once.
+extern "C" void on_stop_signal(int sig) { sv::request_stop(sig); }
+
+void install_stop_handlers() {
+  sv::clear_stop();
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 std::string clock_text(double s) {
   if (!std::isfinite(s) || s < 0.0) return "--:--";
@@ -78,8 +95,13 @@ void run_run(const RunCliOptions& o) {
                p.excluded);
   };
   sv::RunResult r;
+  install_stop_handlers();
   try {
     r = o.device == "cuda" ? sv::run_case_cuda(c, ro) : sv::run_case(c, ro);
+  } catch (const sv::RunInterrupted& e) {
+    // Not an error: the user stopped it; the shell's convention 128 + signal for the exit code.
+    fmt::print(stderr, "\nwavetank: interrupted: {}\n", e.what());
+    std::exit(128 + e.signal);
   } catch (...) {
     fmt::print(stderr, "\n");
     throw;
@@ -103,8 +125,9 @@ void run_run(const RunCliOptions& o) {
   }
   fmt::print("run: {} to t = {:.4f} s in {} steps, {:.1f} s wall ({:.0f} ns per particle-step)\n",
              c.name, r.t_end, r.steps, r.wall_seconds, nsps);
-  fmt::print("  outputs in {}: gauges.csv, probes.csv, snapshots/, checkpoint.bin\n",
-             ro.out.string());
+  fmt::print(
+      "  outputs in {}: gauges.csv, probes.csv, snapshots/, checkpoint.bin, run_status.json\n",
+      ro.out.string());
 }
 }  // namespace
 

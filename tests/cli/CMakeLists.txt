@@ -10,3 +10,4 @@ endfunction()
 
 wavetank_cli_test(test_cli_wave test_cli_wave.cpp)
 wavetank_cli_test(test_cli_analysis test_cli_analysis.cpp)
+wavetank_cli_test(test_cli_resume test_cli_resume.cpp)

@@ -1,0 +1,25 @@
+// Stopping a run from outside (SIGINT, SIGTERM): the signal handler only sets a flag; run_case
+// checks it after every step, writes a checkpoint, flushes the outputs, marks run_status.json
+// "interrupted" and throws RunInterrupted, so that `--resume OUT` continues to the same result.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace wavetank::solver {
+
+/// Asks the running run_case to stop after its current step. Async-signal-safe (a lock-free
+/// atomic store): call it from a signal handler. `signal` is reported back in RunInterrupted.
+void request_stop(int signal) noexcept;
+/// The signal of a pending request, 0 when none.
+int stop_requested() noexcept;
+/// Clears a pending request (before a new run).
+void clear_stop() noexcept;
+
+/// Thrown by run_case after it stopped on request, with its checkpoint and outputs written.
+struct RunInterrupted : std::runtime_error {
+  RunInterrupted(const std::string& what, int sig) : std::runtime_error(what), signal(sig) {}
+  int signal;
+};
+
+}  // namespace wavetank::solver

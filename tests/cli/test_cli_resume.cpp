@@ -1,0 +1,129 @@
+// Run-time faults of `wavetank run` (issue 8): SIGINT mid-run writes a checkpoint and the
+// outputs so far, exits 130 and marks run_status.json "interrupted"; `--resume` then finishes the
+// run, and its gauges.csv and probes.csv are byte-for-byte those of an uninterrupted run (the
+// checkpoint holds the whole state bitwise, the pair sums do not depend on the schedule:
+// docs/solver.md). An unwritable output folder is refused before the run.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "run_cli.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using wavetank::test::run_cli;
+
+const std::string kCase =
+    std::string(WAVETANK_SOURCE_DIR) + "/tests/bad_inputs/files/base_flume.xml";
+const std::string kArgs = " --tmax 0.4 --no-snapshots --threads 1 --gauge 0.5 --probe 0.5,0.1";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::size_t lines_of(const fs::path& p) {
+  const std::string s = slurp(p);
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("wavetank-resume-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRun) {
+  const fs::path whole = fresh("whole"), split = fresh("split");
+  const auto tw = std::chrono::steady_clock::now();
+  const auto w = run_cli("run " + kCase + " -o " + whole.string() + kArgs);
+  const auto whole_wall = std::chrono::steady_clock::now() - tw;
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_NE(slurp(whole / "run_status.json").find("\"completed\": true"), std::string::npos);
+
+  // The same run in the background, interrupted once it has written a few output rows.
+  std::vector<std::string> argv_s = {
+      WAVETANK_EXE,     "run",       kCase, "-o",      split.string(), "--tmax",  "0.4",
+      "--no-snapshots", "--threads", "1",   "--gauge", "0.5",          "--probe", "0.5,0.1"};
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, WAVETANK_EXE, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  // The series are buffered, so the signal is timed on the clock: once the run has started
+  // stepping (run_status.json appears after the set-up), at 40 % of the uninterrupted run's time.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(split / "run_status.json") &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::this_thread::sleep_for(whole_wall * 2 / 5);
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGINT) << "the run ended before the signal came";
+  EXPECT_TRUE(fs::exists(split / "checkpoint.bin"));
+  EXPECT_NE(slurp(split / "run_status.json").find("\"status\": \"interrupted\""),
+            std::string::npos);
+  const std::size_t rows_at_stop = lines_of(split / "gauges.csv");
+  EXPECT_LT(rows_at_stop, lines_of(whole / "gauges.csv"));
+
+  const auto r = run_cli("run " + kCase + " --resume " + split.string() + kArgs);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(split / "run_status.json").find("\"completed\": true"), std::string::npos);
+  // Bitwise: tolerance zero, as the checkpoint is the state's bytes.
+  EXPECT_EQ(slurp(split / "gauges.csv"), slurp(whole / "gauges.csv"));
+  EXPECT_EQ(slurp(split / "probes.csv"), slurp(whole / "probes.csv"));
+  fs::remove_all(whole);
+  fs::remove_all(split);
+}
+
+TEST(RunFaults, UnwritableOutputFolderIsRefusedBeforeTheRun) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes anywhere; the permission check cannot fail";
+  const fs::path ro = fresh("readonly");
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  const auto r = run_cli("run " + kCase + " -o " + (ro / "out").string() + kArgs);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find((ro / "out").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("expected a folder you can write to"), std::string::npos) << r.err;
+  fs::permissions(ro, fs::perms::owner_all);
+  fs::remove_all(ro);
+}
+
+TEST(RunFaults, AFileWhereTheOutputFolderShouldBeIsRefused) {
+  const fs::path f = fresh("a-file");
+  std::ofstream(f) << "not a folder\n";
+  const auto r = run_cli("run " + kCase + " -o " + f.string() + kArgs);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cannot create the output folder " + f.string()), std::string::npos)
+      << r.err;
+  EXPECT_EQ(slurp(f), "not a folder\n");  // untouched
+  fs::remove(f);
+}
+
+}  // namespace
