@@ -57,7 +57,15 @@ TimeSeries read_dat_lines(const std::string& name, const std::vector<Line>& line
     ++h;
   }
   if (h >= lines.size()) {
-    detail::fail(name, lines.back().number, 1, "no numeric data line (is the decimal mark right?)");
+    // Name the first line that was skipped as a header, and what a data line must look like.
+    const detail::Line& l = lines[first];
+    std::string why = "is the decimal mark right?";
+    if (l.text.find(',') != std::string::npos || l.text.find(';') != std::string::npos)
+      why = "fields must be separated by blanks or tabs, not ',' or ';'";
+    detail::fail(name, l.number, 1,
+                 "no numeric data line: expected lines of numbers separated by blanks after the "
+                 "header lines (" +
+                     why + ")");
   }
   const std::size_t nfield = detail::split(lines[h].text, ' ').size();
   detail::Table t;

@@ -150,9 +150,18 @@ void parse_rows(const std::string& name, const std::vector<Line>& lines, std::si
     const auto fields = split(line.text, delim, &starts);
     if (fields.size() != ncol) {
       const std::size_t col = std::min(fields.size(), ncol) + 1;
+      // A row split by another delimiter than the header's (a ';' export under a ',' header)
+      // is the usual cause: say so.
+      std::string hint;
+      for (const char d : {',', ';', '\t'})
+        if (d != delim && line.text.find(d) != std::string::npos)
+          hint = std::string("; the header is split at '") +
+                 (delim == '\t' ? "\\t" : std::string(1, delim)) + "' but this row holds '" +
+                 (d == '\t' ? "\\t" : std::string(1, d)) +
+                 "': expected one delimiter throughout the file";
       fail(name, line.number, col,
            "ragged row: " + std::to_string(fields.size()) + " fields where the header has " +
-               std::to_string(ncol));
+               std::to_string(ncol) + hint);
     }
     std::vector<double> row(ncol);
     for (std::size_t c = 0; c < ncol; ++c) {
