@@ -6,6 +6,10 @@ wavetank_test(test_bad_inputs unit test_bad_inputs.cpp ${PROJECT_SOURCE_DIR}/tes
 target_include_directories(test_bad_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_definitions(test_bad_inputs PRIVATE WAVETANK_EXE="$<TARGET_FILE:wavetank>"
   WAVETANK_BAD_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}")
+# `wavetank pipeline` is there when cli/cmd_pipeline.cpp is (cli/ globs its cmd_*.cpp).
+if(EXISTS ${PROJECT_SOURCE_DIR}/cli/cmd_pipeline.cpp)
+  target_compile_definitions(test_bad_inputs PRIVATE WAVETANK_HAVE_PIPELINE_CLI=1)
+endif()
 if(WAVETANK_HAVE_TRACKING)
   target_compile_definitions(test_bad_inputs PRIVATE WAVETANK_HAVE_TRACKING=1)
 endif()

@@ -49,8 +49,9 @@ bool available(const std::string& needs) {
 #ifdef WAVETANK_HAVE_TRACKING
   if (needs == "tracking") return true;
 #endif
-  if (needs == "pipeline")
-    return fs::exists(fs::path(WAVETANK_SOURCE_DIR) / "cli/cmd_pipeline.cpp");
+#ifdef WAVETANK_HAVE_PIPELINE_CLI
+  if (needs == "pipeline") return true;
+#endif
   return false;
 }
 
