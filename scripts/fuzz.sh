@@ -19,7 +19,7 @@ shift || true
 jobs=${WAVETANK_JOBS:-$(nproc)}
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 all_targets=(fuzz_expression fuzz_case_xml fuzz_csv fuzz_dualsphysics fuzz_dat)
-[ -f tests/fuzz/fuzz_campaign.cpp ] && all_targets+=(fuzz_campaign)
+[ -f pipeline/src/campaign.cpp ] && all_targets+=(fuzz_campaign)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 

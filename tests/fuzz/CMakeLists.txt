@@ -23,3 +23,13 @@ wavetank_fuzz(fuzz_expression fuzz_expression.cpp wavetank::solver)
 wavetank_fuzz(fuzz_csv fuzz_csv.cpp wavetank::analysis)
 wavetank_fuzz(fuzz_dualsphysics fuzz_dualsphysics.cpp wavetank::analysis)
 wavetank_fuzz(fuzz_dat fuzz_dat.cpp wavetank::analysis)
+
+# The TOML campaign reader of `wavetank pipeline`, where pipeline/ has one: campaign.cpp alone
+# (it needs only toml++), so that the rest of pipeline/ need not build with this clang.
+if(EXISTS ${PROJECT_SOURCE_DIR}/pipeline/src/campaign.cpp)
+  wavetank_fuzz(fuzz_campaign fuzz_campaign.cpp tomlplusplus::tomlplusplus)
+  target_sources(fuzz_campaign PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src/campaign.cpp)
+  target_include_directories(fuzz_campaign PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/include)
+  target_compile_definitions(fuzz_campaign PRIVATE
+    WAVETANK_FUZZ_CAMPAIGN_BASE="${PROJECT_SOURCE_DIR}/data/nanociem")
+endif()
