@@ -64,7 +64,7 @@ for step in "$@"; do
   echo "== $step at ${SECONDS} s (left $(left) s)" | tee -a "$S"
   case $step in
   bench)
-    timeout "$(limit 200)" $B/bench/bench_solver_gpu --quick --skip-3d-full \
+    timeout "$(limit 200)" $B/bench/bench_solver_gpu ${BENCH_ARGS:---quick --skip-3d-full} \
       --flume2d data/flume2d/flume2d_waveC_dp0.002.xml >"$OUT/bench.log" 2>&1
     echo "rc=$?" >>"$OUT/bench.log"
     grep -v '^json' "$OUT/bench.log" | tee -a "$S"
