@@ -12,3 +12,9 @@ if(TARGET wavetank_solver)
   add_executable(bench_solver_gpu bench_solver_gpu.cpp)
   target_link_libraries(bench_solver_gpu PRIVATE wavetank_options wavetank::solver)
 endif()
+
+# bench_bodies: cost of floating bodies and mooring lines per SPH step (issue 6).
+if(TARGET wavetank_solver)
+  add_executable(bench_bodies bench_bodies.cpp)
+  target_link_libraries(bench_bodies PRIVATE wavetank_options wavetank::solver)
+endif()

@@ -20,31 +20,19 @@ namespace {
 
 V3 v3(const Vec3& a) { return {a[0], a[1], a[2]}; }
 Vec3 arr(const V3& a) { return {a.x, a.y, a.z}; }
-void set_comp(V3& a, int i, double v) { (i == 0 ? a.x : (i == 1 ? a.y : a.z)) = v; }
 
 V3 lock(V3 a, const std::array<bool, 3>& free) {
-  for (int i = 0; i < 3; ++i)
-    if (!free[std::size_t(i)]) set_comp(a, i, 0.0);
-  return a;
+  const bool f[3] = {free[0], free[1], free[2]};
+  return physics::lock(a, f);
 }
 
-/// Euler's equations restricted to the free rotation axes: the locked axes' rows and columns
-/// are replaced by the identity with a zero right-hand side, so their constraint moments take
-/// whatever the free axes need and their angular acceleration is zero.
-V3 constrained_alpha(const M3& Iw, const V3& omega, const V3& moment,
-                     const std::array<bool, 3>& free) {
-  const V3 rhs = physics::sub(moment, physics::cross(omega, physics::mul(Iw, omega)));
-  double A[3][3] = {
-      {Iw.r0.x, Iw.r0.y, Iw.r0.z}, {Iw.r1.x, Iw.r1.y, Iw.r1.z}, {Iw.r2.x, Iw.r2.y, Iw.r2.z}};
-  V3 b = rhs;
-  for (int i = 0; i < 3; ++i) {
-    if (free[std::size_t(i)]) continue;
-    for (int j = 0; j < 3; ++j) A[i][j] = A[j][i] = (i == j ? 1.0 : 0.0);
-    set_comp(b, i, 0.0);
+physics::Dof dof_of(const FloatingDef& d) {
+  physics::Dof f{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    f.translation[i] = d.translation_free[i];
+    f.rotation[i] = d.rotation_free[i];
   }
-  const M3 Ar{
-      {A[0][0], A[0][1], A[0][2]}, {A[1][0], A[1][1], A[1][2]}, {A[2][0], A[2][1], A[2][2]}};
-  return lock(physics::solve3(Ar, b), free);
+  return f;
 }
 
 mooring::Mat3 mat(const M3& m) {
@@ -54,6 +42,26 @@ mooring::Mat3 mat(const M3& m) {
 }  // namespace
 
 FloatingBodies::FloatingBodies() : relax_(std::make_unique<mooring::RelaxationReport>()) {}
+FloatingBodies::FloatingBodies(const FloatingBodies& o)
+    : defs_(o.defs_),
+      st_(o.st_),
+      st0_(o.st0_),
+      loads_(o.loads_),
+      inertia_(o.inertia_),
+      r0_(o.r0_),
+      n0_(o.n0_),
+      moor_f_(o.moor_f_),
+      moor_m_(o.moor_m_),
+      moor_state0_(o.moor_state0_),
+      gravity_(o.gravity_),
+      ft_pause_(o.ft_pause_),
+      mk_first_(o.mk_first_),
+      moor_(o.moor_ ? std::make_unique<mooring::MooringSystem>(*o.moor_) : nullptr),
+      relax_(std::make_unique<mooring::RelaxationReport>(*o.relax_)) {}
+FloatingBodies& FloatingBodies::operator=(const FloatingBodies& o) {
+  if (this != &o) *this = FloatingBodies(o);
+  return *this;
+}
 FloatingBodies::FloatingBodies(FloatingBodies&&) noexcept = default;
 FloatingBodies& FloatingBodies::operator=(FloatingBodies&&) noexcept = default;
 FloatingBodies::~FloatingBodies() = default;
@@ -150,10 +158,8 @@ void FloatingBodies::accelerations(std::size_t b, double t, const V3& f_moor, co
   }
   const V3 force =
       physics::add(physics::add(loads_[b].fluid_force, physics::scale(d.mass, gravity_)), f_moor);
-  a = lock(physics::scale(1.0 / d.mass, force), d.translation_free);
-  const M3 Iw = physics::rotate_tensor(physics::rotation_matrix(at.q), inertia_[b]);
-  alpha = constrained_alpha(Iw, at.omega, physics::add(loads_[b].fluid_moment, m_moor),
-                            d.rotation_free);
+  physics::rigid_accelerations(d.mass, inertia_[b], dof_of(d), at, force,
+                               physics::add(loads_[b].fluid_moment, m_moor), a, alpha);
 }
 
 void FloatingBodies::predictor(double t, double dt) {
@@ -169,11 +175,7 @@ void FloatingBodies::predictor(double t, double dt) {
       s.velocity = s.omega = V3{};
       continue;
     }
-    s.velocity = physics::add(s0.velocity, physics::scale(0.5 * dt, a));
-    s.centre = physics::add(s0.centre, physics::scale(0.5 * dt, s0.velocity));
-    s.omega = physics::add(s0.omega, physics::scale(0.5 * dt, alpha));
-    s.q = physics::qnormalised(
-        physics::qmul(physics::qrotation(physics::scale(0.5 * dt, s0.omega)), s0.q));
+    s = physics::rigid_predictor(s0, a, alpha, dt);
   }
 }
 
@@ -212,13 +214,7 @@ void FloatingBodies::corrector(double t, double dt) {
       s.velocity = s.omega = V3{};
       continue;
     }
-    s.velocity = physics::add(s0.velocity, physics::scale(dt, a));
-    s.centre =
-        physics::add(s0.centre, physics::scale(0.5 * dt, physics::add(s0.velocity, s.velocity)));
-    s.omega = physics::add(s0.omega, physics::scale(dt, alpha));
-    const V3 mean_omega = physics::scale(0.5, physics::add(s0.omega, s.omega));
-    s.q = physics::qnormalised(
-        physics::qmul(physics::qrotation(physics::scale(dt, mean_omega)), s0.q));
+    s = physics::rigid_corrector(s0, a, alpha, dt);
   }
 }
 

@@ -36,6 +36,12 @@ Simulation::Simulation(const Case& c, SimulationOptions options) : case_(c), opt
   if (p.step != StepAlgorithm::symplectic)
     throw std::invalid_argument(
         "parameter StepAlgorithm: only 2 (Symplectic) is implemented, Verlet (1) is not");
+  for (std::size_t a = 0; a < 3; ++a)
+    if (p.periodic[a])
+      throw std::invalid_argument(std::string("parameter ") + "XYZ"[a] +
+                                  "PeriodicInc*: periodic boundaries are not implemented in the "
+                                  "run engine yet (the case reader accepts them; remove the key "
+                                  "and draw walls, or wait for periodic support)");
   s_ = make_state(c);
   bodies_ = FloatingBodies(c);
   bodies_.place(s_);

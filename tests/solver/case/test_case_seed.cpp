@@ -49,11 +49,15 @@ TEST(CaseSeed, ItsFloatingBuoyAndMooringAreRead) {
   EXPECT_NEAR(f.centre[0], 0.925, 1e-9);
   EXPECT_NEAR(f.centre[1], 0.0, 1e-9);
   EXPECT_NEAR(f.centre[2], 0.0, 1e-9);
-  // Inertia from the particles: close to a solid sphere's 2/5 M R^2 with the particles' radius
-  // of gyration; symmetric, so the off-diagonal terms vanish.
+  // Inertia from the particles, the body's mass spread over them: the lattice set is mirror
+  // symmetric about the centre in each axis, so the products of inertia vanish; the moments
+  // are within 10 % of a solid sphere's 2/5 M r^2 with r the drawn radius (R - dp/2, where
+  // the particle centres end), x and z differing by the lattice's offsets (0.925 is between
+  // lattice points in x, 0 is one in z).
   EXPECT_NEAR(f.inertia[0][1], 0.0, 1e-12);
-  EXPECT_NEAR(f.inertia[0][0], f.inertia[2][2], 1e-9 * f.inertia[0][0]);
-  EXPECT_GT(f.inertia[0][0], 0.0);
+  EXPECT_NEAR(f.inertia[0][2], 0.0, 1e-12);
+  const double solid = 0.4 * f.mass * r * r;
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(f.inertia[a][a], solid, 0.10 * solid) << "axis " << a;
   ASSERT_TRUE(c.moorings);
   // The mooring line of Table 6.4 (REFERENCE.md: EA = E pi d^2 / 4 = 4995 N), on body 15.
   ASSERT_EQ(c.moorings->lines.size(), 1u);

@@ -30,13 +30,8 @@ class MooringSystem;
 struct RelaxationReport;
 }  // namespace mooring
 
-/// The kinematic state of one body.
-struct BodyState {
-  physics::V3 centre;    ///< centre of mass [m]
-  physics::V3 velocity;  ///< of the centre [m/s]
-  physics::V3 omega;     ///< angular velocity, case axes [rad/s]
-  physics::Quat q;       ///< orientation relative to t = 0
-};
+/// The kinematic state of one body (centre [m], velocity [m/s], omega [rad/s], orientation).
+using BodyState = physics::RigidState;
 
 /// The loads of the last stage on one body, about its centre.
 struct BodyLoads {
@@ -52,6 +47,8 @@ class FloatingBodies {
   /// inertia on a free rotation axis, and whatever the mooring system refuses (dtM above its
   /// stability limit...).
   explicit FloatingBodies(const Case& c);
+  FloatingBodies(const FloatingBodies& o);
+  FloatingBodies& operator=(const FloatingBodies& o);
   FloatingBodies(FloatingBodies&&) noexcept;
   FloatingBodies& operator=(FloatingBodies&&) noexcept;
   ~FloatingBodies();

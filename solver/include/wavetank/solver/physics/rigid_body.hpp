@@ -105,11 +105,85 @@ WAVETANK_HD inline V3 solve3(const M3& A, V3 b) {
           dot(A.r0, cross(A.r1, b)) / det};
 }
 
-/// Angular acceleration [rad/s^2] from Euler's equations in case axes, for moment M [N m]
-/// about the centre, world inertia I_w [kg m^2] and angular velocity omega [rad/s].
-WAVETANK_HD inline V3 angular_acceleration(const M3& I_w, V3 omega, V3 moment) {
-  const V3 gyro = cross(omega, mul(I_w, omega));
-  return solve3(I_w, sub(moment, gyro));
+WAVETANK_HD inline double component(V3 a, int i) { return i == 0 ? a.x : (i == 1 ? a.y : a.z); }
+WAVETANK_HD inline V3 with_component(V3 a, int i, double v) {
+  if (i == 0) a.x = v;
+  if (i == 1) a.y = v;
+  if (i == 2) a.z = v;
+  return a;
+}
+
+/// Degrees of freedom of a body: free[i] for translation along / rotation about case axis i.
+struct Dof {
+  bool translation[3];
+  bool rotation[3];
+};
+
+/// Zero in the locked components.
+WAVETANK_HD inline V3 lock(V3 a, const bool free[3]) {
+  for (int i = 0; i < 3; ++i)
+    if (!free[i]) a = with_component(a, i, 0.0);
+  return a;
+}
+
+/// Angular acceleration [rad/s^2] from Euler's equations in case axes, restricted to the free
+/// rotation axes: I_w alpha = M - omega x I_w omega, with the locked axes' rows and columns
+/// replaced by the identity and a zero right-hand side (their constraint moments take what
+/// the free axes need). M [N m] about the centre, I_w [kg m^2], omega [rad/s].
+WAVETANK_HD inline V3 angular_acceleration(const M3& I_w, V3 omega, V3 moment, const bool free[3]) {
+  V3 b = sub(moment, cross(omega, mul(I_w, omega)));
+  double A[3][3] = {{I_w.r0.x, I_w.r0.y, I_w.r0.z},
+                    {I_w.r1.x, I_w.r1.y, I_w.r1.z},
+                    {I_w.r2.x, I_w.r2.y, I_w.r2.z}};
+  for (int i = 0; i < 3; ++i) {
+    if (free[i]) continue;
+    for (int j = 0; j < 3; ++j) A[i][j] = A[j][i] = (i == j ? 1.0 : 0.0);
+    b = with_component(b, i, 0.0);
+  }
+  const M3 Ar{
+      {A[0][0], A[0][1], A[0][2]}, {A[1][0], A[1][1], A[1][2]}, {A[2][0], A[2][1], A[2][2]}};
+  return lock(solve3(Ar, b), free);
+}
+
+/// The kinematic state of a rigid body.
+struct RigidState {
+  V3 centre;    ///< centre of mass [m]
+  V3 velocity;  ///< [m/s]
+  V3 omega;     ///< angular velocity, case axes [rad/s]
+  Quat q;       ///< orientation from t = 0
+};
+
+/// Linear and angular accelerations [m/s^2], [rad/s^2] of a body of mass m [kg] and body-frame
+/// inertia I_b [kg m^2] in state s under force F [N] and moment M [N m] about its centre.
+WAVETANK_HD inline void rigid_accelerations(double mass, const M3& I_b, const Dof& dof,
+                                            const RigidState& s, V3 force, V3 moment, V3& a,
+                                            V3& alpha) {
+  a = lock(scale(1.0 / mass, force), dof.translation);
+  const M3 I_w = rotate_tensor(rotation_matrix(s.q), I_b);
+  alpha = angular_acceleration(I_w, s.omega, moment, dof.rotation);
+}
+
+/// Symplectic predictor of a rigid body (the fluid's scheme, DualSPHysics User Guide v5
+/// eqs. 3.16-3.19): from the step-start state s0 with its accelerations, to t + dt/2.
+WAVETANK_HD inline RigidState rigid_predictor(const RigidState& s0, V3 a, V3 alpha, double dt) {
+  RigidState s;
+  s.velocity = add(s0.velocity, scale(0.5 * dt, a));
+  s.centre = add(s0.centre, scale(0.5 * dt, s0.velocity));
+  s.omega = add(s0.omega, scale(0.5 * dt, alpha));
+  s.q = qnormalised(qmul(qrotation(scale(0.5 * dt, s0.omega)), s0.q));
+  return s;
+}
+
+/// Symplectic corrector: from s0 with the half-step accelerations, to t + dt; the rotation is
+/// by the mean angular velocity over the step.
+WAVETANK_HD inline RigidState rigid_corrector(const RigidState& s0, V3 a_half, V3 alpha_half,
+                                              double dt) {
+  RigidState s;
+  s.velocity = add(s0.velocity, scale(dt, a_half));
+  s.centre = add(s0.centre, scale(0.5 * dt, add(s0.velocity, s.velocity)));
+  s.omega = add(s0.omega, scale(dt, alpha_half));
+  s.q = qnormalised(qmul(qrotation(scale(0.5 * dt, add(s0.omega, s.omega))), s0.q));
+  return s;
 }
 
 }  // namespace wavetank::solver::physics

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""Writes the 3D nanoCIEM buoy cases from the seed's own case (the appendix's moored buoy under
+wave C, ../shared/cases/nanociem_moored_waveC.xml in the project's workspace):
+  nanociem_moored_wave{A,B}.xml  the seed case with wave A or B at the paddle, nothing else changed
+                                 (the issue's "same case for waves A and B");
+  nanociem_free_wave{A,B,C}.xml  the free buoy (seed sec. 6.4): the <moorings> block removed and
+                                 the buoy placed one wavelength from the paddle (1.5 L for wave A),
+                                 L from linear dispersion at d = 0.13 m.
+Waves (seed Table 6.2): A H = 0.0422 m T = 0.7 s; B H = 0.0311 m T = 0.9 s; C H = 0.0267 m T = 0.9 s.
+Usage: python3 make_cases.py SEED.xml   (writes into this folder)
+"""
+import math
+import os
+import re
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEPTH = 0.13
+WAVES = {"A": (0.0422, 0.7), "B": (0.0311, 0.9), "C": (0.0267, 0.9)}
+
+
+def wavelength(T, d, g=9.81):
+    """Linear dispersion w^2 = g k tanh(k d), Newton's method from the deep-water root."""
+    w = 2 * math.pi / T
+    k = w * w / g
+    for _ in range(50):
+        f = g * k * math.tanh(k * d) - w * w
+        df = g * math.tanh(k * d) + g * k * d / math.cosh(k * d) ** 2
+        k -= f / df
+    return 2 * math.pi / k
+
+
+def set_wave(text, H, T):
+    text = re.sub(r'<waveheight value="[^"]*"', f'<waveheight value="{H}"', text, count=1)
+    return re.sub(r'<waveperiod value="[^"]*"', f'<waveperiod value="{T}"', text, count=1)
+
+
+def main(seed):
+    with open(seed) as f:
+        src = f.read()
+    note = ("<!-- Written by data/buoy3d/make_cases.py from the seed's case "
+            "(nanociem_moored_waveC.xml): {what} -->\n")
+    for w in "AB":
+        H, T = WAVES[w]
+        text = set_wave(src, H, T)
+        text = text.replace("<case>", note.format(what=f"wave {w} (H = {H} m, T = {T} s), otherwise unchanged") + "<case>", 1)
+        with open(os.path.join(HERE, f"nanociem_moored_wave{w}.xml"), "w") as f:
+            f.write(text)
+    for w, (H, T) in WAVES.items():
+        L = wavelength(T, DEPTH)
+        x = round((1.5 if w == "A" else 1.0) * L, 4)
+        text = set_wave(src, H, T)
+        text = re.sub(r"\s*<moorings>.*?</moorings>", "", text, flags=re.S)
+        # The buoy's sphere (normals geometry, particles) and its normals centre move to x.
+        text = text.replace('<point x="0.925" y="0" z="0" />', f'<point x="{x}" y="0" z="0" />')
+        text = text.replace('<center x="0.925" y="0" z="0" />', f'<center x="{x}" y="0" z="0" />')
+        what = (f"the free buoy (no mooring) at x = {x} m = {'1.5' if w == 'A' else '1'} L "
+                f"(L = {L:.4f} m), wave {w} (H = {H} m, T = {T} s)")
+        text = text.replace("<case>", note.format(what=what) + "<case>", 1)
+        with open(os.path.join(HERE, f"nanociem_free_wave{w}.xml"), "w") as f:
+            f.write(text)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "../../../shared/cases/nanociem_moored_waveC.xml"))
