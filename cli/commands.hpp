@@ -19,5 +19,6 @@ void add_spectrum(CLI::App& app);
 void add_track(CLI::App& app);
 void add_calibrate(CLI::App& app);
 void add_synth_video(CLI::App& app);
+void add_pipeline(CLI::App& app);
 
 }  // namespace wavetank::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   wavetank::cli::add_track(app);
   wavetank::cli::add_calibrate(app);
   wavetank::cli::add_synth_video(app);
+  wavetank::cli::add_pipeline(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,138 @@
+// The campaign: one TOML file naming the flume, the buoy, the waves and, per wave, what exists
+// (a wavemaker .dat, a video or its tracked trajectory, an SPH case to run or its outputs) and
+// what to compare. Read with toml++; every error names the file, line, key and what was
+// expected (docs/pipeline.md has the schema). Relative paths resolve against the file's folder.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace wavetank::pipeline {
+
+/// A campaign file that does not follow the schema: "FILE:LINE:COL: key 'K': expected ...".
+struct CampaignError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The flume every wave runs in.
+struct Flume {
+  double depth = 0.0;    ///< still-water depth d [m]
+  double gauge_x = 0.0;  ///< the free-surface gauge, distance from the paddle [m]
+  double probe_z = 0.0;  ///< velocity probe below still water (negative) [m]
+  /// Gauges along the flume for the reflection analysis [m from the paddle].
+  std::vector<double> reflection_gauges;
+  double length = 0.0;  ///< physical flume: paddle to absorber [m] (0: not given)
+  /// Numerical flume: paddle to where its beach reflects (the shoreline) [m] (0: not given).
+  double numerical_length = 0.0;
+};
+
+/// The floating sphere (nanoCIEM buoy).
+struct Buoy {
+  double radius = 0.0;  ///< R [m]
+  double mass = 0.0;    ///< M [kg]
+  double x = 0.0;       ///< rest position of the free buoy, from the paddle [m]
+};
+
+/// A named resolution: `{dp}` in an SPH case path is replaced by `dp`.
+struct Profile {
+  std::string name;
+  std::string dp;     ///< particle spacing as written in the case file names [m]
+  double tmax = 0.0;  ///< physical time to simulate [s]
+  std::string about;  ///< what the profile is for (printed in the report)
+  /// Waves whose SPH case runs in this profile; empty: every wave. The others keep their
+  /// theory and experiment sections, and the report says their SPH was not run.
+  std::vector<std::string> sph_waves;
+};
+
+/// SPH results of one wave: a case to run or outputs that exist.
+struct SphSource {
+  std::string case_template;        ///< the case path as written, may hold `{dp}`
+  std::filesystem::path case_file;  ///< XML case (after `{dp}` substitution); empty: none
+  /// Existing outputs: our run folder (gauges.csv, probes.csv) or DualSPHysics MeasureTool
+  /// files; empty: none.
+  std::filesystem::path outputs;
+  std::filesystem::path elevation;  ///< a DualSPHysics MeasureTool -elevation CSV (optional)
+  std::filesystem::path velocity;   ///< a DualSPHysics MeasureTool -vars:vel CSV (optional)
+  std::optional<double> tmax;       ///< overrides the profile's tmax [s]
+};
+
+/// The experiment of one wave.
+struct Experiment {
+  std::filesystem::path dat;  ///< wavemaker acquisition .dat; empty: none
+  std::string dat_columns;    ///< the analysis reader's mapping ("time=0,paddle=1:m,...")
+  std::string paddle_column = "paddle";
+  std::string gauge_column = "eta";  ///< free surface at Flume::gauge_x
+  /// Channels of the .dat at Flume::reflection_gauges (same order); empty: no physical
+  /// reflection analysis.
+  std::vector<std::string> reflection_columns;
+  std::optional<double> dat_offset;    ///< manual offset of the .dat clock [s] (fallback)
+  std::filesystem::path video;         ///< buoy video; empty: none
+  std::filesystem::path trajectory;    ///< tracked trajectory CSV (instead of / besides video)
+  std::optional<double> video_offset;  ///< manual offset of the video clock [s] (fallback)
+  std::pair<double, double> video_rest{0.0, 0.0};  ///< still segment of the video [s]
+  bool synthetic = false;  ///< the files are synthetic, not measured (said in the report)
+};
+
+/// One floating-body comparison: SPH bodies.csv (+ mooring.csv) against a tracked trajectory.
+struct BuoyRun {
+  std::filesystem::path sph_bodies;         ///< bodies.csv (ours) or FloatingInfo (DualSPHysics)
+  int mk = 0;                               ///< mkbound of the buoy in bodies.csv
+  std::filesystem::path sph_mooring;        ///< mooring.csv (ours) or MoorDynPlus_tension.csv
+  std::filesystem::path experiment;         ///< trajectory CSV (surge, heave columns)
+  std::optional<double> experiment_offset;  ///< experiment clock offset [s] (manual)
+  std::string published;  ///< what the reference study reports (free text, for the report)
+  bool synthetic = false;
+};
+
+struct Wave {
+  std::string name;
+  double period = 0.0;                              ///< T [s]
+  std::optional<double> stroke;                     ///< S0 [m] (height from Biesel)
+  std::optional<double> height;                     ///< H [m] (stroke from Biesel)
+  std::optional<std::pair<double, double>> window;  ///< comparison window, SPH clock [s]
+  std::optional<SphSource> sph;
+  std::string sph_skipped;  ///< why the SPH case is not run (set by resolve_profile)
+  std::optional<Experiment> experiment;
+  std::optional<BuoyRun> free_buoy;
+  std::optional<BuoyRun> moored_buoy;
+};
+
+/// The heave decay test (seed sec. 6.3).
+struct Decay {
+  std::filesystem::path sph_bodies;  ///< bodies.csv of the decay run
+  int mk = 0;
+  std::filesystem::path experiment;  ///< tracked heave of the physical test
+  std::string experiment_column = "heave";
+  double experiment_period = 0.0;  ///< the published experimental damped period [s]
+  double sph_period = 0.0;         ///< the published SPH damped period [s] (0: none)
+  std::optional<std::pair<double, double>> window;  ///< analysis window [s]
+  bool synthetic = false;
+};
+
+struct Campaign {
+  std::filesystem::path file;      ///< the campaign file
+  std::filesystem::path base_dir;  ///< relative paths resolve against this folder
+  std::string title;
+  std::string notes;  ///< free text printed at the top of the report
+  Flume flume;
+  Buoy buoy;
+  std::vector<Profile> profiles;
+  std::vector<Wave> waves;
+  std::optional<Decay> decay;
+};
+
+/// Reads and checks a campaign file. Throws CampaignError (schema) or std::runtime_error (I/O).
+Campaign read_campaign(const std::filesystem::path& file);
+/// The same from text; `name` is the file name in messages, `base` resolves relative paths.
+Campaign read_campaign_text(const std::string& text, const std::string& name,
+                            const std::filesystem::path& base);
+
+/// The profile named `name` (CampaignError listing the profiles when absent).
+const Profile& find_profile(const Campaign& c, const std::string& name);
+/// Puts the profile's dp into every SPH case path and its tmax where the wave gives none.
+void resolve_profile(Campaign& c, const Profile& p);
+
+}  // namespace wavetank::pipeline

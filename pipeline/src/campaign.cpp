@@ -1,0 +1,377 @@
+// The campaign reader: toml++ tables -> Campaign, with every key checked (type, range, unknown
+// keys) and every error naming the file, line, column and key.
+#include "wavetank/pipeline/campaign.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace wavetank::pipeline {
+namespace {
+
+/// Reads one table of the campaign, knowing where it came from for messages.
+class TableReader {
+ public:
+  TableReader(const toml::table& t, std::string file, std::string path, std::filesystem::path base)
+      : t_(t), file_(std::move(file)), path_(std::move(path)), base_(std::move(base)) {}
+
+  [[noreturn]] void fail(const toml::node* n, const std::string& key,
+                         const std::string& what) const {
+    const auto& src = n ? n->source() : t_.source();
+    std::ostringstream os;
+    os << file_ << ':' << src.begin.line << ':' << src.begin.column << ": key '" << full(key)
+       << "': " << what;
+    throw CampaignError(os.str());
+  }
+
+  /// Every key of the table must be one of `allowed`.
+  void only(std::initializer_list<std::string_view> allowed) const {
+    for (const auto& [k, v] : t_) {
+      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(&v, std::string(k.str()), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  const toml::node* get(const std::string& key) const { return t_.get(key); }
+  bool has(const std::string& key) const { return t_.contains(key); }
+
+  std::optional<double> opt_number(const std::string& key, double lo, double hi,
+                                   const std::string& what) const {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    std::optional<double> v = n->value<double>();
+    if (!n->is_number() || !v) fail(n, key, "expected a number (" + what + ")");
+    if (!(*v >= lo && *v <= hi))
+      fail(n, key, "expected " + what + " in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(*v));
+    return v;
+  }
+  double number(const std::string& key, double lo, double hi, const std::string& what) const {
+    auto v = opt_number(key, lo, hi, what);
+    if (!v) fail(nullptr, key, "missing (expected " + what + ")");
+    return *v;
+  }
+  std::optional<std::string> opt_string(const std::string& key, const std::string& what) const {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) fail(n, key, "expected a string (" + what + ")");
+    return n->value<std::string>();
+  }
+  std::string string(const std::string& key, const std::string& what) const {
+    auto v = opt_string(key, what);
+    if (!v) fail(nullptr, key, "missing (expected " + what + ")");
+    return *v;
+  }
+  bool boolean(const std::string& key, bool fallback) const {
+    const toml::node* n = get(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) fail(n, key, "expected true or false");
+    return *n->value<bool>();
+  }
+  int integer(const std::string& key, int lo, int hi, const std::string& what) const {
+    const toml::node* n = get(key);
+    if (!n) fail(nullptr, key, "missing (expected " + what + ")");
+    if (!n->is_integer()) fail(n, key, "expected an integer (" + what + ")");
+    const auto v = *n->value<std::int64_t>();
+    if (v < lo || v > hi)
+      fail(n, key,
+           "expected " + what + " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return static_cast<int>(v);
+  }
+  /// A path that must exist (relative to the campaign's folder).
+  std::filesystem::path existing_path(const std::string& key, const std::string& what) const {
+    const std::string s = string(key, what);
+    const std::filesystem::path p = resolve(s);
+    if (!std::filesystem::exists(p))
+      fail(get(key), key, "file not found: " + p.string() + " (expected " + what + ")");
+    return p;
+  }
+  std::filesystem::path opt_existing_path(const std::string& key, const std::string& what) const {
+    return has(key) ? existing_path(key, what) : std::filesystem::path{};
+  }
+  std::filesystem::path resolve(const std::string& s) const {
+    std::filesystem::path p(s);
+    return p.is_absolute() ? p : (base_ / p).lexically_normal();
+  }
+  std::vector<double> numbers(const std::string& key, const std::string& what) const {
+    const toml::node* n = get(key);
+    if (!n) return {};
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, key, "expected an array of numbers (" + what + ")");
+    std::vector<double> out;
+    for (const auto& e : *a) {
+      auto v = e.value<double>();
+      if (!e.is_number() || !v) fail(&e, key, "expected numbers only (" + what + ")");
+      out.push_back(*v);
+    }
+    return out;
+  }
+  std::vector<std::string> strings(const std::string& key, const std::string& what) const {
+    const toml::node* n = get(key);
+    if (!n) return {};
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, key, "expected an array of strings (" + what + ")");
+    std::vector<std::string> out;
+    for (const auto& e : *a) {
+      if (!e.is_string()) fail(&e, key, "expected strings only (" + what + ")");
+      out.push_back(*e.value<std::string>());
+    }
+    return out;
+  }
+  std::optional<std::pair<double, double>> opt_window(const std::string& key) const {
+    if (!has(key)) return std::nullopt;
+    auto v = numbers(key, "[t0, t1] in s");
+    if (v.size() != 2 || !(v[0] < v[1])) fail(get(key), key, "expected [t0, t1] with t0 < t1 [s]");
+    return std::make_pair(v[0], v[1]);
+  }
+  TableReader sub(const std::string& key, bool required) const {
+    const toml::node* n = get(key);
+    if (!n) {
+      if (required) fail(nullptr, key, "missing table");
+      static const toml::table empty;
+      return TableReader(empty, file_, full(key), base_);
+    }
+    if (!n->is_table()) fail(n, key, "expected a table [" + full(key) + "]");
+    return TableReader(*n->as_table(), file_, full(key), base_);
+  }
+  const std::string& file() const { return file_; }
+  const std::filesystem::path& base() const { return base_; }
+  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const toml::table& table() const { return t_; }
+
+ private:
+  static std::string fmt(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  }
+  const toml::table& t_;
+  std::string file_, path_;
+  std::filesystem::path base_;
+};
+
+SphSource read_sph(const TableReader& r) {
+  r.only({"case", "outputs", "elevation", "velocity", "tmax"});
+  SphSource s;
+  if (r.has("case")) s.case_template = r.string("case", "an SPH case .xml (may hold {dp})");
+  s.outputs = r.opt_existing_path("outputs", "a folder with gauges.csv/probes.csv");
+  s.elevation = r.opt_existing_path("elevation", "a DualSPHysics MeasureTool -elevation CSV");
+  s.velocity = r.opt_existing_path("velocity", "a DualSPHysics MeasureTool -vars:vel CSV");
+  s.tmax = r.opt_number("tmax", 1e-3, 1e4, "the physical time to simulate [s]");
+  if (s.case_template.empty() && s.outputs.empty() && s.elevation.empty())
+    r.fail(nullptr, "case", "give a case to run, or existing outputs (outputs, elevation)");
+  return s;
+}
+
+Experiment read_experiment(const TableReader& r) {
+  r.only({"dat", "dat_columns", "paddle_column", "gauge_column", "reflection_columns", "dat_offset",
+          "video", "trajectory", "video_offset", "video_rest", "synthetic"});
+  Experiment e;
+  e.dat = r.opt_existing_path("dat", "the wavemaker acquisition .dat");
+  if (!e.dat.empty()) e.dat_columns = r.string("dat_columns", "the .dat column mapping");
+  if (auto v = r.opt_string("paddle_column", "a channel of the .dat")) e.paddle_column = *v;
+  if (auto v = r.opt_string("gauge_column", "a channel of the .dat")) e.gauge_column = *v;
+  e.reflection_columns = r.strings("reflection_columns", "channels at flume.reflection_gauges");
+  e.dat_offset = r.opt_number("dat_offset", -1e4, 1e4, "the .dat clock offset [s]");
+  e.video = r.opt_existing_path("video", "a video of the buoy");
+  e.trajectory = r.opt_existing_path("trajectory", "a tracked trajectory CSV");
+  e.video_offset = r.opt_number("video_offset", -1e4, 1e4, "the video clock offset [s]");
+  if (r.has("video_rest")) {
+    auto w = r.opt_window("video_rest");
+    e.video_rest = *w;
+  }
+  e.synthetic = r.boolean("synthetic", false);
+  return e;
+}
+
+BuoyRun read_buoy_run(const TableReader& r) {
+  r.only({"sph_bodies", "mk", "sph_mooring", "experiment", "experiment_offset", "published",
+          "synthetic"});
+  BuoyRun b;
+  b.sph_bodies = r.opt_existing_path("sph_bodies", "bodies.csv or FloatingInfo CSV");
+  if (!b.sph_bodies.empty()) b.mk = r.integer("mk", 0, 1 << 20, "the buoy's mkbound");
+  b.sph_mooring = r.opt_existing_path("sph_mooring", "mooring.csv or MoorDynPlus_tension.csv");
+  b.experiment = r.opt_existing_path("experiment", "a trajectory CSV with surge and heave");
+  b.experiment_offset = r.opt_number("experiment_offset", -1e4, 1e4, "clock offset [s]");
+  b.published = r.opt_string("published", "the reference study's numbers").value_or("");
+  b.synthetic = r.boolean("synthetic", false);
+  return b;
+}
+
+Wave read_wave(const TableReader& r) {
+  r.only({"name", "period", "stroke", "height", "window", "sph", "experiment", "free_buoy",
+          "moored_buoy"});
+  Wave w;
+  w.name = r.string("name", "a short name, e.g. \"C\"");
+  w.period = r.number("period", 0.1, 100.0, "the wave period T [s]");
+  w.stroke = r.opt_number("stroke", 1e-5, 10.0, "the paddle stroke S0 [m]");
+  w.height = r.opt_number("height", 1e-5, 10.0, "the wave height H [m]");
+  if (w.stroke.has_value() == w.height.has_value())
+    r.fail(nullptr, "stroke", "give exactly one of stroke and height");
+  w.window = r.opt_window("window");
+  if (r.has("sph")) w.sph = read_sph(r.sub("sph", true));
+  if (r.has("experiment")) w.experiment = read_experiment(r.sub("experiment", true));
+  if (r.has("free_buoy")) w.free_buoy = read_buoy_run(r.sub("free_buoy", true));
+  if (r.has("moored_buoy")) w.moored_buoy = read_buoy_run(r.sub("moored_buoy", true));
+  return w;
+}
+
+Campaign read_tables(const toml::table& root, const std::string& name,
+                     const std::filesystem::path& base) {
+  TableReader r(root, name, "", base);
+  r.only({"title", "notes", "flume", "buoy", "profile", "wave", "decay"});
+  Campaign c;
+  c.title = r.string("title", "the report's title");
+  c.notes = r.opt_string("notes", "free text for the report").value_or("");
+
+  const TableReader f = r.sub("flume", true);
+  f.only({"depth", "gauge_x", "probe_z", "reflection_gauges", "length", "numerical_length"});
+  c.flume.depth = f.number("depth", 1e-3, 1e3, "the still-water depth [m]");
+  c.flume.gauge_x = f.number("gauge_x", 0.0, 1e4, "the gauge's distance from the paddle [m]");
+  c.flume.probe_z = f.number("probe_z", -c.flume.depth, 0.0, "the probe depth, <= 0 [m]");
+  c.flume.reflection_gauges = f.numbers("reflection_gauges", "gauge positions [m]");
+  if (!std::is_sorted(c.flume.reflection_gauges.begin(), c.flume.reflection_gauges.end()))
+    f.fail(f.get("reflection_gauges"), "reflection_gauges", "expected increasing positions");
+  c.flume.length = f.opt_number("length", 0.0, 1e4, "paddle to absorber [m]").value_or(0.0);
+  c.flume.numerical_length =
+      f.opt_number("numerical_length", 0.0, 1e4, "paddle to the SPH beach's shoreline [m]")
+          .value_or(0.0);
+
+  if (r.has("buoy")) {
+    const TableReader b = r.sub("buoy", true);
+    b.only({"radius", "mass", "x"});
+    c.buoy.radius = b.number("radius", 1e-4, 100.0, "the sphere's radius [m]");
+    c.buoy.mass = b.number("mass", 1e-6, 1e6, "the buoy's mass [kg]");
+    c.buoy.x = b.number("x", 0.0, 1e4, "the free buoy's distance from the paddle [m]");
+  }
+
+  if (r.has("profile")) {
+    const TableReader ps = r.sub("profile", true);
+    for (const auto& [k, v] : ps.table()) {
+      if (!v.is_table()) ps.fail(&v, std::string(k.str()), "expected a table [profile.NAME]");
+      const TableReader p = ps.sub(std::string(k.str()), true);
+      p.only({"dp", "tmax", "about", "sph_waves"});
+      Profile pr;
+      pr.name = std::string(k.str());
+      pr.dp = p.string("dp", "the particle spacing as in the case file names, e.g. \"0.01\"");
+      pr.tmax = p.number("tmax", 1e-3, 1e4, "the physical time to simulate [s]");
+      pr.about = p.opt_string("about", "what the profile is for").value_or("");
+      pr.sph_waves = p.strings("sph_waves", "names of the waves whose SPH case runs");
+      c.profiles.push_back(pr);
+    }
+  }
+
+  const toml::node* waves = root.get("wave");
+  if (!waves) r.fail(nullptr, "wave", "missing: at least one [[wave]] table");
+  const toml::array* wa = waves->as_array();
+  if (!wa || wa->empty()) r.fail(waves, "wave", "expected one or more [[wave]] tables");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < wa->size(); ++i) {
+    const toml::node& n = *wa->get(i);
+    if (!n.is_table()) r.fail(&n, "wave", "expected [[wave]] tables");
+    TableReader wr(*n.as_table(), name, "wave[" + std::to_string(i) + "]", base);
+    Wave w = read_wave(wr);
+    if (!names.insert(w.name).second) wr.fail(wr.get("name"), "name", "duplicate wave name");
+    if (w.experiment && !w.experiment->reflection_columns.empty() &&
+        w.experiment->reflection_columns.size() != c.flume.reflection_gauges.size())
+      wr.fail(nullptr, "experiment.reflection_columns",
+              "expected one column per flume.reflection_gauges entry (" +
+                  std::to_string(c.flume.reflection_gauges.size()) + ")");
+    c.waves.push_back(std::move(w));
+  }
+
+  if (r.has("decay")) {
+    const TableReader d = r.sub("decay", true);
+    d.only({"sph_bodies", "mk", "experiment", "experiment_column", "experiment_period",
+            "sph_period", "window", "synthetic"});
+    Decay dc;
+    dc.sph_bodies = d.opt_existing_path("sph_bodies", "bodies.csv of the decay run");
+    if (!dc.sph_bodies.empty()) dc.mk = d.integer("mk", 0, 1 << 20, "the buoy's mkbound");
+    dc.experiment = d.opt_existing_path("experiment", "the tracked heave CSV");
+    if (auto v = d.opt_string("experiment_column", "a column of the experiment CSV"))
+      dc.experiment_column = *v;
+    dc.experiment_period =
+        d.opt_number("experiment_period", 0.0, 100.0, "the published damped period [s]")
+            .value_or(0.0);
+    dc.sph_period =
+        d.opt_number("sph_period", 0.0, 100.0, "the published SPH damped period [s]").value_or(0.0);
+    dc.window = d.opt_window("window");
+    dc.synthetic = d.boolean("synthetic", false);
+    c.decay = dc;
+  }
+  return c;
+}
+
+}  // namespace
+
+Campaign read_campaign_text(const std::string& text, const std::string& name,
+                            const std::filesystem::path& base) {
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << name << ':' << e.source().begin.line << ':' << e.source().begin.column
+       << ": not valid TOML: " << e.description();
+    throw CampaignError(os.str());
+  }
+  Campaign c = read_tables(root, name, base);
+  c.base_dir = base;
+  return c;
+}
+
+Campaign read_campaign(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the campaign file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  Campaign c = read_campaign_text(ss.str(), file.string(), file.parent_path());
+  c.file = file;
+  return c;
+}
+
+const Profile& find_profile(const Campaign& c, const std::string& name) {
+  for (const auto& p : c.profiles)
+    if (p.name == name) return p;
+  std::string list;
+  for (const auto& p : c.profiles) list += (list.empty() ? "" : ", ") + p.name;
+  throw CampaignError(c.file.string() + ": no [profile." + name +
+                      "] (profiles: " + (list.empty() ? "none" : list) + ")");
+}
+
+void resolve_profile(Campaign& c, const Profile& p) {
+  const std::filesystem::path& base = c.base_dir;
+  for (const auto& n : p.sph_waves)
+    if (std::none_of(c.waves.begin(), c.waves.end(), [&](const Wave& w) { return w.name == n; }))
+      throw CampaignError(c.file.string() + ": [profile." + p.name + "] sph_waves names wave '" +
+                          n + "', which the campaign does not have");
+  for (auto& w : c.waves) {
+    if (!w.sph || w.sph->case_template.empty()) continue;
+    if (!p.sph_waves.empty() &&
+        std::find(p.sph_waves.begin(), p.sph_waves.end(), w.name) == p.sph_waves.end()) {
+      w.sph_skipped = "SPH not run in profile " + p.name + " (its sph_waves: only " + [&] {
+        std::string l;
+        for (const auto& n : p.sph_waves) l += (l.empty() ? "" : ", ") + n;
+        return l;
+      }() + ")";
+      w.sph.reset();
+      continue;
+    }
+    std::string s = w.sph->case_template;
+    for (auto pos = s.find("{dp}"); pos != std::string::npos; pos = s.find("{dp}"))
+      s.replace(pos, 4, p.dp);
+    std::filesystem::path path(s);
+    w.sph->case_file = path.is_absolute() ? path : (base / path).lexically_normal();
+    if (!std::filesystem::exists(w.sph->case_file))
+      throw CampaignError(c.file.string() + ": wave " + w.name + ": SPH case not found: " +
+                          w.sph->case_file.string() + " (profile " + p.name + ", dp " + p.dp + ")");
+    if (!w.sph->tmax) w.sph->tmax = p.tmax;
+  }
+}
+
+}  // namespace wavetank::pipeline

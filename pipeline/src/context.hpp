@@ -1,0 +1,132 @@
+// What the stages of one pipeline run share: per-wave theory, SPH, experiment and tracking
+// records, the report being built and the summary numbers. Internal to the pipeline library.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavetank/analysis/report.hpp"
+#include "wavetank/analysis/series.hpp"
+#include "wavetank/pipeline/align.hpp"
+#include "wavetank/pipeline/campaign.hpp"
+#include "wavetank/pipeline/pipeline.hpp"
+#include "wavetank/pipeline/records.hpp"
+#include "wavetank/wavetheory/madsen.hpp"
+#include "wavetank/wavetheory/regime.hpp"
+#include "wavetank/wavetheory/stokes2.hpp"
+
+namespace wavetank::pipeline {
+
+/// Theory of one wave (stage "theory").
+struct WaveTheory {
+  double height = 0.0;  ///< H [m] (from the stroke by Biesel, or given)
+  double stroke = 0.0;  ///< S0 [m]
+  wavetheory::MadsenPiston paddle{};
+  wavetheory::Stokes2 stokes{};
+  wavetheory::Regime regime;
+  double max_stroke = 0.0;  ///< S0_max of the nanoCIEM machine limit [m] (REFERENCE.md)
+};
+
+/// SPH records of one wave (stage "sph").
+struct WaveSph {
+  std::string source;                      ///< run folder or files read
+  std::map<double, analysis::Signal> eta;  ///< free surface per gauge x [m] vs t [s]
+  std::optional<analysis::Signal> u, w;    ///< at the probe [m/s]
+  double datum = 0.0;  ///< still-water level the gauge reads at t = 0 (subtracted) [m]
+  std::size_t particles = 0;
+  double wall_seconds = 0.0, t_end = 0.0;
+  std::uint64_t steps = 0;
+  bool ran = false;  ///< run in this invocation (false: up to date or existing outputs)
+};
+
+/// Experiment records of one wave on the master (SPH/paddle) clock (stages "experiment",
+/// "tracking").
+struct WaveExperiment {
+  std::optional<analysis::Signal> paddle, eta;   ///< [m]
+  std::map<double, analysis::Signal> eta_array;  ///< per reflection gauge x [m]
+  std::optional<OffsetEstimate> dat_offset, video_offset;
+  std::optional<BodyMotion> buoy;  ///< tracked free buoy (master clock)
+  std::string track_summary;
+};
+
+struct WaveState {
+  const Wave* wave = nullptr;
+  std::optional<WaveTheory> theory;
+  std::optional<WaveSph> sph;
+  WaveExperiment exp;
+};
+
+/// Inputs hashed for the provenance table.
+struct InputHash {
+  std::string role, path, hash;
+};
+
+struct Context {
+  const Campaign* campaign = nullptr;
+  const PipelineOptions* options = nullptr;
+  const Profile* profile = nullptr;
+  std::vector<WaveState> waves;
+  analysis::Report report{"wavetank pipeline"};
+  nlohmann::json summary;
+  std::vector<InputHash> inputs;
+  std::vector<OffsetEstimate> offsets;
+  std::filesystem::path out;
+  /// Hashes `file` once (for the provenance table) and returns the hex hash.
+  std::string hash_input(const std::string& role, const std::filesystem::path& file);
+};
+
+// Stages (each throws on failure; the runner records it).
+void stage_theory(Context& ctx, WaveState& w);
+/// Returns "up to date" or "" (ran).
+std::string stage_sph(Context& ctx, WaveState& w,
+                      const std::function<void(const std::string&)>& progress);
+void stage_experiment(Context& ctx, WaveState& w);
+std::string stage_tracking(Context& ctx, WaveState& w,
+                           const std::function<void(const std::string&)>& progress);
+
+// Report sections (each throws on failure; the runner adds the failure to the report).
+void section_wave_table(Context& ctx);
+void section_alignment(Context& ctx);
+void section_free_surface(Context& ctx, WaveState& w);
+void section_orbital(Context& ctx, WaveState& w);
+void section_reflection(Context& ctx, WaveState& w);
+void section_decay(Context& ctx);
+void section_free_buoy(Context& ctx, WaveState& w);
+void section_moored_buoy(Context& ctx, WaveState& w);
+
+// Helpers shared by the sections.
+/// Theory free surface at x [m] on the times t [s]: the Stokes 2nd-order surface with the
+/// paddle's phase, switched on with the paddle's linear ramp when the front (group velocity)
+/// arrives.
+analysis::Signal theory_eta(const WaveTheory& th, double x, const std::vector<double>& t);
+/// The comparison window of a wave [s]: the campaign's, else from the front's arrival at the
+/// farthest gauge plus the ramp and one period to the end of the SPH record.
+std::pair<double, double> comparison_window(const Context& ctx, const WaveState& w);
+/// Formats a number with `digits` significant digits.
+std::string num(double v, int digits = 4);
+/// The records as curves on one figure.
+analysis::Curve curve(const std::string& label, const analysis::Signal& s);
+/// A record with its legend label.
+struct Named {
+  std::string label;
+  analysis::Signal s;
+};
+/// Common time base of the comparisons [s].
+inline constexpr double kCompareDt = 0.005;
+/// Whether the record covers [t0, t1].
+bool covers(const analysis::Signal& s, double t0, double t1);
+/// Metrics (analysis::compare) of every later record against every earlier one, all resampled
+/// onto one uniform time base over [t0, t1]; adds a table (and warnings) to the report and the
+/// numbers to `js`. Records that do not cover the window are left out, with a note.
+void compare_all(Context& ctx, const std::string& section, const std::string& unit,
+                 const std::vector<Named>& recs, double t0, double t1, double period,
+                 nlohmann::json& js);
+/// Signal restricted to [t0, t1].
+analysis::Signal clip(const analysis::Signal& s, double t0, double t1);
+
+}  // namespace wavetank::pipeline

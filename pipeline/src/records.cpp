@@ -1,0 +1,186 @@
+// Readers of the buoy records (records.hpp).
+#include "wavetank/pipeline/records.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "wavetank/analysis/readers.hpp"
+
+namespace wavetank::pipeline {
+namespace {
+
+std::string channel_list(const analysis::TimeSeries& ts) {
+  std::string s;
+  for (const auto& c : ts.channels) s += (s.empty() ? "" : ", ") + c.name;
+  return s;
+}
+
+const analysis::Channel* find(const analysis::TimeSeries& ts, const std::string& name) {
+  for (const auto& c : ts.channels)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+analysis::Signal relative(const std::vector<double>& t, const std::vector<double>& v, double v0) {
+  analysis::Signal s{t, v};
+  for (double& x : s.x) x -= v0;
+  return s;
+}
+
+std::vector<std::string> split(const std::string& line, char d) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream is(line);
+  while (std::getline(is, cell, d)) {
+    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
+    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
+    out.push_back(cell);
+  }
+  if (!line.empty() && line.back() == d) out.emplace_back();
+  return out;
+}
+
+/// "surge [m]" -> "surge".
+std::string bare(const std::string& h) {
+  const auto p = h.find(" [");
+  return p == std::string::npos ? h : h.substr(0, p);
+}
+
+}  // namespace
+
+BodyMotion read_body_motion(const std::filesystem::path& file, int mk) {
+  const analysis::TimeSeries ts = analysis::read_series(file.string());
+  BodyMotion m;
+  const std::string tag = "(mk" + std::to_string(mk) + ")";
+  const analysis::Channel* x = find(ts, "x" + tag);
+  const analysis::Channel* z = find(ts, "z" + tag);
+  if (x && z) {
+    m.source = file.string() + " mk " + std::to_string(mk);
+  } else {
+    x = find(ts, "Center.x");
+    z = find(ts, "Center.z");
+    if (!x || !z)
+      throw std::runtime_error(file.string() + ": no columns x" + tag + ", z" + tag +
+                               " (our bodies.csv) or Center.x, Center.z (DualSPHysics "
+                               "FloatingInfo); columns: " +
+                               channel_list(ts));
+    m.source = file.string() + " (FloatingInfo)";
+  }
+  m.x0 = x->values.front();
+  m.z0 = z->values.front();
+  m.surge = relative(ts.time, x->values, m.x0);
+  m.heave = relative(ts.time, z->values, m.z0);
+  m.notes = ts.notes;
+  return m;
+}
+
+MooringTension read_mooring_tension(const std::filesystem::path& file) {
+  const analysis::TimeSeries ts = analysis::read_series(file.string());
+  MooringTension mt;
+  mt.source = file.string();
+  for (int k = 0; k < 64; ++k) {
+    const std::string ours = "line" + std::to_string(k);
+    for (const char* end : {"fairlead", "anchor"}) {
+      const analysis::Channel* t = find(ts, ours + "_" + end + "_tension");
+      if (!t) continue;
+      std::string nm = ours;  // built piecewise: GCC 12 -Wrestrict false positive on a + " " + b
+      nm += ' ';
+      nm += end;
+      mt.names.push_back(nm);
+      mt.tension.push_back({ts.time, t->values});
+      const analysis::Channel* p = find(ts, ours + "_" + end + "_peak");
+      mt.peak.push_back(p ? analysis::Signal{ts.time, p->values} : analysis::Signal{});
+    }
+    for (const char* end : {"Fairlead", "Anchor"}) {
+      const analysis::Channel* t = find(ts, std::string(end) + "_L" + std::to_string(k));
+      if (!t) continue;
+      std::string nm = "L" + std::to_string(k);
+      nm += ' ';
+      nm += end;
+      mt.names.push_back(nm);
+      mt.tension.push_back({ts.time, t->values});
+      mt.peak.emplace_back();
+    }
+  }
+  if (mt.names.empty())
+    throw std::runtime_error(file.string() +
+                             ": no mooring tension columns (lineK_fairlead_tension of "
+                             "wavetank, or Fairlead_Li of MoorDynPlus); columns: " +
+                             channel_list(ts));
+  return mt;
+}
+
+BodyMotion read_trajectory(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the trajectory");
+  std::string line;
+  unsigned n = 0;
+  std::vector<std::string> head;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line[0] != '#') {
+      head = split(line, ',');
+      break;
+    }
+  }
+  auto col = [&](const std::string& name, bool required) -> long {
+    for (std::size_t i = 0; i < head.size(); ++i)
+      if (bare(head[i]) == name) return static_cast<long>(i);
+    if (required)
+      throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": no column '" + name +
+                               "' in the header (expected t [s], surge [m], heave [m])");
+    return -1;
+  };
+  const long ct = col("t", true), cs = col("surge", true), ch = col("heave", true);
+  const long cst = col("status", false);
+  BodyMotion m;
+  m.source = file.string();
+  std::size_t lost = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line == "\r") continue;
+    const auto f = split(line, ',');
+    if (f.size() != head.size())
+      throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": " +
+                               std::to_string(f.size()) + " fields where the header has " +
+                               std::to_string(head.size()));
+    if (cst >= 0 && f[static_cast<std::size_t>(cst)] == "lost") {
+      ++lost;
+      continue;
+    }
+    double v[3];
+    const long cols[3] = {ct, cs, ch};
+    for (int i = 0; i < 3; ++i) {
+      const std::string& s = f[static_cast<std::size_t>(cols[i])];
+      char* end = nullptr;
+      errno = 0;
+      v[i] = std::strtod(s.c_str(), &end);
+      if (s.empty() || *end != '\0' || errno != 0 || !std::isfinite(v[i]))
+        throw std::runtime_error(file.string() + ":" + std::to_string(n) + ":" +
+                                 std::to_string(cols[i] + 1) + ": '" + s +
+                                 "' is not a finite number");
+    }
+    if (!m.surge.t.empty() && !(v[0] > m.surge.t.back()))
+      throw std::runtime_error(file.string() + ":" + std::to_string(n) +
+                               ": time does not increase");
+    m.surge.t.push_back(v[0]);
+    m.surge.x.push_back(v[1]);
+    m.heave.t.push_back(v[0]);
+    m.heave.x.push_back(v[2]);
+  }
+  if (m.surge.t.size() < 2) throw std::runtime_error(file.string() + ": fewer than 2 tracked rows");
+  if (lost > 0) m.notes.push_back(std::to_string(lost) + " lost frames left out");
+  return m;
+}
+
+analysis::Signal read_column(const std::filesystem::path& file, const std::string& column) {
+  const analysis::TimeSeries ts = analysis::read_series(file.string());
+  const analysis::Channel& c = ts.channel(column);
+  return {ts.time, c.values};
+}
+
+}  // namespace wavetank::pipeline

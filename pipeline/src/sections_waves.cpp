@@ -1,0 +1,232 @@
+// Report sections of the waves: the free surface at the gauge (theory vs SPH vs experiment,
+// seed figs. 6.3, 6.5, 6.7), the orbital velocities against Stokes 2nd order, and the
+// reflection of the numerical and of the physical flume (Healy 1953 envelope).
+#include <cmath>
+
+#include "context.hpp"
+#include "wavetank/analysis/compare.hpp"
+#include "wavetank/analysis/reflection.hpp"
+#include "wavetank/analysis/waves.hpp"
+
+namespace wavetank::pipeline {
+namespace {
+
+const analysis::Signal* near(const std::map<double, analysis::Signal>& m, double x) {
+  for (const auto& [gx, s] : m)
+    if (std::abs(gx - x) < 1e-6) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+bool covers(const analysis::Signal& s, double t0, double t1) {
+  return !s.t.empty() && s.t.front() <= t0 + 1e-9 && s.t.back() >= t1 - 1e-9;
+}
+
+void compare_all(Context& ctx, const std::string& section, const std::string& unit,
+                 const std::vector<Named>& recs, double t0, double t1, double period,
+                 nlohmann::json& js) {
+  std::vector<Named> on;
+  for (const auto& r : recs) {
+    if (!covers(r.s, t0, t1)) continue;
+    on.push_back({r.label, resample(r.s, time_base(t0, t1, kCompareDt))});
+  }
+  analysis::Table t;
+  t.caption = section + ": metrics on one time base (" + num(kCompareDt) +
+              " s) over t = " + num(t0, 3) + " to " + num(t1, 3) + " s (docs/analysis.md, compare)";
+  t.header = {"reference",         "model",   "amplitude ratio [-]",
+              "phase error [deg]", "lag [s]", "RMSE [" + unit + "]",
+              "NRMSE [-]",         "r [-]",   "skill (Willmott) [-]"};
+  std::vector<std::string> warn;
+  for (std::size_t i = 0; i < on.size(); ++i)
+    for (std::size_t j = i + 1; j < on.size(); ++j) {
+      analysis::CompareOptions co;
+      co.period = period;
+      const auto m = analysis::compare(on[i].s, on[j].s, co);
+      t.rows.push_back({on[i].label, on[j].label, num(m.amplitude_ratio, 3),
+                        num(m.phase_error_deg, 3), num(m.lag, 3), num(m.rmse, 3), num(m.nrmse, 3),
+                        num(m.correlation, 3), num(m.skill, 3)});
+      js[on[i].label + " vs " + on[j].label] = {{"amplitude_ratio", m.amplitude_ratio},
+                                                {"phase_error_deg", m.phase_error_deg},
+                                                {"lag", m.lag},
+                                                {"rmse", m.rmse},
+                                                {"nrmse", m.nrmse},
+                                                {"correlation", m.correlation},
+                                                {"skill", m.skill}};
+      for (const auto& s : m.warnings) warn.push_back(on[j].label + ": " + s);
+    }
+  for (const auto& r : recs)
+    if (!covers(r.s, t0, t1))
+      warn.push_back(r.label + " does not cover the window (record " +
+                     (r.s.t.empty()
+                          ? std::string("empty")
+                          : num(r.s.t.front(), 3) + " to " + num(r.s.t.back(), 3) + " s") +
+                     "): left out of the metrics");
+  if (!t.rows.empty()) ctx.report.add_table(t);
+  if (!warn.empty()) ctx.report.add_list(warn);
+}
+
+namespace {
+std::vector<double> grid(double t0, double t1, double dt) { return time_base(t0, t1, dt); }
+
+}  // namespace
+
+void section_free_surface(Context& ctx, WaveState& w) {
+  const auto& f = ctx.campaign->flume;
+  const WaveTheory& th = *w.theory;
+  const double T = th.paddle.period;
+  const auto [t0, t1] = comparison_window(ctx, w);
+  std::vector<Named> recs;
+  const double tend = std::max(t1, w.exp.eta ? std::min(w.exp.eta->t.back(), t1) : t1);
+  recs.push_back({"theory", theory_eta(th, f.gauge_x, grid(0.0, tend, 0.005))});
+  if (w.sph)
+    if (const auto* s = near(w.sph->eta, f.gauge_x)) recs.push_back({"SPH", *s});
+  if (w.exp.eta) recs.push_back({"experiment", *w.exp.eta});
+  ctx.report.add_section(
+      "Free surface at the gauge, wave " + w.wave->name,
+      "x = " + num(f.gauge_x) +
+          " m from the paddle; theory: Stokes 2nd order "
+          "with the paddle's phase, switched on by the paddle's ramp when the front "
+          "arrives at the group velocity. SPH datum: the gauge's still-water reading " +
+          (w.sph ? num(w.sph->datum * 1000, 3) + " mm" : std::string("n/a")) +
+          " subtracted. Experiment on the SPH clock (see Time alignment)." +
+          (w.wave->sph_skipped.empty() ? "" : " " + w.wave->sph_skipped + "."));
+  analysis::Figure fig;
+  fig.name = "eta_wave" + w.wave->name;
+  fig.title = "Free surface at x = " + num(f.gauge_x) + " m, wave " + w.wave->name;
+  fig.xlabel = "t [s]";
+  fig.ylabel = "eta [m]";
+  const double p0 = std::max(0.0, t0 - 2.0 * T);
+  for (const auto& r : recs) fig.add(curve(r.label, clip(r.s, p0, t1)));
+  ctx.report.add_figure(fig);
+  auto& js = ctx.summary["waves"][w.wave->name]["free_surface"];
+  js["window"] = {t0, t1};
+  for (const auto& r : recs) {
+    if (!covers(r.s, t0, t1)) continue;
+    const auto z = analysis::zero_crossing(clip(r.s, t0, t1));
+    js["mean_height"][r.label] = z.mean_height;
+    js["mean_period"][r.label] = z.tz;
+  }
+  compare_all(ctx, "Free surface, wave " + w.wave->name, "m", recs, t0, t1, T, js["metrics"]);
+}
+
+void section_orbital(Context& ctx, WaveState& w) {
+  if (!w.sph || !w.sph->u) throw std::runtime_error("no SPH velocity probe record");
+  const auto& f = ctx.campaign->flume;
+  const WaveTheory& th = *w.theory;
+  const double T = th.paddle.period;
+  const auto [t0, t1] = comparison_window(ctx, w);
+  // Theory u, w with the same switch-on as theory_eta (the ratio eta_ramped / eta).
+  const auto t = grid(0.0, t1, 0.005);
+  const analysis::Signal ramp_eta = theory_eta(th, f.gauge_x, t);
+  analysis::Signal u{t, std::vector<double>(t.size())}, wv{t, std::vector<double>(t.size())};
+  const double front = f.gauge_x / th.stokes.wave.group_celerity, ramp = T * th.paddle.ramp_periods;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double tau = t[i] - front;
+    const double r = tau <= 0.0 ? 0.0 : (tau < ramp ? tau / ramp : 1.0);
+    u.x[i] = r * th.stokes.u(f.gauge_x, f.probe_z, t[i]);
+    wv.x[i] = r * th.stokes.w(f.gauge_x, f.probe_z, t[i]);
+  }
+  (void)ramp_eta;
+  ctx.report.add_section("Orbital velocities, wave " + w.wave->name,
+                         "At x = " + num(f.gauge_x) + " m, z = " + num(f.probe_z) +
+                             " m: SPH probe against Stokes 2nd order (Dean & Dalrymple 1991, "
+                             "eqs. 11.34-11.35).");
+  auto& js = ctx.summary["waves"][w.wave->name]["orbital"];
+  for (int k = 0; k < 2; ++k) {
+    const auto& th_s = k == 0 ? u : wv;
+    const auto& sph_s = k == 0 ? *w.sph->u : *w.sph->w;
+    const std::string q = k == 0 ? "u" : "w";
+    analysis::Figure fig;
+    fig.name = q + "_wave" + w.wave->name;
+    fig.title = "Orbital velocity " + q + ", wave " + w.wave->name;
+    fig.xlabel = "t [s]";
+    fig.ylabel = q + " [m/s]";
+    const double p0 = std::max(0.0, t0 - 2.0 * T);
+    fig.add(curve("theory", clip(th_s, p0, t1))).add(curve("SPH", clip(sph_s, p0, t1)));
+    ctx.report.add_figure(fig);
+    compare_all(ctx, "Orbital velocity " + q + ", wave " + w.wave->name, "m/s",
+                {{"theory", th_s}, {"SPH", sph_s}}, t0, t1, T, js[q]);
+  }
+}
+
+void section_reflection(Context& ctx, WaveState& w) {
+  const auto& f = ctx.campaign->flume;
+  const WaveTheory& th = *w.theory;
+  const auto [t0, t1] = comparison_window(ctx, w);
+  analysis::ReflectionOptions ro;
+  ro.depth = f.depth;
+  ro.period = th.paddle.period;
+  analysis::Table t;
+  t.caption = "Reflection, wave " + w.wave->name + " (Healy 1953, envelope fit)";
+  t.header = {"flume",   "gauges", "window [s]", "K_R [-]", "K_R raw max/min [-]",
+              "H_i [m]", "H_r [m]"};
+  analysis::Figure fig;
+  fig.name = "reflection_wave" + w.wave->name;
+  fig.title = "Wave-height envelope along the flume, wave " + w.wave->name;
+  fig.xlabel = "x [m]";
+  fig.ylabel = "H [m]";
+  std::vector<std::string> notes;
+  auto& js = ctx.summary["waves"][w.wave->name]["reflection"];
+  // The reflected wave from x = length is back at the first gauge after about
+  // (2 length - x_min) / c_g plus the ramp; measure after it when the record allows.
+  double xmin = f.gauge_x;
+  for (double x : f.reflection_gauges) xmin = std::min(xmin, x);
+  const double T = th.paddle.period;
+  auto one = [&](const std::string& label, const std::map<double, analysis::Signal>& recs,
+                 double length) {
+    const double back = length > 0.0 ? (2.0 * length - xmin) / th.stokes.wave.group_celerity +
+                                           th.paddle.ramp_periods * T
+                                     : 0.0;
+    double a0 = t0, a1 = t1;
+    double rec_end = 1e300;
+    for (const auto& [x, s] : recs) rec_end = std::min(rec_end, s.t.back());
+    if (back > 0.0 && rec_end > back + 4.0 * T) {
+      a0 = std::max(t0, back + T);
+      a1 = std::min(rec_end, a0 + 10.0 * T);
+    } else if (back > 0.0) {
+      a1 = std::min(a1, rec_end);
+      notes.push_back(label + ": the record ends at " + num(rec_end, 3) +
+                      " s, before a wave "
+                      "reflected at x = " +
+                      num(length) + " m is back at the gauges (about " + num(back, 3) +
+                      " s at the group velocity): K_R here measures the local "
+                      "disturbance, not the absorber (profile fine: 12 s)");
+    }
+    std::vector<analysis::Gauge> g;
+    for (double x : f.reflection_gauges)
+      if (const auto* s = near(recs, x); s && covers(*s, a0, a1))
+        g.push_back({x, clip(*s, a0, a1)});
+    if (g.size() < 3) {
+      notes.push_back(label + ": " + std::to_string(g.size()) +
+                      " gauge records cover the window; Healy needs 3 or more");
+      return;
+    }
+    const auto r = analysis::healy(g, ro);
+    t.rows.push_back({label, std::to_string(g.size()), num(a0, 3) + " to " + num(a1, 3),
+                      num(r.kr, 3), num(r.kr_raw, 3), num(r.incident_height, 3),
+                      num(r.reflected_height, 3)});
+    js[label] = {{"kr", r.kr},
+                 {"kr_raw", r.kr_raw},
+                 {"incident_height", r.incident_height},
+                 {"window", {a0, a1}}};
+    analysis::Curve pts{label + " gauges", {}, r.gauge_heights, "points"};
+    for (const auto& gg : g) pts.x.push_back(gg.x);
+    fig.add(pts).add({label + " envelope fit", r.envelope_x, r.envelope_h, "lines"});
+    for (const auto& s : r.validity) notes.push_back(label + ": " + s);
+    for (const auto& s : r.warnings) notes.push_back(label + ": " + s);
+  };
+  if (w.sph) one("numerical (SPH)", w.sph->eta, f.numerical_length);
+  if (!w.exp.eta_array.empty()) one("physical (experiment)", w.exp.eta_array, f.length);
+  ctx.report.add_section("Reflection, wave " + w.wave->name,
+                         "Incident and reflected heights from the gauges along the flume. Seed: "
+                         "K_R < 4.5 % in the 2D numerical flume, < 10 % in all runs.");
+  if (!t.rows.empty()) {
+    ctx.report.add_table(t);
+    ctx.report.add_figure(fig);
+  }
+  if (!notes.empty()) ctx.report.add_list(notes);
+  if (t.rows.empty()) throw std::runtime_error("no flume has 3 gauge records over the window");
+}
+
+}  // namespace wavetank::pipeline

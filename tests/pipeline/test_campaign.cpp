@@ -1,0 +1,115 @@
+// The campaign reader: a valid file with every section, and each kind of mistake reported with
+// the file, line, key and what was expected.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "wavetank/pipeline/campaign.hpp"
+#include "wavetank/pipeline/stamp.hpp"
+
+namespace pl = wavetank::pipeline;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kMinimal = R"(title = "t"
+[flume]
+depth = 0.13
+gauge_x = 1.035
+probe_z = -0.05
+[[wave]]
+name = "C"
+period = 0.9
+stroke = 0.03
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    pl::read_campaign_text(text, "c.toml", fs::temp_directory_path());
+  } catch (const pl::CampaignError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Campaign, ReadsTheBundledNanociemCampaign) {
+  const auto c = pl::read_campaign(fs::path(WAVETANK_SOURCE_DIR) / "data/nanociem/campaign.toml");
+  ASSERT_EQ(c.waves.size(), 3u);
+  EXPECT_EQ(c.waves[2].name, "C");
+  ASSERT_TRUE(c.waves[2].stroke.has_value());
+  EXPECT_NEAR(*c.waves[2].stroke, 0.030, 1e-12);
+  ASSERT_TRUE(c.waves[2].experiment.has_value());
+  EXPECT_TRUE(c.waves[2].experiment->synthetic);
+  EXPECT_EQ(c.flume.reflection_gauges.size(), c.waves[2].experiment->reflection_columns.size());
+  ASSERT_TRUE(c.decay.has_value());
+  EXPECT_NEAR(c.decay->experiment_period, 0.334, 1e-12);
+  pl::Campaign r = c;
+  pl::resolve_profile(r, pl::find_profile(r, "quick"));
+  EXPECT_EQ(r.waves[0].sph->case_file.filename(), "flume2d_waveA_dp0.01.xml");
+  EXPECT_TRUE(fs::exists(r.waves[0].sph->case_file));
+  pl::Campaign f = c;
+  pl::resolve_profile(f, pl::find_profile(f, "fine"));
+  EXPECT_EQ(f.waves[2].sph->case_file.filename(), "flume2d_waveC_dp0.002.xml");
+  EXPECT_THROW(pl::find_profile(c, "nonesuch"), pl::CampaignError);
+}
+
+TEST(Campaign, MinimalFileReads) {
+  const auto c = pl::read_campaign_text(kMinimal, "c.toml", fs::temp_directory_path());
+  EXPECT_NEAR(c.flume.depth, 0.13, 1e-12);
+  EXPECT_FALSE(c.waves[0].sph.has_value());
+}
+
+TEST(Campaign, ErrorsNameFileLineKeyAndExpectation) {
+  // An unknown key: its line (9) and the keys that are allowed.
+  std::string e = error_of(std::string(kMinimal) + "colour = \"red\"\n");
+  EXPECT_NE(e.find("c.toml:10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("wave[0].colour"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected one of"), std::string::npos) << e;
+  // A string where a number belongs.
+  std::string bad = kMinimal;
+  bad.replace(bad.find("depth = 0.13"), 12, "depth = \"deep\"");
+  e = error_of(bad);
+  EXPECT_NE(e.find("c.toml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("flume.depth"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+  // Out of range.
+  bad = kMinimal;
+  bad.replace(bad.find("probe_z = -0.05"), 15, "probe_z = 0.5");
+  e = error_of(bad);
+  EXPECT_NE(e.find("flume.probe_z"), std::string::npos) << e;
+  EXPECT_NE(e.find("got 0.5"), std::string::npos) << e;
+  // Both stroke and height.
+  e = error_of(std::string(kMinimal) + "height = 0.02\n");
+  EXPECT_NE(e.find("exactly one of stroke and height"), std::string::npos) << e;
+  // A missing file.
+  e = error_of(std::string(kMinimal) + "[wave.experiment]\ndat = \"nonexistent.dat\"\n");
+  EXPECT_NE(e.find("c.toml:11:"), std::string::npos) << e;
+  EXPECT_NE(e.find("file not found"), std::string::npos) << e;
+  // Not TOML at all.
+  e = error_of("title = \n");
+  EXPECT_NE(e.find("c.toml:1:"), std::string::npos) << e;
+  EXPECT_NE(e.find("not valid TOML"), std::string::npos) << e;
+  // No waves.
+  e = error_of("title = \"t\"\n[flume]\ndepth = 0.1\ngauge_x = 1\nprobe_z = -0.01\n");
+  EXPECT_NE(e.find("wave"), std::string::npos) << e;
+}
+
+TEST(Stamp, HashFollowsContentAndStampsRoundTrip) {
+  const fs::path d = fs::temp_directory_path() / ("wt_stamp_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "a") << "abc";
+  // FNV-1a 64 of "abc" (published test vector, draft-eastlake-fnv): e71fa2190541574b.
+  EXPECT_EQ(pl::hex(pl::hash_file(d / "a")), "e71fa2190541574b");
+  std::ofstream(d / "a") << "abd";
+  EXPECT_NE(pl::hex(pl::hash_file(d / "a")), "e71fa2190541574b");
+  pl::write_stamp(d / "s" / "x.stamp", {"0123", {{"particles", "4992"}}});
+  const auto s = pl::read_stamp(d / "s" / "x.stamp");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->inputs, "0123");
+  EXPECT_EQ(s->values.at("particles"), "4992");
+  EXPECT_FALSE(pl::read_stamp(d / "none.stamp").has_value());
+  fs::remove_all(d);
+}

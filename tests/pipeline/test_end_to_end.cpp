@@ -1,0 +1,320 @@
+// End to end: a trimmed campaign (one wave, SPH outputs that exist, a wavemaker .dat, a tracked
+// buoy, a decay test, a moored buoy) on inputs written here with known answers: the clock
+// offsets, the SPH amplitude (0.9 of theory) and reflection (K_R = 0.2), the decay period and
+// damping, the line's peak tension. Checks the report's figures and the metrics in
+// summary.json, a failing stage that leaves the rest, and the page in headless Chromium.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../analysis/png_decode.hpp"
+#include "wavetank/analysis/report.hpp"
+#include "wavetank/pipeline/campaign.hpp"
+#include "wavetank/pipeline/pipeline.hpp"
+#include "wavetank/wavetheory/airy.hpp"
+#include "wavetank/wavetheory/biesel.hpp"
+#include "wavetank/wavetheory/dispersion.hpp"
+
+namespace pl = wavetank::pipeline;
+namespace wt = wavetank::wavetheory;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kD = 0.13, kT = 0.9, kH = 0.0267, kXg = 1.035, kZp = -0.05, kXb = 0.9;
+constexpr double kDatOffset = 1.5, kVideoOffset = 0.8, kKr = 0.2, kLnum = 3.0;
+constexpr double kTd = 0.35, kZeta = 0.05, kTension = 0.7;
+const double kGauges[] = {0.5, 0.6, 0.7, 0.8, 0.9, 1.035};
+
+fs::path fresh(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("wt_pipe_e2e_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Wave {
+  wt::LinearWave lw = wt::linear_wave(kT, kD);
+  double a = 0.5 * kH;
+  /// Experiment: a linear ramp over one period behind a front moving with the crests.
+  double eta_exp(double x, double t) const {
+    const double tau = t - x / lw.celerity;
+    const double r = tau <= 0 ? 0.0 : std::min(1.0, tau / kT);
+    return r * a * std::cos(lw.k * x - lw.omega * t);
+  }
+};
+
+void write_bodies_header(std::ofstream& o, int mk) {
+  o << "t [s]";
+  const std::string m = "(mk" + std::to_string(mk) + ")";
+  for (const char* q : {"x", "y", "z"}) o << ',' << q << m << " [m]";
+  for (const char* q : {"vx", "vy", "vz"}) o << ',' << q << m << " [m/s]";
+  for (const char* q : {"wx", "wy", "wz"}) o << ',' << q << m << " [rad/s]";
+  for (const char* q : {"qw", "qx", "qy", "qz"}) o << ',' << q << m << " [-]";
+  for (const char* q : {"fx", "fy", "fz"}) o << ',' << q << m << " [N]";
+  for (const char* q : {"mx", "my", "mz"}) o << ',' << q << m << " [N m]";
+  o << '\n';
+}
+
+void write_body_row(std::ofstream& o, double t, double x, double z) {
+  o << t << ',' << x << ",0," << z << ",0,0,0,0,0,0,1,0,0,0,0,0,0.596,0,0,0\n";
+}
+
+/// Writes every input of the trimmed campaign into `d` and returns the campaign text.
+std::string write_inputs(const fs::path& d, bool broken_sph) {
+  const Wave w;
+  const auto& lw = w.lw;
+  fs::create_directories(d / "sph");
+  {  // SPH gauges: 0.9 of the wave plus a reflected one of K_R = 0.2 from x = kLnum; a datum.
+    std::ofstream g(d / "sph" / "gauges.csv");
+    g.precision(10);
+    g << "t [s]";
+    for (double x : kGauges) g << ",eta(x=" << x << ") [m],eta_peak(x=" << x << ") [m]";
+    g << '\n';
+    for (int i = 0; i <= 500; ++i) {
+      const double t = i * 0.02;
+      g << t;
+      for (double x : kGauges) {
+        const double e = 0.9 * w.a *
+                         (std::cos(lw.k * x - lw.omega * t) +
+                          kKr * std::cos(lw.k * (2 * kLnum - x) - lw.omega * t));
+        g << ',' << (t == 0 ? 0.005 : 0.005 + e) << ',' << 0.005 + e;
+      }
+      g << '\n';
+      if (broken_sph && i == 10) g << "1,2\n";
+    }
+    std::ofstream p(d / "sph" / "probes.csv");
+    p.precision(10);
+    p << "t [s],u(x=1.035,z=-0.05) [m/s],w(x=1.035,z=-0.05) [m/s],speed_peak(x=1.035,z=-0.05) "
+         "[m/s]\n";
+    const wt::Airy airy = wt::make_airy(kH, kT, kD);
+    for (int i = 0; i <= 500; ++i) {
+      const double t = i * 0.02, u = 0.9 * airy.u(kXg, kZp, t), ww = 0.9 * airy.w(kXg, kZp, t);
+      p << t << ',' << u << ',' << ww << ',' << std::hypot(u, ww) << '\n';
+    }
+  }
+  {  // The wavemaker .dat on a clock kDatOffset ahead: paddle (first order) and the gauges.
+    const double s0 = kH / wt::biesel_piston(lw.kd);
+    std::ofstream o(d / "run.dat");
+    o.precision(8);
+    o << "synthetic test acquisition\n";
+    for (int i = 0; i <= 1600; ++i) {
+      const double td = i * 0.01, t = td - kDatOffset;
+      const double r = t <= 0 ? 0.0 : std::min(1.0, t / kT);
+      o << td << ' ' << r * 0.5 * s0 * std::sin(lw.omega * t);
+      for (double x : kGauges) o << ' ' << w.eta_exp(x, t);
+      o << '\n';
+    }
+  }
+  {  // The buoy tracked at 30 fps on a clock kVideoOffset ahead: it follows the surface.
+    std::ofstream o(d / "buoy.csv");
+    o.precision(8);
+    o << "t [s],x [m],surge [m],heave [m],status,method\n";
+    for (int i = 0; i <= 300; ++i) {
+      const double tv = i / 30.0, t = tv - kVideoOffset;
+      const double tau = t - kXb / lw.celerity, r = tau <= 0 ? 0.0 : std::min(1.0, tau / kT);
+      const double surge = -r * w.a / std::tanh(lw.kd) * std::sin(lw.k * kXb - lw.omega * t);
+      o << tv << ",0," << surge << ',' << w.eta_exp(kXb, t) << ",ok,outline\n";
+    }
+  }
+  {  // Decay: released at t = 0.2 s from 2 cm, T_d = kTd, zeta = kZeta (bodies.csv, mk 61).
+    std::ofstream o(d / "decay_bodies.csv");
+    o.precision(10);
+    write_bodies_header(o, 61);
+    const double wd = 2 * M_PI / kTd, s = kZeta * wd / std::sqrt(1 - kZeta * kZeta);
+    for (int i = 0; i <= 600; ++i) {
+      const double t = i * 0.005, tau = t - 0.2;
+      const double z = tau < 0 ? 0.02 : 0.02 * std::exp(-s * tau) * std::cos(wd * tau);
+      write_body_row(o, t, 0.32, 0.015 + z);
+    }
+  }
+  {  // Moored buoy and its line: a peak of kTension once a period.
+    std::ofstream b(d / "moored_bodies.csv"), m(d / "mooring.csv");
+    write_bodies_header(b, 61);
+    m << "t [s],line0_fairlead_tension [N],line0_anchor_tension [N],line0_fairlead_peak [N],"
+         "line0_anchor_peak [N]\n";
+    for (int i = 0; i <= 400; ++i) {
+      const double t = i * 0.02;
+      write_body_row(b, t, 0.925 + 0.3 * w.eta_exp(0.925, t), 0.015 + 0.9 * w.eta_exp(0.925, t));
+      const double ten = 0.02 + kTension * std::pow(std::max(0.0, std::sin(lw.omega * t)), 8);
+      m << t << ',' << ten << ',' << ten << ',' << ten << ',' << ten << '\n';
+    }
+  }
+  return R"(title = "Trimmed test campaign"
+[flume]
+depth = 0.13
+gauge_x = 1.035
+probe_z = -0.05
+reflection_gauges = [0.5, 0.6, 0.7, 0.8, 0.9, 1.035]
+length = 2.0
+[buoy]
+radius = 0.030795
+mass = 0.06078
+x = 0.9
+[[wave]]
+name = "C"
+period = 0.9
+height = 0.0267
+  [wave.sph]
+  outputs = "sph"
+  [wave.experiment]
+  synthetic = true
+  dat = "run.dat"
+  dat_columns = "time=0,paddle=1:m,g050=2:m,g060=3:m,g070=4:m,g080=5:m,g090=6:m,eta=7:m"
+  reflection_columns = ["g050", "g060", "g070", "g080", "g090", "eta"]
+  trajectory = "buoy.csv"
+  [wave.moored_buoy]
+  synthetic = true
+  sph_bodies = "moored_bodies.csv"
+  mk = 61
+  sph_mooring = "mooring.csv"
+[decay]
+synthetic = true
+sph_bodies = "decay_bodies.csv"
+mk = 61
+experiment_period = 0.334
+)";
+}
+
+pl::PipelineResult run(const fs::path& d, bool broken_sph) {
+  std::ofstream(d / "campaign.toml") << write_inputs(d, broken_sph);
+  pl::PipelineOptions o;
+  o.out = d / "out";
+  o.tool_version = "test";
+  o.gnuplot = wavetank::analysis::default_gnuplot();
+  return pl::run_pipeline(pl::read_campaign(d / "campaign.toml"), o);
+}
+
+const pl::StageResult* stage(const pl::PipelineResult& r, const std::string& name) {
+  for (const auto& s : r.stages)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string chromium() {
+  if (const char* c = std::getenv("WAVETANK_CHROMIUM")) return c;
+  for (const char* c : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
+    if (fs::exists(c)) return c;
+  return "";
+}
+
+}  // namespace
+
+TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
+  if (wavetank::analysis::default_gnuplot().empty()) GTEST_SKIP() << "no gnuplot";
+  const fs::path d = fresh("ok");
+  const auto r = run(d, false);
+  for (const auto& s : r.stages)
+    EXPECT_NE(s.state, pl::StageState::failed) << s.name << ": " << s.message;
+  ASSERT_TRUE(fs::exists(d / "out" / "index.html"));
+  const std::string html = slurp(d / "out" / "index.html");
+  for (const char* h :
+       {"Synthetic data", "Wave table (theory)", "Time alignment",
+        "Free surface at the gauge, wave C", "Orbital velocities, wave C", "Reflection, wave C",
+        "Decay test", "Free buoy, wave C", "Moored buoy, wave C", "Provenance", "SYNTHETIC"})
+    EXPECT_NE(html.find(h), std::string::npos) << h;
+  for (const char* f :
+       {"eta_waveC", "u_waveC", "w_waveC", "reflection_waveC", "decay", "free_surge_waveC",
+        "free_heave_waveC", "moored_heave_waveC", "tension_waveC"})
+    for (const char* ext : {".svg", ".png", ".csv", ".gp"})
+      EXPECT_TRUE(fs::exists(d / "out" / "figures" / (std::string(f) + ext))) << f << ext;
+  std::size_t svgs = 0;
+  for (auto p = html.find("<svg"); p != std::string::npos; p = html.find("<svg", p + 1)) ++svgs;
+  EXPECT_GE(svgs, 10u);
+
+  const auto js = nlohmann::json::parse(slurp(r.summary));
+  // Clock offsets within three standard uncertainties (and a few ms).
+  const auto& off = js["offsets"];
+  const double ud = off["wave C wavemaker .dat"]["uncertainty"];
+  EXPECT_NEAR(off["wave C wavemaker .dat"]["offset"].get<double>(), kDatOffset,
+              std::max(3 * ud, 0.005));
+  const double uv = off["wave C video"]["uncertainty"];
+  EXPECT_NEAR(off["wave C video"]["offset"].get<double>(), kVideoOffset, std::max(3 * uv, 0.01));
+  // SPH against theory: 0.9 of the incident wave plus the reflected one at the gauge.
+  const wt::LinearWave lw = wt::linear_wave(kT, kD);
+  const std::complex<double> local =
+      0.9 * (1.0 + kKr * std::exp(std::complex<double>(0, 2 * lw.k * (kLnum - kXg))));
+  const auto& fsm = js["waves"]["C"]["free_surface"]["metrics"];
+  EXPECT_NEAR(fsm["theory vs SPH"]["amplitude_ratio"].get<double>(), std::abs(local), 0.01);
+  EXPECT_NEAR(fsm["theory vs experiment"]["amplitude_ratio"].get<double>(), 1.0, 0.02);
+  EXPECT_GT(fsm["theory vs experiment"]["skill"].get<double>(), 0.98);
+  // Orbital velocities: 0.9 of linear theory (= Stokes 2's first harmonic).
+  EXPECT_NEAR(js["waves"]["C"]["orbital"]["u"]["theory vs SPH"]["amplitude_ratio"].get<double>(),
+              0.9, 0.01);
+  EXPECT_NEAR(js["waves"]["C"]["orbital"]["w"]["theory vs SPH"]["amplitude_ratio"].get<double>(),
+              0.9, 0.01);
+  // Reflection: the numerical flume's K_R = 0.2 and H_i = 0.9 H; the physical flume none.
+  const auto& refl = js["waves"]["C"]["reflection"];
+  EXPECT_NEAR(refl["numerical (SPH)"]["kr"].get<double>(), kKr, 0.02);
+  EXPECT_NEAR(refl["numerical (SPH)"]["incident_height"].get<double>(), 0.9 * kH, 0.001);
+  EXPECT_LT(refl["physical (experiment)"]["kr"].get<double>(), 0.03);
+  // Decay: the period and damping written into bodies.csv.
+  EXPECT_NEAR(js["decay"]["SPH (synthetic)"]["damped_period"].get<double>(), kTd, 0.002);
+  EXPECT_NEAR(js["decay"]["SPH (synthetic)"]["damping_ratio"].get<double>(), kZeta, 0.005);
+  // Free buoy: the tracked heave against theory on the SPH clock.
+  EXPECT_GT(js["waves"]["C"]["free_buoy"]["heave"]["theory vs experiment"]["skill"].get<double>(),
+            0.9);
+  // Moored: the line's peak.
+  EXPECT_NEAR(js["waves"]["C"]["moored_buoy"]["tension"]["line0 fairlead"]["max"].get<double>(),
+              0.02 + kTension, 0.01);
+
+  // Headless Chromium: the page's figures render (coloured curves), the page with the same
+  // figures hidden does not.
+  if (chromium().empty()) GTEST_SKIP() << "chromium not installed";
+  auto shot = [&](const fs::path& page, const std::string& tag) {
+    const fs::path png = d / ("shot_" + tag + ".png");
+    const std::string cmd = "timeout 120 " + chromium() +
+                            " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                            " --disable-background-networking --disable-component-update"
+                            " --disable-sync --user-data-dir=" +
+                            (d / ("prof_" + tag)).string() + " --screenshot=" + png.string() +
+                            " --window-size=1000,5000 file://" + fs::absolute(page).string() +
+                            " > " + (d / "chromium.log").string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(d / "chromium.log");
+    return wavetank::test::coloured_pixels(wavetank::test::read_png(png.string()));
+  };
+  std::string hidden = html;
+  for (auto p = hidden.find("<svg"); p != std::string::npos; p = hidden.find("<svg", p + 20))
+    hidden.replace(p, 4, "<svg style=\"display:none\"");
+  std::ofstream(d / "out" / "hidden.html") << hidden;
+  const std::size_t with = shot(d / "out" / "index.html", "with");
+  const std::size_t without = shot(d / "out" / "hidden.html", "without");
+  EXPECT_GT(with, 5000u) << "the figures did not render";
+  EXPECT_LT(without * 10, with);
+  if (!HasFailure()) fs::remove_all(d);
+}
+
+TEST(PipelineEndToEnd, FailingStageLeavesTheRestAndSaysWhy) {
+  if (wavetank::analysis::default_gnuplot().empty()) GTEST_SKIP() << "no gnuplot";
+  const fs::path d = fresh("fail");
+  const auto r = run(d, true);
+  EXPECT_FALSE(r.ok());
+  const auto* sph = stage(r, "sph C");
+  ASSERT_NE(sph, nullptr);
+  EXPECT_EQ(sph->state, pl::StageState::failed);
+  EXPECT_NE(sph->message.find("gauges.csv:13"), std::string::npos) << sph->message;
+  for (const char* ok : {"experiment C", "tracking C", "decay test", "moored buoy C", "report"}) {
+    const auto* s = stage(r, ok);
+    ASSERT_NE(s, nullptr) << ok;
+    EXPECT_NE(s->state, pl::StageState::failed) << ok << ": " << s->message;
+  }
+  const std::string html = slurp(d / "out" / "index.html");
+  EXPECT_NE(html.find("FAILED"), std::string::npos);
+  EXPECT_NE(html.find("gauges.csv:13"), std::string::npos);
+  EXPECT_NE(html.find("Decay test"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(d);
+}
