@@ -13,8 +13,9 @@
 //  - the graph replay is bitwise the plain launch sequence;
 //  - a particle shot out of the domain is excluded on both backends.
 // (The flume and exclusion cases use the default options; the random block runs lanes 1 and 8,
-// each with the exact and the fast-math interaction pass: --use_fast_math's division and
-// square root are within a few ulp, far under the tolerances above.)
+// each with the exact pass over the whole cell block and with the fast-math pass over the
+// trimmed ranges: --use_fast_math's division and square root are within a few ulp, far
+// under the tolerances above.)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -88,12 +89,14 @@ auto fluid_only(const ParticleState& s, std::size_t i, std::array<double, 3> v) 
 }
 
 void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes, bool fast) {
+  // The fast-math runs also use the trimmed candidate ranges: the variant predicted fastest.
   const Case c = random_block(two_d, bnd, seed);
   SCOPED_TRACE(std::string(two_d ? "2D" : "3D") + (bnd == BoundaryMethod::mdbc ? " mDBC" : " DBC") +
-               " lanes " + std::to_string(lanes) + (fast ? " fast-math" : " exact"));
+               " lanes " + std::to_string(lanes) + (fast ? " fast-math trimmed" : " exact"));
   CudaOptions opt;
   opt.lanes = lanes;
   opt.fast_math = fast;
+  opt.trim_ranges = fast;
   CpuBackend cpu(c);
   CudaBackend gpu(c, opt);
   cpu.interact();
@@ -163,6 +166,7 @@ TEST(CpuVsGpu, TrimmedRangesKeepEveryNeighbour) {
       CudaOptions on, off;
       on.lanes = off.lanes = lanes;
       on.fast_math = off.fast_math = false;
+      on.trim_ranges = true;
       off.trim_ranges = false;
       CudaBackend a(c, on), b(c, off);
       a.interact();

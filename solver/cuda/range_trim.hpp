@@ -1,0 +1,66 @@
+// The trimmed candidate ranges of the interaction pass (CudaOptions::trim_ranges), in plain
+// C++ callable from host and device (WAVETANK_HD), so that the unit test
+// tests/solver/gpu/test_range_trim.cpp checks them against brute force on any machine.
+// Cells are numbered x fastest, so an x-row of cells is one contiguous particle range
+// (grid.cuh's for_each_range); `start` is the CSR of the sorted particles per cell.
+#pragma once
+
+#include <math.h>
+
+#include <cstdint>
+
+#include "wavetank/solver/physics/hostdevice.hpp"
+
+namespace wavetank::solver::cuda {
+
+/// Distance [m] from p to the slab [k size, (k + 1) size) of cell row k along one axis, the
+/// first and last rows reaching to infinity (they hold the particles clamped into the grid).
+WAVETANK_HD inline float slab_distance(float p, int k, int n, float size) {
+  const float lo = float(k) * size, hi = lo + size;
+  if (p < lo && k > 0) return lo - p;
+  if (p > hi && k < n - 1) return p - hi;
+  return 0.f;
+}
+
+/// for_each_range for a particle at (px, py, pz) (relative to the grid origin [m]) with a
+/// support `radius` [m]: skips the x-rows that lie entirely farther than radius and trims
+/// each row to the cells that reach into [px - dx, px + dx], dx^2 = radius^2 - dy^2 - dz^2
+/// (dy, dz: distance to the row). The candidates it drops are all outside the support, so
+/// the sums are the same, in the same order; with cells of 1.1 h searched two deep the 3D
+/// block of 125 cells shrinks to about 68 on average (43-45 % fewer candidates), 2D 25 to 19.
+/// The caller passes radius with a margin over float rounding (interaction.cu).
+/// G: a grid with nx, ny, nz, size [m] and reach (cuda::Grid); C: cell coordinates x, y, z.
+template <typename G, typename C, typename Fn>
+WAVETANK_HD inline void for_each_range_near(const G& g, const std::uint32_t* start, C c, float px,
+                                            float py, float pz, float radius, bool two_d, Fn&& fn) {
+  const int r = g.reach;
+  const float size = float(g.size), inv = 1.f / size, r2 = radius * radius;
+  const int x0 = c.x - r > 0 ? c.x - r : 0;
+  const int x1 = c.x + r < g.nx ? c.x + r : g.nx - 1;
+  const int y0 = c.y - r > 0 ? c.y - r : 0;
+  const int y1 = c.y + r < g.ny ? c.y + r : g.ny - 1;
+  const int z0 = c.z - r > 0 ? c.z - r : 0;
+  const int z1 = c.z + r < g.nz ? c.z + r : g.nz - 1;
+  for (int iz = z0; iz <= z1; ++iz) {
+    const float dz = slab_distance(pz, iz, g.nz, size);
+    const float rz = r2 - dz * dz;
+    if (rz <= 0.f) continue;
+    for (int iy = y0; iy <= y1; ++iy) {
+      const float dy = two_d ? 0.f : slab_distance(py, iy, g.ny, size);
+      const float rem = rz - dy * dy;
+      if (rem <= 0.f) continue;
+      const float dx = sqrtf(rem);
+      int xa = int(floorf((px - dx) * inv)), xb = int(floorf((px + dx) * inv));
+      xa = xa < x0 ? x0 : (xa > x1 ? x1 : xa);
+      xb = xb > x1 ? x1 : (xb < x0 ? x0 : xb);
+      if (xa > xb) continue;
+      const std::uint32_t row =
+          std::uint32_t(g.nx) * (std::uint32_t(iy) + std::uint32_t(g.ny) * std::uint32_t(iz));
+      const std::uint32_t begin = start[row + std::uint32_t(xa)];
+      const std::uint32_t end = start[row + std::uint32_t(xb) + 1u];
+      if (begin < end) fn(begin, end);
+    }
+  }
+}
+
+}  // namespace wavetank::solver::cuda

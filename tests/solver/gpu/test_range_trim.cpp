@@ -1,0 +1,115 @@
+// The trimmed candidate ranges of the CUDA interaction pass (solver/cuda/range_trim.hpp,
+// CudaOptions::trim_ranges), run on the host (label unit, no GPU needed): for random
+// particles in 2D and 3D grids of cells of 1.1 h searched two deep, some of them outside the
+// grid (clamped into its edge cells, as the cell sort does), every neighbour within the
+// support found by brute force over all pairs must lie in the ranges; and the ranges must
+// hold fewer candidates than the whole cell block (the point of trimming; on a uniform
+// density the expected shares are about 0.57 in 3D and 0.75 in 2D, from the volume of the
+// trimmed rows).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "cuda/range_trim.hpp"
+
+namespace {
+
+struct TestGrid {
+  int nx, ny, nz;
+  double size;
+  int reach;
+};
+struct Cell {
+  int x, y, z;
+};
+
+struct Outcome {
+  long long neighbours = 0, missed = 0, trimmed = 0, whole = 0;
+};
+
+Outcome run(bool two_d, unsigned seed) {
+  const float h = 0.0052f;  // the 3D flume's h at dp = 0.002 [m]
+  const TestGrid g{24, two_d ? 1 : 10, 12, 2.2 * double(h) / 2.0, 2};
+  const int n = two_d ? 6000 : 9000;
+  std::mt19937 rng(seed);
+  const float s = float(g.size);
+  std::uniform_real_distribution<float> ux(-0.4f * s, float(g.nx) * s * 1.02f),
+      uy(-0.4f * s, float(g.ny) * s * 1.02f), uz(-0.4f * s, float(g.nz) * s * 1.02f);
+  auto axis = [&](float p, int cells) {
+    return std::clamp(int(std::floor(double(p) / g.size)), 0, cells - 1);
+  };
+  struct P {
+    float x, y, z;
+    std::uint32_t cell;
+  };
+  std::vector<P> p(static_cast<std::size_t>(n));
+  for (P& q : p) {
+    q.x = ux(rng);
+    q.y = two_d ? 0.f : uy(rng);
+    q.z = uz(rng);
+    q.cell = std::uint32_t(axis(q.x, g.nx) +
+                           g.nx * ((two_d ? 0 : axis(q.y, g.ny)) + g.ny * axis(q.z, g.nz)));
+  }
+  std::stable_sort(p.begin(), p.end(), [](const P& a, const P& b) { return a.cell < b.cell; });
+  const std::uint32_t cells = std::uint32_t(g.nx * g.ny * g.nz);
+  std::vector<std::uint32_t> start(cells + 1);
+  for (std::uint32_t c = 0; c <= cells; ++c)
+    start[c] =
+        std::uint32_t(std::lower_bound(p.begin(), p.end(), c,
+                                       [](const P& a, std::uint32_t v) { return a.cell < v; }) -
+                      p.begin());
+  const float support2 = 4.f * h * h;
+  const float radius = 2.f * h * (1.f + 1e-4f) + 1e-3f * s;  // interaction.cu's margin
+  Outcome o;
+  std::vector<char> in(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Cell c{int(p[i].cell % std::uint32_t(g.nx)),
+                 int((p[i].cell / std::uint32_t(g.nx)) % std::uint32_t(g.ny)),
+                 int(p[i].cell / std::uint32_t(g.nx * g.ny))};
+    std::fill(in.begin(), in.end(), 0);
+    wavetank::solver::cuda::for_each_range_near(g, start.data(), c, p[i].x, p[i].y, p[i].z, radius,
+                                                two_d, [&](std::uint32_t b, std::uint32_t e) {
+                                                  for (std::uint32_t j = b; j < e; ++j) in[j] = 1;
+                                                  o.trimmed += e - b;
+                                                });
+    // The whole block of (2 reach + 1)^D cells, counted directly.
+    for (int z = std::max(0, c.z - 2); z <= std::min(g.nz - 1, c.z + 2); ++z)
+      for (int y = std::max(0, c.y - 2); y <= std::min(g.ny - 1, c.y + 2); ++y) {
+        const std::uint32_t row = std::uint32_t(g.nx * (y + g.ny * z));
+        o.whole += start[row + std::uint32_t(std::min(g.nx - 1, c.x + 2)) + 1] -
+                   start[row + std::uint32_t(std::max(0, c.x - 2))];
+      }
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const float dx = p[i].x - p[j].x, dy = p[i].y - p[j].y, dz = p[i].z - p[j].z;
+      const float r2 = dx * dx + dy * dy + dz * dz;
+      if (j == i || r2 >= support2) continue;
+      ++o.neighbours;
+      if (!in[j]) ++o.missed;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+TEST(RangeTrim, EveryNeighbourInTheTrimmedRanges3D) {
+  const Outcome o = run(false, 7);
+  EXPECT_GT(o.neighbours, 10000);
+  EXPECT_EQ(o.missed, 0);
+  const double share = double(o.trimmed) / double(o.whole);
+  RecordProperty("candidate_share", std::to_string(share));
+  EXPECT_LT(share, 0.65);  // about 0.57 expected
+}
+
+TEST(RangeTrim, EveryNeighbourInTheTrimmedRanges2D) {
+  const Outcome o = run(true, 8);
+  EXPECT_GT(o.neighbours, 10000);
+  EXPECT_EQ(o.missed, 0);
+  const double share = double(o.trimmed) / double(o.whole);
+  RecordProperty("candidate_share", std::to_string(share));
+  EXPECT_LT(share, 0.82);  // about 0.75 expected
+}
