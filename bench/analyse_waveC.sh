@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Compares a recorded wave C run (gauges.csv, probes.csv of `wavetank run`) with Stokes 2nd
 # order and measures the flume's reflection. Usage, from the repository root:
-#   data/flume2d/recorded/analyse.sh data/flume2d/recorded/waveC_dp0.005 [WAVETANK]
+#   bench/analyse_waveC.sh RUN_DIR [WAVETANK]   (e.g. a folder of runs.tgz from gpu_session.sh)
 # Writes in that folder: stokes2.csv (wavetank wave --series), compare_eta.json,
 # compare_u.json, compare_w.json, reflection_healy.json, reflection_zelt.json and the HTML
 # reports report_eta/ and report_u/. Wave C: T = 0.9 s, H = 0.0267 m, depth 0.13 m;

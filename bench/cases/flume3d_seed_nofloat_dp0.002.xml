@@ -4,9 +4,10 @@
   without the floating sphere (its two drawsphere blocks, <floatings>, its boundnormal_sphere)
   and without the <moorings> block: the solver's case reader refuses <floatings>, and the
   benchmark times the flume itself. Everything else is the seed's (dp 0.002, coefh 1.5, mDBC,
-  Wendland, symplectic, Fourtakas full, wave C piston, lateral damping zones, YPeriodicIncZ:
-  the run engine does not implement periodic y, so the lateral faces are open and the damping
-  zones there hold the fluid; fine for a fixed number of steps, not for a 12 s run).
+  Wendland, symplectic, Fourtakas full, wave C piston, lateral damping zones), except that
+  its YPeriodicIncZ key (periodic y) is left out: the run engine refuses periodic cases, so
+  the lateral faces are open and the damping zones there hold the fluid; fine for a fixed
+  number of steps, not for a 12 s run.
 
   Case definition reproduced from the appendix of the seed document
   (000_0ef6b2afb6b1e70b.txt): 3D nanoCIEM flume, spherical buoy moored to the
@@ -169,7 +170,6 @@
       <parameter key="PartsOutMax" value="1" comment="%/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
       <parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
       <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
-      <parameter key="YPeriodicIncZ" value="0.0" comment="Increase of Z with periodic BC" units_comment="metres (m)" />
       <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
         <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
         <posmax x="default" y="default" z="default" />
