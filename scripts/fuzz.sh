@@ -53,7 +53,9 @@ for t in "${targets[@]}"; do
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   # fork mode prints "#RUNS: cov: ..." per job instead of the final stats
   [ -z "$runs" ] && runs=$(grep -o '^#[0-9]*' "$log" | tail -1 | tr -d '#')
-  found=$(ls "$findings" | wc -l)
+  # slow-unit-* files are inputs over -report_slow_units (10 s) that still finished: reported in
+  # the log, not failures; crash-, leak-, timeout- and oom- files are.
+  found=$(ls "$findings" | grep -vc '^slow-unit-' || true)
   [ "$found" -gt 0 ] && [ "$rc" -eq 0 ] && rc=1
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 || true)
   line="$t: ${seconds} s, ${runs:-?} executions, ${cov:-cov: ?}, corpus $(ls "$corpus" | wc -l) files, $found findings, exit $rc"
