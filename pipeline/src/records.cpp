@@ -98,7 +98,8 @@ MooringTension read_mooring_tension(const std::filesystem::path& file) {
     for (const char* end : {"Fairlead", "Anchor"}) {
       const analysis::Channel* t = find(ts, std::string(end) + "_L" + std::to_string(k));
       if (!t) continue;
-      std::string nm = "L" + std::to_string(k);
+      std::string nm(1, 'L');
+      nm += std::to_string(k);
       nm += ' ';
       nm += end;
       mt.names.push_back(nm);

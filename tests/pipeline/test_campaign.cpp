@@ -48,11 +48,18 @@ TEST(Campaign, ReadsTheBundledNanociemCampaign) {
   EXPECT_NEAR(c.decay->experiment_period, 0.334, 1e-12);
   pl::Campaign r = c;
   pl::resolve_profile(r, pl::find_profile(r, "quick"));
-  EXPECT_EQ(r.waves[0].sph->case_file.filename(), "flume2d_waveA_dp0.01.xml");
-  EXPECT_TRUE(fs::exists(r.waves[0].sph->case_file));
+  // quick runs only wave C's SPH; A and B say why they have none.
+  EXPECT_FALSE(r.waves[0].sph.has_value());
+  EXPECT_NE(r.waves[0].sph_skipped.find("quick"), std::string::npos);
+  ASSERT_TRUE(r.waves[2].sph.has_value());
+  EXPECT_EQ(r.waves[2].sph->case_file.filename(), "flume2d_waveC_dp0.01.xml");
+  EXPECT_TRUE(fs::exists(r.waves[2].sph->case_file));
+  ASSERT_TRUE(r.waves[2].sph->tmax.has_value());
+  EXPECT_NEAR(*r.waves[2].sph->tmax, 4.0, 1e-12);
   pl::Campaign f = c;
   pl::resolve_profile(f, pl::find_profile(f, "fine"));
-  EXPECT_EQ(f.waves[2].sph->case_file.filename(), "flume2d_waveC_dp0.002.xml");
+  ASSERT_TRUE(f.waves[0].sph.has_value());
+  EXPECT_EQ(f.waves[0].sph->case_file.filename(), "flume2d_waveA_dp0.002.xml");
   EXPECT_THROW(pl::find_profile(c, "nonesuch"), pl::CampaignError);
 }
 

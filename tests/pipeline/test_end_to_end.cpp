@@ -266,7 +266,8 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   EXPECT_NEAR(js["decay"]["SPH (synthetic)"]["damped_period"].get<double>(), kTd, 0.002);
   EXPECT_NEAR(js["decay"]["SPH (synthetic)"]["damping_ratio"].get<double>(), kZeta, 0.005);
   // Free buoy: the tracked heave against theory on the SPH clock.
-  EXPECT_GT(js["waves"]["C"]["free_buoy"]["heave"]["theory vs experiment"]["skill"].get<double>(),
+  EXPECT_GT(js["waves"]["C"]["free_buoy"]["heave"]["theory vs experiment (synthetic)"]["skill"]
+                .get<double>(),
             0.9);
   // Moored: the line's peak.
   EXPECT_NEAR(js["waves"]["C"]["moored_buoy"]["tension"]["line0 fairlead"]["max"].get<double>(),
@@ -293,8 +294,9 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   std::ofstream(d / "out" / "hidden.html") << hidden;
   const std::size_t with = shot(d / "out" / "index.html", "with");
   const std::size_t without = shot(d / "out" / "hidden.html", "without");
-  EXPECT_GT(with, 5000u) << "the figures did not render";
-  EXPECT_LT(without * 10, with);
+  // The control keeps the text (its blue links are coloured too): the figures add the rest.
+  EXPECT_GT(with, without + 20000u)
+      << "the figures did not render (" << with << " vs " << without << ")";
   if (!HasFailure()) fs::remove_all(d);
 }
 
