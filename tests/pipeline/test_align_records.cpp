@@ -31,7 +31,7 @@ fs::path tmp(const std::string& name) {
 
 }  // namespace
 
-TEST(Align, RecoversAKnownOffsetWithinItsUncertainty) {
+TEST(PipelineAlign, RecoversAKnownOffsetWithinItsUncertainty) {
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.0005);
   an::Signal ref, sig;
@@ -65,7 +65,7 @@ TEST(Align, RecoversAKnownOffsetWithinItsUncertainty) {
   EXPECT_LT(std::sqrt(rms / static_cast<double>(base.size())), 0.001);
 }
 
-TEST(Align, NoOverlapIsAnError) {
+TEST(PipelineAlign, NoOverlapIsAnError) {
   an::Signal a{{0, 1, 2, 3, 4}, {0, 1, 0, 1, 0}}, b{{100, 101, 102, 103, 104}, {0, 1, 0, 1, 0}};
   pl::AlignOptions o;
   o.period = 1.0;
@@ -74,7 +74,7 @@ TEST(Align, NoOverlapIsAnError) {
   EXPECT_THROW(pl::estimate_offset(a, b, o), std::invalid_argument);
 }
 
-TEST(Records, BodiesCsvByMkAndMooringAndTrajectory) {
+TEST(PipelineRecords, BodiesCsvByMkAndMooringAndTrajectory) {
   // bodies.csv as the solver writes it, two bodies (mk 61 and 62).
   const auto bodies = tmp("bodies.csv");
   {

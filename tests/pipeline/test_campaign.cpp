@@ -35,7 +35,7 @@ std::string error_of(const std::string& text) {
 
 }  // namespace
 
-TEST(Campaign, ReadsTheBundledNanociemCampaign) {
+TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
   const auto c = pl::read_campaign(fs::path(WAVETANK_SOURCE_DIR) / "data/nanociem/campaign.toml");
   ASSERT_EQ(c.waves.size(), 3u);
   EXPECT_EQ(c.waves[2].name, "C");
@@ -63,13 +63,13 @@ TEST(Campaign, ReadsTheBundledNanociemCampaign) {
   EXPECT_THROW(pl::find_profile(c, "nonesuch"), pl::CampaignError);
 }
 
-TEST(Campaign, MinimalFileReads) {
+TEST(PipelineCampaign, MinimalFileReads) {
   const auto c = pl::read_campaign_text(kMinimal, "c.toml", fs::temp_directory_path());
   EXPECT_NEAR(c.flume.depth, 0.13, 1e-12);
   EXPECT_FALSE(c.waves[0].sph.has_value());
 }
 
-TEST(Campaign, ErrorsNameFileLineKeyAndExpectation) {
+TEST(PipelineCampaign, ErrorsNameFileLineKeyAndExpectation) {
   // An unknown key: its line (9) and the keys that are allowed.
   std::string e = error_of(std::string(kMinimal) + "colour = \"red\"\n");
   EXPECT_NE(e.find("c.toml:10:"), std::string::npos) << e;
@@ -104,7 +104,7 @@ TEST(Campaign, ErrorsNameFileLineKeyAndExpectation) {
   EXPECT_NE(e.find("wave"), std::string::npos) << e;
 }
 
-TEST(Stamp, HashFollowsContentAndStampsRoundTrip) {
+TEST(PipelineStamp, HashFollowsContentAndStampsRoundTrip) {
   const fs::path d = fs::temp_directory_path() / ("wt_stamp_" + std::to_string(::getpid()));
   fs::create_directories(d);
   std::ofstream(d / "a") << "abc";
