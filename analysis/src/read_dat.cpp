@@ -3,6 +3,7 @@
 // header lines. Read with an explicit column mapping, never guessed.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -127,7 +128,9 @@ DatOptions parse_dat_mapping(const std::string& text) {
     const auto star = rest.find('*');
     if (star != std::string::npos) {
       const auto s = detail::parse_number(rest.substr(star + 1));
-      if (!s) throw std::invalid_argument("column mapping: bad scale in '" + item + "'");
+      if (!s || !std::isfinite(*s))
+        throw std::invalid_argument("column mapping: bad scale in '" + item +
+                                    "' (expected a finite number)");
       c.scale = *s;
       rest = rest.substr(0, star);
     }
@@ -137,7 +140,8 @@ DatOptions parse_dat_mapping(const std::string& text) {
       rest = rest.substr(0, colon);
     }
     const auto idx = detail::parse_number(rest);
-    if (!idx || *idx < 0 || *idx != static_cast<double>(static_cast<std::size_t>(*idx))) {
+    // Range first: casting a double beyond size_t (1e34) is undefined behaviour (fuzz_dat).
+    if (!idx || !(*idx >= 0.0) || *idx > 1e6 || *idx != std::floor(*idx)) {
       throw std::invalid_argument("column mapping: '" + rest + "' in '" + item +
                                   "' is not a zero-based field number");
     }
