@@ -33,7 +33,7 @@ std::string label_of(const std::string& base, bool synthetic) {
 /// paddle's ramp at the front's arrival.
 std::pair<analysis::Signal, analysis::Signal> theory_buoy(const WaveTheory& th, double x,
                                                           double t1) {
-  const auto t = time_base(0.0, t1, 0.005);
+  const auto t = time_base(0.0, t1 + 0.01, 0.005);  // past t1: covers the window
   analysis::Signal heave = theory_eta(th, x, t), surge{t, std::vector<double>(t.size())};
   const auto& lw = th.stokes.wave;
   const double front = x / lw.group_celerity, ramp = th.paddle.ramp_periods * th.paddle.period;

@@ -78,7 +78,7 @@ void section_free_surface(Context& ctx, WaveState& w) {
   const auto [t0, t1] = comparison_window(ctx, w);
   std::vector<Named> recs;
   const double tend = std::max(t1, w.exp.eta ? std::min(w.exp.eta->t.back(), t1) : t1);
-  recs.push_back({"theory", theory_eta(th, f.gauge_x, grid(0.0, tend, 0.005))});
+  recs.push_back({"theory", theory_eta(th, f.gauge_x, grid(0.0, tend + 0.01, 0.005))});
   if (w.sph)
     if (const auto* s = near(w.sph->eta, f.gauge_x)) recs.push_back({"SPH", *s});
   if (w.exp.eta) recs.push_back({"experiment", *w.exp.eta});
@@ -117,7 +117,7 @@ void section_orbital(Context& ctx, WaveState& w) {
   const double T = th.paddle.period;
   const auto [t0, t1] = comparison_window(ctx, w);
   // Theory u, w with the same switch-on as theory_eta (the ratio eta_ramped / eta).
-  const auto t = grid(0.0, t1, 0.005);
+  const auto t = grid(0.0, t1 + 0.01, 0.005);  // past t1: the base must cover the window
   const analysis::Signal ramp_eta = theory_eta(th, f.gauge_x, t);
   analysis::Signal u{t, std::vector<double>(t.size())}, wv{t, std::vector<double>(t.size())};
   const double front = f.gauge_x / th.stokes.wave.group_celerity, ramp = T * th.paddle.ramp_periods;
