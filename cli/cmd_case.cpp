@@ -10,6 +10,7 @@
 #include "output.hpp"
 #include "wavetank/solver/case/read_case.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
+#include "wavetank/solver/mooring/mooring_config.hpp"
 
 namespace wavetank::cli {
 
@@ -57,6 +58,15 @@ void run_case_summary(const CaseOptions& o) {
                                 o.ascii ? sv::io::VtuEncoding::ascii : sv::io::VtuEncoding::base64);
     fmt::print(stderr, "case: wrote {}\n", o.vtu);
   }
+  nlohmann::json bodies = nlohmann::json::array();
+  for (const auto& f : c.floatings)
+    bodies.push_back({{"mkbound", f.mkbound},
+                      {"particles", f.count},
+                      {"mass", f.mass},
+                      {"centre", f.centre},
+                      {"inertia", f.inertia},
+                      {"translation_free", f.translation_free},
+                      {"rotation_free", f.rotation_free}});
   if (o.json) {
     nlohmann::json per_mk = nlohmann::json::array();
     for (const auto& m : mks)
@@ -89,6 +99,8 @@ void run_case_summary(const CaseOptions& o) {
                           {"motions", c.motions.size()},
                           {"damping_zones", c.damping.size()},
                           {"gauges", c.gauges.size()},
+                          {"bodies", bodies},
+                          {"mooring_lines", c.moorings ? c.moorings->lines.size() : 0},
                           {"warnings", c.warnings}};
     print_json(doc);
     return;
@@ -112,6 +124,14 @@ void run_case_summary(const CaseOptions& o) {
       dt.dt, c.constants.cflnumber, dt.dt_ini, dt.dt_min);
   fmt::print("  motions {}, damping zones {}, gauges {}; TimeMax {} s, TimeOut {} s\n",
              c.motions.size(), c.damping.size(), c.gauges.size(), p.time_max, p.time_out);
+  for (const auto& f : c.floatings)
+    fmt::print(
+        "  floating   mkbound {}: {} particles, mass {:.6g} kg{}, centre ({:.5g}, {:.5g}, {:.5g}) "
+        "m, "
+        "inertia diag ({:.4g}, {:.4g}, {:.4g}) kg m^2\n",
+        f.mkbound, f.count, f.mass, c.two_d ? "/m" : "", f.centre[0], f.centre[1], f.centre[2],
+        f.inertia[0][0], f.inertia[1][1], f.inertia[2][2]);
+  if (c.moorings) fmt::print("  moorings   {} line(s)\n", c.moorings->lines.size());
 }
 
 }  // namespace

@@ -126,7 +126,8 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
       return q;
     };
     std::uint32_t rb[CellList::kMaxRanges], re[CellList::kMaxRanges];
-    const int nr = cells.ranges(cc, rb, re);
+    float sh[CellList::kMaxRanges];  // periodic y: the neighbour image's shift [m]
+    const int nr = cells.ranges(cc, rb, re, sh);
     if (bi) {
       // Boundary particle: continuity from fluid neighbours (DBC only); a floating-body
       // particle also gathers the fluid's force on it (its body sums them, bodies/floating).
@@ -136,7 +137,7 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
           for (std::uint32_t j = rb[r]; j < re[r]; ++j) {
             if (bound[j]) continue;
             const float dx = xi - px[j], dz = zi - pz[j];
-            const float dy = D == 3 ? yi - py[j] : 0.f;
+            const float dy = D == 3 ? yi - (py[j] + sh[r]) : 0.f;
             const float r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= k.support2 || r2 < 1e-18f) continue;
             const physics::PairView q = view(j, dx, dy, dz, r2);
@@ -160,7 +161,7 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
     for (int r = 0; r < nr; ++r)
       for (std::uint32_t j = rb[r]; j < re[r]; ++j) {
         const float dx = xi - px[j], dz = zi - pz[j];
-        const float dy = D == 3 ? yi - py[j] : 0.f;
+        const float dy = D == 3 ? yi - (py[j] + sh[r]) : 0.f;
         const float r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= k.support2 || r2 < 1e-18f) continue;
         // Momentum, viscosity, continuity, density diffusion (physics/sph_pair.hpp).

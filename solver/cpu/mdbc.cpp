@@ -34,12 +34,12 @@ void mdbc_pass(ParticleState& s, const CellList& cl, const Kernel& kernel, doubl
     if (s.kind[i] == ParticleKind::fluid) continue;
     const double gx = s.x[i] + s.nx[i], gy = s.y[i] + s.ny[i], gz = s.z[i] + s.nz[i];
     physics::MdbcSums<D> sums;  // physics/mdbc.hpp: the system, its solution, the fallbacks
-    cl.for_each_range(gx, gy, gz, [&](std::uint32_t beg, std::uint32_t end) {
+    cl.for_each_range(gx, gy, gz, [&](std::uint32_t beg, std::uint32_t end, double sy) {
       for (std::uint32_t j = beg; j < end; ++j) {
         if (s.kind[j] != ParticleKind::fluid) continue;
         // r = x_g - x_j, so grad_g W = F(r) r and x_j - x_g = -r.
         const double rx = gx - s.x[j], rz = gz - s.z[j];
-        const double ry = D == 3 ? gy - s.y[j] : 0.0;
+        const double ry = D == 3 ? gy - (s.y[j] + sy) : 0.0;
         const double r2 = rx * rx + ry * ry + rz * rz;
         if (r2 >= support2) continue;
         const double r = std::sqrt(r2);

@@ -252,6 +252,15 @@ struct CudaSimulation::Impl {
 CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  if (!c.floatings.empty())
+    throw std::invalid_argument(
+        "CUDA backend: floating bodies (<floatings>) are not implemented on the GPU yet; run "
+        "this case with --device cpu");
+  for (std::size_t a = 0; a < 3; ++a)
+    if (c.parameters.periodic[a])
+      throw std::invalid_argument(
+          "CUDA backend: periodic boundaries (*PeriodicInc* parameters) are not implemented on "
+          "the GPU yet; run this case with --device cpu");
   std::string why;
   const int ndev = cuda_device_count(&why);
   if (ndev == 0) throw std::runtime_error("CUDA backend: no usable CUDA device (" + why + ")");

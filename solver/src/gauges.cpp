@@ -19,11 +19,11 @@ void shepard_sums(const Simulation& sim, const Kernel& k, const Vec3& p, double&
   const double sup2 = 4.0 * h * h;
   sw = 0.0;
   if (su) *su = {0.0, 0.0, 0.0};
-  sim.cells().for_each_range(p[0], p[1], p[2], [&](std::uint32_t b, std::uint32_t e) {
+  sim.cells().for_each_range(p[0], p[1], p[2], [&](std::uint32_t b, std::uint32_t e, double sy) {
     for (std::uint32_t j = b; j < e; ++j) {
       if (s.kind[j] != ParticleKind::fluid) continue;
       const double dx = p[0] - s.x[j], dz = p[2] - s.z[j];
-      const double dy = two_d ? 0.0 : p[1] - s.y[j];
+      const double dy = two_d ? 0.0 : p[1] - (s.y[j] + sy);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= sup2) continue;
       const double wv = double(k.w(std::sqrt(r2))) * m / s.rho[j];
@@ -95,10 +95,13 @@ double measure_maxz(const Simulation& sim, const Gauge& g) {
   const ParticleState& s = sim.state();
   const double h = sim.case_def().constants.h;
   const bool two_d = sim.case_def().two_d;
+  const double period = sim.cells().grid.period_y;
   double zmax = g.point0[2];
   for (std::size_t j = 0; j < s.size(); ++j) {
     if (s.kind[j] != ParticleKind::fluid) continue;
-    const double dx = s.x[j] - g.point0[0], dy = two_d ? 0.0 : s.y[j] - g.point0[1];
+    const double dx = s.x[j] - g.point0[0];
+    double dy = two_d ? 0.0 : s.y[j] - g.point0[1];
+    if (period > 0.0) dy -= period * std::round(dy / period);  // nearest image
     if (dx * dx + dy * dy <= 4.0 * h * h) zmax = std::max(zmax, s.z[j]);
   }
   return zmax;

@@ -39,10 +39,11 @@ struct Series {
   std::vector<double> speed_peak;  ///< per probe [m/s]
 };
 
+/// "x=1.035 z=-0.05": spaces, not commas, so that a CSV reader keeps the name in one column.
 std::string where(const Vec3& p, bool two_d, bool with_z) {
   std::string s = "x=" + num(p[0]);
-  if (!two_d) s += ",y=" + num(p[1]);
-  if (with_z) s += ",z=" + num(p[2]);
+  if (!two_d) s += " y=" + num(p[1]);
+  if (with_z) s += " z=" + num(p[2]);
   return s;
 }
 

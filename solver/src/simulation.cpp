@@ -36,12 +36,20 @@ Simulation::Simulation(const Case& c, SimulationOptions options) : case_(c), opt
   if (p.step != StepAlgorithm::symplectic)
     throw std::invalid_argument(
         "parameter StepAlgorithm: only 2 (Symplectic) is implemented, Verlet (1) is not");
-  for (std::size_t a = 0; a < 3; ++a)
+  for (std::size_t a : {std::size_t(0), std::size_t(2)})
     if (p.periodic[a])
       throw std::invalid_argument(std::string("parameter ") + "XYZ"[a] +
-                                  "PeriodicInc*: periodic boundaries are not implemented in the "
-                                  "run engine yet (the case reader accepts them; remove the key "
-                                  "and draw walls, or wait for periodic support)");
+                                  "PeriodicInc*: periodic boundaries along x or z are not "
+                                  "implemented (periodic y is)");
+  if (p.periodic[1]) {
+    if (c.two_d)
+      throw std::invalid_argument("parameter YPeriodicInc*: a 2D case cannot be periodic in y");
+    const Vec3& inc = p.periodic_increment[1];
+    if (inc[0] != 0.0 || inc[2] != 0.0)
+      throw std::invalid_argument(
+          "parameter YPeriodicIncX/YPeriodicIncZ: a non-zero shift across the period is not "
+          "implemented (use 0)");
+  }
   s_ = make_state(c);
   bodies_ = FloatingBodies(c);
   bodies_.place(s_);
@@ -63,6 +71,12 @@ Simulation::Simulation(const Case& c, SimulationOptions options) : case_(c), opt
     }
     if (s_.size() == 0) dom_lo_ = dom_hi_ = {0.0, 0.0, 0.0};
   }
+  if (p.periodic[1]) {
+    // The lattice repeats across the period: the particles' y extent plus one dp
+    // (DualSPHysics's periodic map), from dp/2 below the lowest particle.
+    period_y_ = dom_hi_[1] - dom_lo_[1] + c.dp;
+    period_lo_ = dom_lo_[1] - 0.5 * c.dp;
+  }
   cell_margin_ = 0.5 * (kCellFactor - 1.0) * 2.0 * k.h;
   dt_min_ = p.dt_min > 0.0 ? p.dt_min : p.coef_dt_min * k.h / k.c0;
   dt_next_ = p.dt_fixed > 0.0 ? p.dt_fixed : (p.dt_ini > 0.0 ? p.dt_ini : k.h / k.c0);
@@ -82,7 +96,11 @@ void Simulation::sort_into_cells() {
     lo[a] -= radius;
     hi[a] += radius;
   }
-  const CellGrid g = CellGrid::make(lo, hi, cs, case_.two_d, kReach);
+  if (period_y_ > 0.0) {
+    lo[1] = period_lo_;
+    hi[1] = period_lo_ + period_y_;
+  }
+  const CellGrid g = CellGrid::make(lo, hi, cs, case_.two_d, kReach, period_y_);
   const auto perm = cells_.build(g, s_.x.data(), s_.y.data(), s_.z.data(), s_.size());
   s_.permute(perm);
   cells_stale_ = false;
@@ -143,6 +161,7 @@ double Simulation::step() {
     check_finite(ec, "corrector");
   }
   corrector(cor);        // 7b. x, v, rho at t + dt
+  wrap_periodic();       //     periodic y: back into the period
   floating_bodies(cor);  // 5. bodies (and mooring lines) at t + dt
   damping(cor);          // 6. damping zones
   move_boundaries({t_ + dt, dt, Stage::corrector});
@@ -170,6 +189,15 @@ double Simulation::step() {
   return dt;
 }
 
+void Simulation::wrap_periodic() {
+  if (!(period_y_ > 0.0)) return;
+  for (std::size_t i = 0; i < s_.size(); ++i) {
+    if (s_.kind[i] != ParticleKind::fluid) continue;
+    const double f = (s_.y[i] - period_lo_) / period_y_;
+    if (f < 0.0 || f >= 1.0) s_.y[i] -= period_y_ * std::floor(f);
+  }
+}
+
 void Simulation::check_state_finite() {
   for (std::size_t i = 0; i < s_.size(); ++i) {
     const bool finite = std::isfinite(s_.x[i]) && std::isfinite(s_.y[i]) &&
@@ -195,7 +223,8 @@ void Simulation::exclude_particles() {
     if (s_.kind[i] != ParticleKind::fluid) continue;
     bool out = s_.x[i] < dom_lo_[0] || s_.x[i] > dom_hi_[0] || s_.z[i] < dom_lo_[2] ||
                s_.z[i] > dom_hi_[2];
-    if (!case_.two_d) out = out || s_.y[i] < dom_lo_[1] || s_.y[i] > dom_hi_[1];
+    if (!case_.two_d && !(period_y_ > 0.0))
+      out = out || s_.y[i] < dom_lo_[1] || s_.y[i] > dom_hi_[1];
     if (out) {
       keep[i] = 0;
       ++diag_.excluded_position;

@@ -36,16 +36,16 @@ Case moored_block() {
   auto inside = [&](const Vec3& p) {
     return p[0] > x0 - 0.011 && p[0] < x0 + 3 * 0.02 + 0.011 && p[2] > z0 - 0.011;
   };
-  for (std::size_t i = 0; i < c.particles.size(); ++i) {
-    if (c.particles.kind[i] == ParticleKind::fluid && inside(c.particles.position[i])) continue;
-    if (c.particles.kind[i] == ParticleKind::fluid) continue;
+  auto copy = [&](std::size_t i) {
     out.position.push_back(c.particles.position[i]);
     out.velocity.push_back({0, 0, 0});
     out.density.push_back(c.particles.density[i]);
     out.kind.push_back(c.particles.kind[i]);
     out.mk.push_back(c.particles.mk[i]);
     out.normal.push_back(c.particles.normal[i]);
-  }
+  };
+  for (std::size_t i = 0; i < c.particles.size(); ++i)
+    if (c.particles.kind[i] != ParticleKind::fluid) copy(i);
   f.first = out.size();
   for (int ix = 0; ix < 4; ++ix)
     for (int iz = 0; iz < 4; ++iz) {
@@ -57,15 +57,8 @@ Case moored_block() {
       out.normal.push_back({0, 0, 0});
     }
   f.count = 16;
-  for (std::size_t i = 0; i < c.particles.size(); ++i) {
-    if (c.particles.kind[i] != ParticleKind::fluid || inside(c.particles.position[i])) continue;
-    out.position.push_back(c.particles.position[i]);
-    out.velocity.push_back({0, 0, 0});
-    out.density.push_back(c.particles.density[i]);
-    out.kind.push_back(c.particles.kind[i]);
-    out.mk.push_back(c.particles.mk[i]);
-    out.normal.push_back(c.particles.normal[i]);
-  }
+  for (std::size_t i = 0; i < c.particles.size(); ++i)
+    if (c.particles.kind[i] == ParticleKind::fluid && !inside(c.particles.position[i])) copy(i);
   c.particles = out;
   f.mass = 600.0 * 16 * 0.02 * 0.02;
   f.particle_mass = c.constants.massbound;

@@ -1,2 +1,3 @@
 wavetank_test(test_solver_cpu unit test_neighbours.cpp test_interaction.cpp test_resume.cpp
+              test_periodic.cpp
               LIBS wavetank::solver)

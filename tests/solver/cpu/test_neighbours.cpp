@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
@@ -30,11 +31,11 @@ Pairs cell_pairs(const std::vector<double>& x, const std::vector<double>& y,
   Pairs out;
   for (std::size_t s = 0; s < perm.size(); ++s) {
     const std::uint32_t i = perm[s];
-    cl.for_each_range(x[i], y[i], z[i], [&](std::uint32_t b, std::uint32_t e) {
+    cl.for_each_range(x[i], y[i], z[i], [&](std::uint32_t b, std::uint32_t e, double sy) {
       for (std::uint32_t t = b; t < e; ++t) {
         const std::uint32_t j = perm[t];
         if (j == i) continue;
-        const double dx = x[i] - x[j], dy = g.two_d ? 0.0 : y[i] - y[j], dz = z[i] - z[j];
+        const double dx = x[i] - x[j], dy = g.two_d ? 0.0 : y[i] - (y[j] + sy), dz = z[i] - z[j];
         if (dx * dx + dy * dy + dz * dz < cut * cut) out.insert({std::min(i, j), std::max(i, j)});
       }
     });
@@ -42,12 +43,15 @@ Pairs cell_pairs(const std::vector<double>& x, const std::vector<double>& y,
   return out;
 }
 
+/// period_y > 0: distances to the nearest periodic image in y (minimum image).
 Pairs brute_pairs(const std::vector<double>& x, const std::vector<double>& y,
-                  const std::vector<double>& z, bool two_d, double cut) {
+                  const std::vector<double>& z, bool two_d, double cut, double period_y = 0.0) {
   Pairs out;
   for (std::uint32_t i = 0; i < x.size(); ++i)
     for (std::uint32_t j = i + 1; j < x.size(); ++j) {
-      const double dx = x[i] - x[j], dy = two_d ? 0.0 : y[i] - y[j], dz = z[i] - z[j];
+      const double dx = x[i] - x[j], dz = z[i] - z[j];
+      double dy = two_d ? 0.0 : y[i] - y[j];
+      if (period_y > 0.0) dy -= period_y * std::round(dy / period_y);
       if (dx * dx + dy * dy + dz * dz < cut * cut) out.insert({i, j});
     }
   return out;
@@ -112,4 +116,30 @@ TEST(CellList, PointsOnTheFacesAndOutsideAreClampedNotLost) {
       z{0.0, 1.0, 0.0, 1.0, 1.0, 0.0};
   const CellGrid g = CellGrid::make({0, 0, 0}, {1, 0, 1}, 0.25, true);
   EXPECT_EQ(cell_pairs(x, y, z, g, 0.25), brute_pairs(x, y, z, true, 0.25));
+}
+
+TEST(CellList, MatchesBruteForcePeriodicInY) {
+  // Periodic y of 0.5 m (cells of 0.03 m, reach 2: the y cells are stretched to tile the
+  // period), pairs across the boundary included; a few points just outside the period wrap.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 0.5);
+  std::vector<double> x(1500), y(1500), z(1500);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = u(rng);
+    y[i] = u(rng);
+    z[i] = u(rng);
+  }
+  y[0] = -0.004;
+  y[1] = 0.503;
+  const CellGrid g = CellGrid::make({0, 0, 0}, {0.5, 0.5, 0.5}, 0.03, false, 2, 0.5);
+  EXPECT_NEAR(g.size_y * g.n[1], 0.5, 1e-12);
+  const Pairs a = cell_pairs(x, y, z, g, 0.06), b = brute_pairs(x, y, z, false, 0.06, 0.5);
+  std::size_t across = 0;
+  for (const auto& [i, j] : b) across += std::abs(y[i] - y[j]) > 0.25 ? 1 : 0;
+  EXPECT_GT(across, 20u);
+  EXPECT_EQ(a, b);
+}
+
+TEST(CellList, PeriodTooShortIsRefused) {
+  EXPECT_THROW(CellGrid::make({0, 0, 0}, {1, 0.1, 1}, 0.03, false, 2, 0.1), std::invalid_argument);
 }

@@ -3,8 +3,12 @@
 // of a row form one contiguous range [start[c0], start[c2 + 1]). With `reach` cells per
 // search radius (cell side >= radius / reach) the candidates are the (2 reach + 1)^D block;
 // reach 2 (cells of about h) cuts the candidates by 30 % (2D) to 40 % (3D) against reach 1.
+// Periodic in y (DualSPHysics's YPeriodicInc*): the y cells tile the period exactly, rows past
+// either end wrap to the other, and each range carries the shift that brings its particles to
+// their nearest image (dy = y_i - (y_j + shift)).
 // Source: Hockney & Eastwood (1988), "Computer simulation using particles"; the sorted-cell
-// layout of DualSPHysics (Dominguez et al. 2011, Comput. Phys. Commun. 182).
+// layout of DualSPHysics (Dominguez et al. 2011, Comput. Phys. Commun. 182); periodic images:
+// Allen & Tildesley (2017), "Computer simulation of liquids", sec. 1.6 (minimum image).
 #pragma once
 
 #include <array>
@@ -15,14 +19,18 @@ namespace wavetank::solver {
 
 struct CellGrid {
   std::array<double, 3> origin{};  ///< lower corner [m]
-  double size = 0.0;               ///< cell side [m]
+  double size = 0.0;               ///< cell side in x and z [m]
+  double size_y = 0.0;             ///< cell side in y [m] (= size unless periodic in y)
+  double period_y = 0.0;           ///< period in y [m] (0: not periodic)
   std::array<int, 3> n{1, 1, 1};   ///< cells per axis (n[1] = 1 in 2D)
   bool two_d = false;
   int reach = 1;  ///< cells searched on each side [-]
 
   /// Grid covering [lo, hi] with cells of side cell_size; a search radius of reach cells.
+  /// With period_y > 0 (3D only) the y cells tile [lo[1], lo[1] + period_y) exactly, with
+  /// sides >= cell_size; the period must hold at least 2 reach + 1 cells.
   static CellGrid make(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
-                       double cell_size, bool two_d, int reach = 1);
+                       double cell_size, bool two_d, int reach = 1, double period_y = 0.0);
   std::size_t cell_count() const { return std::size_t(n[0]) * n[1] * n[2]; }
   /// Cell coordinates of a point (clamped into the grid) [-].
   std::array<int, 3> coords(double x, double y, double z) const;
@@ -40,8 +48,9 @@ struct CellList {
   /// stable within a cell, and fills start/cell for the sorted order.
   std::vector<std::uint32_t> build(const CellGrid& g, const double* x, const double* y,
                                    const double* z, std::size_t n);
-  /// Calls fn(begin, end) for each contiguous candidate range around point (x, y, z): the
-  /// x-rows of the (2 reach + 1)^D block of cells centred on the point's cell.
+  /// Calls fn(begin, end, shift_y) for each contiguous candidate range around point (x, y, z):
+  /// the x-rows of the (2 reach + 1)^D block of cells centred on the point's cell; shift_y [m]
+  /// is 0, or +-period for rows wrapped across a periodic y boundary.
   template <typename Fn>
   void for_each_range(double x, double y, double z, Fn&& fn) const {
     const auto c = grid.coords(x, y, z);
@@ -49,13 +58,15 @@ struct CellList {
   }
   /// The largest number of ranges ranges() can return (reach 2 in 3D: 5 x 5 rows).
   static constexpr int kMaxRanges = 25;
-  /// Fills begin/end (kMaxRanges entries) with the non-empty candidate ranges of the block
-  /// around cell c; returns their count. For loops that keep their sums in registers.
-  int ranges(const std::array<int, 3>& c, std::uint32_t* begin, std::uint32_t* end) const {
+  /// Fills begin/end/shift (kMaxRanges entries) with the non-empty candidate ranges of the
+  /// block around cell c; returns their count. For loops that keep their sums in registers.
+  int ranges(const std::array<int, 3>& c, std::uint32_t* begin, std::uint32_t* end,
+             float* shift_y) const {
     int k = 0;
-    for_each_range_cell(c, [&](std::uint32_t b, std::uint32_t e) {
+    for_each_range_cell(c, [&](std::uint32_t b, std::uint32_t e, double sy) {
       begin[k] = b;
       end[k] = e;
+      shift_y[k] = float(sy);
       ++k;
     });
     return k;
@@ -65,16 +76,21 @@ struct CellList {
     const int r = grid.reach;
     const int x0 = c[0] > r ? c[0] - r : 0;
     const int x1 = c[0] + r < grid.n[0] ? c[0] + r : grid.n[0] - 1;
-    const int y0 = c[1] > r ? c[1] - r : 0;
-    const int y1 = c[1] + r < grid.n[1] ? c[1] + r : grid.n[1] - 1;
+    const bool wrap = grid.period_y > 0.0;
+    const int y0 = wrap ? c[1] - r : (c[1] > r ? c[1] - r : 0);
+    const int y1 = wrap ? c[1] + r : (c[1] + r < grid.n[1] ? c[1] + r : grid.n[1] - 1);
     const int z0 = c[2] > r ? c[2] - r : 0;
     const int z1 = c[2] + r < grid.n[2] ? c[2] + r : grid.n[2] - 1;
     for (int iz = z0; iz <= z1; ++iz)
       for (int iy = y0; iy <= y1; ++iy) {
-        const std::uint32_t a = grid.index({x0, iy, iz});
-        const std::uint32_t b = grid.index({x1, iy, iz});
+        int jy = iy;
+        double shift = 0.0;
+        if (jy < 0) jy += grid.n[1], shift = -grid.period_y;
+        if (jy >= grid.n[1]) jy -= grid.n[1], shift = grid.period_y;
+        const std::uint32_t a = grid.index({x0, jy, iz});
+        const std::uint32_t b = grid.index({x1, jy, iz});
         const std::uint32_t begin = start[a], end = start[b + 1];
-        if (begin < end) fn(begin, end);
+        if (begin < end) fn(begin, end, shift);
       }
   }
 };

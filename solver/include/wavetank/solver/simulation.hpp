@@ -98,6 +98,8 @@ class Simulation {
   /// integrates the bodies (and their lines) over the stage; writes x, v and the normals of
   /// body particles.
   void floating_bodies(const StepContext& ctx);
+  /// Periodic y: reads and writes y of fluid particles that left the period.
+  void wrap_periodic();
   /// reads x; writes v of fluid particles in damping zones.
   void damping(const StepContext& ctx);
   /// reads x, rho; removes excluded fluid particles; throws past PartsOutMax.
@@ -120,6 +122,8 @@ class Simulation {
   double dt_next_ = 0.0;
   double dt_min_ = 0.0;
   double cell_margin_ = 0.0;  ///< displacement allowed since the last sort [m]
+  double period_y_ = 0.0;     ///< periodic y: the period [m] (0: none)
+  double period_lo_ = 0.0;    ///< periodic y: lower end of the period [m]
   std::array<double, 3> dom_lo_{}, dom_hi_{};
   Diagnostics diag_;
 };
