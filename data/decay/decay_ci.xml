@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Heave decay test of the nanoCIEM buoy (reduced tank for CI), dp = 0.0103 m (6.0 particles across the
+  Heave decay test of the nanoCIEM buoy (reduced tank for CI), dp = 0.0105 m (5.9 particles across the
   buoy's diameter). Written by data/decay/make_cases.py; see data/decay/README.md (seed sec. 6.3).
-  Tank 0.3296 m x 0.3296 m, water 0.103 m deep (still water at z = 0), damping zones 0.05 m wide along
+  Tank 0.315 m x 0.315 m, water 0.105 m deep (still water at z = 0), damping zones 0.05 m wide along
   the walls; buoy: sphere R = 0.030800 m, 0.06078 kg, centre released at z = 0.020139 m, i.e. 0.02 m
   above its equilibrium z = 0.000139 m (draft 0.030661 m); heave only.
 -->
@@ -22,7 +22,7 @@
     </constantsdef>
     <mkconfig boundcount="230" fluidcount="9" />
     <geometry>
-      <definition dp="0.0103" units_comment="metres (m)">
+      <definition dp="0.0105" units_comment="metres (m)">
         <pointmin x="#-(floor(0.5/Dp)+0.5)*Dp" y="#-(floor(0.5/Dp)+0.5)*Dp" z="#-(floor(0.5/Dp)+0.5)*Dp" />
         <pointmax x="0.5" y="0.5" z="0.5" />
       </definition>
@@ -34,34 +34,36 @@
           <!-- Floor (mk 0) and walls (mk 1-4): the lattice rows outside the water, three deep -->
           <setmkbound mk="0" />
           <drawbox><boxfill>solid</boxfill>
-            <point x="#-0.1648-3.2*Dp" y="#-0.1648-3.2*Dp" z="#-0.103-3.2*Dp" />
-            <size x="#0.3296+6.4*Dp" y="#0.3296+6.4*Dp" z="#3*Dp" /></drawbox>
+            <point x="#-0.1575-3.2*Dp" y="#-0.1575-3.2*Dp" z="#-0.105-3.2*Dp" />
+            <size x="#0.315+6.4*Dp" y="#0.315+6.4*Dp" z="#3*Dp" /></drawbox>
           <setmkbound mk="1" />
           <drawbox><boxfill>solid</boxfill>
-            <point x="#-0.1648-3.2*Dp" y="#-0.1648-3.2*Dp" z="#-0.103-0.2*Dp" />
-            <size x="#3*Dp" y="#0.3296+6.4*Dp" z="0.153" /></drawbox>
+            <point x="#-0.1575-3.2*Dp" y="#-0.1575-3.2*Dp" z="#-0.105-0.2*Dp" />
+            <size x="#3*Dp" y="#0.315+6.4*Dp" z="0.155" /></drawbox>
           <setmkbound mk="2" />
           <drawbox><boxfill>solid</boxfill>
-            <point x="#0.1648+0.2*Dp" y="#-0.1648-3.2*Dp" z="#-0.103-0.2*Dp" />
-            <size x="#3*Dp" y="#0.3296+6.4*Dp" z="0.153" /></drawbox>
+            <point x="#0.1575+0.2*Dp" y="#-0.1575-3.2*Dp" z="#-0.105-0.2*Dp" />
+            <size x="#3*Dp" y="#0.315+6.4*Dp" z="0.155" /></drawbox>
           <setmkbound mk="3" />
           <drawbox><boxfill>solid</boxfill>
-            <point x="#-0.1648-0.2*Dp" y="#-0.1648-3.2*Dp" z="#-0.103-0.2*Dp" />
-            <size x="#0.3296+0.4*Dp" y="#3*Dp" z="0.153" /></drawbox>
+            <point x="#-0.1575-0.2*Dp" y="#-0.1575-3.2*Dp" z="#-0.105-0.2*Dp" />
+            <size x="#0.315+0.4*Dp" y="#3*Dp" z="0.155" /></drawbox>
           <setmkbound mk="4" />
           <drawbox><boxfill>solid</boxfill>
-            <point x="#-0.1648-0.2*Dp" y="#0.1648+0.2*Dp" z="#-0.103-0.2*Dp" />
-            <size x="#0.3296+0.4*Dp" y="#3*Dp" z="0.153" /></drawbox>
+            <point x="#-0.1575-0.2*Dp" y="#0.1575+0.2*Dp" z="#-0.105-0.2*Dp" />
+            <size x="#0.315+0.4*Dp" y="#3*Dp" z="0.155" /></drawbox>
           <!-- Water, up to z = 0 (top row at -Dp/2) -->
           <setmkfluid mk="0" />
           <drawbox>
             <boxfill>solid</boxfill>
-            <point x="#-0.1648+0.2*Dp" y="#-0.1648+0.2*Dp" z="#-0.103+0.2*Dp" />
-            <size x="#0.3296-0.4*Dp" y="#0.3296-0.4*Dp" z="#0.103-0.4*Dp" />
+            <point x="#-0.1575+0.2*Dp" y="#-0.1575+0.2*Dp" z="#-0.105+0.2*Dp" />
+            <size x="#0.315-0.4*Dp" y="#0.315-0.4*Dp" z="#0.105-0.4*Dp" />
           </drawbox>
-          <!-- The buoy (mkbound 50), as the seed draws it: radius R - Dp/2, solid, over the water -->
+          <!-- The buoy (mkbound 50), solid, over the water, radius R: the lattice cells whose
+               centres lie within R hold about the sphere's volume (the seed's R - Dp/2 keeps
+               only 58 % of it at 6 particles across, and the buoy would not float) -->
           <setmkbound mk="50" />
-          <drawsphere radius="#0.030800-Dp/2">
+          <drawsphere radius="0.030800">
             <point x="0" y="0" z="0.020139" />
           </drawsphere>
           <shapeout file="" reset="true" />
@@ -114,29 +116,29 @@
       </initialize>
       <damping>
         <dampingzone>
-          <limitmin x="0.1148" y="0" z="0" />
-          <limitmax x="0.1648" y="0" z="0" />
+          <limitmin x="0.1075" y="0" z="0" />
+          <limitmax x="0.1575" y="0" z="0" />
           <overlimit value="1" />
           <redumax value="10" />
           <factorxyz x="1" y="1" z="1" />
         </dampingzone>
         <dampingzone>
-          <limitmin x="-0.1148" y="0" z="0" />
-          <limitmax x="-0.1648" y="0" z="0" />
+          <limitmin x="-0.1075" y="0" z="0" />
+          <limitmax x="-0.1575" y="0" z="0" />
           <overlimit value="1" />
           <redumax value="10" />
           <factorxyz x="1" y="1" z="1" />
         </dampingzone>
         <dampingzone>
-          <limitmin x="0" y="0.1148" z="0" />
-          <limitmax x="0" y="0.1648" z="0" />
+          <limitmin x="0" y="0.1075" z="0" />
+          <limitmax x="0" y="0.1575" z="0" />
           <overlimit value="1" />
           <redumax value="10" />
           <factorxyz x="1" y="1" z="1" />
         </dampingzone>
         <dampingzone>
-          <limitmin x="0" y="-0.1148" z="0" />
-          <limitmax x="0" y="-0.1648" z="0" />
+          <limitmin x="0" y="-0.1075" z="0" />
+          <limitmax x="0" y="-0.1575" z="0" />
           <overlimit value="1" />
           <redumax value="10" />
           <factorxyz x="1" y="1" z="1" />
@@ -145,8 +147,8 @@
       <gauges>
         <swl name="eta_mid_wall">
           <pointdp coefdp="0.5" />
-          <point0 x="0" y="0.0948" z="-0.05" />
-          <point2 x="0" y="0.0948" z="0.05" />
+          <point0 x="0" y="0.0875" z="-0.05" />
+          <point2 x="0" y="0.0875" z="0.05" />
         </swl>
       </gauges>
     </special>

@@ -59,9 +59,11 @@
             <point x="#-0.3234+0.2*Dp" y="#-0.3234+0.2*Dp" z="#-0.1463+0.2*Dp" />
             <size x="#0.6468-0.4*Dp" y="#0.6468-0.4*Dp" z="#0.1463-0.4*Dp" />
           </drawbox>
-          <!-- The buoy (mkbound 50), as the seed draws it: radius R - Dp/2, solid, over the water -->
+          <!-- The buoy (mkbound 50), solid, over the water, radius R: the lattice cells whose
+               centres lie within R hold about the sphere's volume (the seed's R - Dp/2 keeps
+               only 58 % of it at 6 particles across, and the buoy would not float) -->
           <setmkbound mk="50" />
-          <drawsphere radius="#0.030800-Dp/2">
+          <drawsphere radius="0.030800">
             <point x="0" y="0" z="0.020139" />
           </drawsphere>
           <shapeout file="" reset="true" />

@@ -3,7 +3,7 @@
 a 0.64 m x 0.64 m square tank, 0.15 m of water, 7 cm damping zones along the four walls, the
 buoy (a sphere of 6.159 cm diameter, 60.78 g, REFERENCE.md "The buoy") released at rest 2 cm
 above its equilibrium position; only heave is free. Cases: decay_dp{dp}.xml, and the reduced
-CI case decay_ci.xml (a 0.32 m tank, 0.1 m of water, 5 cm damping zones, 6 particles across).
+CI case decay_ci.xml (a 0.32 m tank, 0.1 m of water, 5 cm damping zones, 5.9 particles across).
 
 Equilibrium: the submerged cap of a sphere of radius R holds m / rho0:
   pi d^2 (3R - d) / 3 = m / rho0  ->  d = 0.030662 m for R = 0.030795 m, m = 0.06078 kg,
@@ -96,9 +96,11 @@ TEMPLATE = """<?xml version="1.0" encoding="UTF-8" ?>
             <point x="#{a}+0.2*Dp" y="#{a}+0.2*Dp" z="#-{depth}+0.2*Dp" />
             <size x="#{L}-0.4*Dp" y="#{L}-0.4*Dp" z="#{depth}-0.4*Dp" />
           </drawbox>
-          <!-- The buoy (mkbound 50), as the seed draws it: radius R - Dp/2, solid, over the water -->
+          <!-- The buoy (mkbound 50), solid, over the water, radius R: the lattice cells whose
+               centres lie within R hold about the sphere's volume (the seed's R - Dp/2 keeps
+               only 58 % of it at 6 particles across, and the buoy would not float) -->
           <setmkbound mk="50" />
-          <drawsphere radius="#{R:.6f}-Dp/2">
+          <drawsphere radius="{R:.6f}">
             <point x="0" y="0" z="{z0:.6f}" />
           </drawsphere>
           <shapeout file="" reset="true" />
@@ -208,6 +210,6 @@ if __name__ == "__main__":
     # The seed's tank at 8 and 15 particles across the buoy (the issue's two recorded runs).
     write("decay_dp0.0077.xml", 0.0077, 0.64, 0.15, 0.07, 2.0, 1.0, "the seed's tank")
     write("decay_dp0.004.xml", 0.004, 0.64, 0.15, 0.07, 2.0, 1.0, "the seed's tank")
-    # CI: half the tank, shallower water, 6 particles across (the coarsest that still draws a
-    # sphere with a waterplane of several particles).
-    write("decay_ci.xml", 0.0103, 0.32, 0.10, 0.05, 1.2, 1.0, "reduced tank for CI")
+    # CI: half the tank, shallower water, 5.9 particles across: dp = 0.0105 m, where the
+    # lattice cells inside R hold 98 % of the sphere's volume (0.0103 m would hold 114 %).
+    write("decay_ci.xml", 0.0105, 0.32, 0.10, 0.05, 1.2, 1.0, "reduced tank for CI")
