@@ -140,6 +140,7 @@ void Simulation::restore_step_start() {
   s_.vy = s_.vy0;
   s_.vz = s_.vz0;
   s_.rho = s_.rho0;
+  bodies_.place(s_);  // body particles' normals back with their positions
 }
 
 double Simulation::step() {
