@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "../split_run.hpp"
 #include "wavetank/solver/case_builder.hpp"
 #include "wavetank/solver/mooring/mooring_config.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
@@ -89,37 +90,18 @@ Case moored_block() {
   return c;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 TEST(BodyResume, MooredBodyContinuesToTheSameSeries) {
   const Case c = moored_block();
   const fs::path base = fs::path(testing::TempDir()) / "wavetank_body_resume";
-  fs::remove_all(base);
-  RunOptions o;
-  o.snapshots = false;
-  o.out = base / "split";
-  o.t_max = 0.04;
-  run_case(c, o);
-  o.resume = true;
-  o.t_max = 0.08;
-  run_case(c, o);
-  RunOptions u;
-  u.snapshots = false;
-  u.out = base / "whole";
-  u.t_max = 0.08;
-  const RunResult r = run_case(c, u);
+  const RunResult r = test::run_split_and_whole(c, base, 0.04, 0.08);
   ASSERT_GT(r.steps, 50u);
-  const std::string bodies = slurp(base / "whole" / "bodies.csv");
+  const std::string bodies = test::slurp(base / "whole" / "bodies.csv");
   ASSERT_GT(std::count(bodies.begin(), bodies.end(), '\n'), 8);
-  EXPECT_EQ(slurp(base / "split" / "bodies.csv"), bodies);
-  EXPECT_EQ(slurp(base / "split" / "mooring.csv"), slurp(base / "whole" / "mooring.csv"));
+  EXPECT_EQ(test::slurp(base / "split" / "bodies.csv"), bodies);
+  EXPECT_EQ(test::slurp(base / "split" / "mooring.csv"),
+            test::slurp(base / "whole" / "mooring.csv"));
   // The line pulls: its fairlead tension is positive and the body moved.
   Simulation a(c), b(c);
   {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../split_run.hpp"
 #include "wavetank/solver/case_builder.hpp"
 #include "wavetank/solver/run.hpp"
 #include "wavetank/solver/simulation.hpp"
@@ -43,31 +44,12 @@ Simulation load(const Case& c, const fs::path& dir) {
   return s;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 }  // namespace
 
 TEST(Resume, ContinuesToTheSameStateAsAnUninterruptedRun) {
   const Case c = sloshing_tank();
   const fs::path base = fs::path(testing::TempDir()) / "wavetank_resume";
-  fs::remove_all(base);
-  RunOptions o;
-  o.snapshots = false;
-  o.out = base / "split";
-  o.t_max = 0.03;
-  run_case(c, o);
-  o.resume = true;
-  o.t_max = 0.06;
-  run_case(c, o);
-  RunOptions u;
-  u.snapshots = false;
-  u.out = base / "whole";
-  u.t_max = 0.06;
-  const RunResult r = run_case(c, u);
+  const RunResult r = test::run_split_and_whole(c, base, 0.03, 0.06);
   ASSERT_GT(r.steps, 50u);
 
   const Simulation a = load(c, base / "split"), b = load(c, base / "whole");
@@ -82,7 +64,7 @@ TEST(Resume, ContinuesToTheSameStateAsAnUninterruptedRun) {
                      std::abs(a.state().rho[i] - b.state().rho[i]) * 1e-3});
   }
   EXPECT_LE(dmax, 1e-12);
-  EXPECT_EQ(slurp(base / "split" / "gauges.csv"), slurp(base / "whole" / "gauges.csv"));
+  EXPECT_EQ(test::slurp(base / "split" / "gauges.csv"), test::slurp(base / "whole" / "gauges.csv"));
 }
 
 TEST(Resume, CorruptCheckpointIsRefused) {
