@@ -13,6 +13,18 @@ if(WAVETANK_SOLVER_SOURCES)
   target_include_directories(wavetank_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wavetank_solver PUBLIC wavetank::wavetheory
                         PRIVATE pugixml::pugixml fmt::fmt OpenMP::OpenMP_CXX)
+  # The pair pass is written to vectorise (cpu/interaction.cpp); the machine's own vector
+  # width (AVX2 / AVX-512 with gathers) is what makes that pay. Only that file, so that the
+  # rest of the build stays portable; WAVETANK_NATIVE=OFF for a binary to copy elsewhere.
+  # -fno-math-errno: sqrt without the errno branch, without which no pair loop vectorises.
+  set(WAVETANK_PAIR_FLAGS -fno-math-errno)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native WAVETANK_HAS_MARCH_NATIVE)
+  if(WAVETANK_NATIVE AND WAVETANK_HAS_MARCH_NATIVE)
+    list(APPEND WAVETANK_PAIR_FLAGS -march=native)
+  endif()
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpu/interaction.cpp
+                              PROPERTIES COMPILE_OPTIONS "${WAVETANK_PAIR_FLAGS}")
 else()
   add_library(wavetank_solver INTERFACE)
   add_library(wavetank::solver ALIAS wavetank_solver)

@@ -8,6 +8,8 @@
 //   drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij (rho_i / rho_j) + sum_j D_ij.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
 #include "cpu/pass_data.hpp"
 #include "wavetank/solver/physics/density_diffusion.hpp"
@@ -63,7 +65,80 @@ struct PassConstants {
   physics::DensityDiffusionEval<float> diff;
 };
 
-template <int D, class Kernel>
+/// One thread's list of the neighbours of the particle at hand (grown, never shrunk).
+struct NeighbourList {
+  std::vector<std::uint32_t> j;
+  std::vector<float> dx, dy, dz, r2;  ///< x_i - x_j [m], |x_i - x_j|^2 [m^2]
+  void fit(std::size_t n) {
+    if (j.size() >= n) return;
+    for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(n);
+    j.resize(n);
+  }
+};
+
+/// The pass's arrays and one neighbour list, for the pair view of list entry a.
+struct NeighbourArrays {
+  const float *vx, *vy, *vz, *rho, *inv_rho, *press, *mass;
+  const std::int32_t* bound;
+  const std::uint32_t* j;
+  const float *dx, *dy, *dz, *r2;
+
+  template <int D, class Kernel>
+  physics::PairView view(const Kernel& kernel, int a, float vxi, float vyi, float vzi, float rhoi,
+                         float irhoi, float pi) const {
+    const std::uint32_t n = j[a];
+    physics::PairView q;
+    q.dx = dx[a];
+    q.dy = dy[a];
+    q.dz = dz[a];
+    q.r2 = r2[a];
+    q.fac = kernel.f_inside(std::sqrt(q.r2));
+    q.dvx = vxi - vx[n];
+    q.dvy = D == 3 ? vyi - vy[n] : 0.f;
+    q.dvz = vzi - vz[n];
+    q.rhoi = rhoi;
+    q.rhoj = rho[n];
+    q.irhoi = irhoi;
+    q.irhoj = inv_rho[n];
+    q.pi = pi;
+    q.pj = press[n];
+    q.mj = mass[n];
+    q.bj = bound[n] != 0;
+    return q;
+  }
+};
+
+/// The sums of the pair terms of a fluid particle over its neighbour list.
+struct ListSums {
+  float ax, ay, az, arc, ddt, vmax;
+  int cut;  ///< 1 where a neighbour switched the density diffusion off
+};
+
+/// The vectorised loop over a neighbour list (every |ddtgz dz| within the series' range): a
+/// function of its own, so that the arrays' addresses are plain arguments the vectoriser
+/// can keep in registers (inside the OpenMP region they are reloaded and nothing vectorises).
+template <int D, physics::DiffusionMode M, bool Mdbc, class Kernel>
+[[gnu::noinline]] ListSums list_sums(const physics::PairConstants& pc, const Kernel kernel,
+                                     const NeighbourArrays f, int m, float vxi, float vyi,
+                                     float vzi, float rhoi, float irhoi, float pi) {
+  float ax = 0.f, ay = 0.f, az = 0.f, arc = 0.f, ddt = 0.f, vmax = 0.f;
+  int cut = 0;
+#pragma omp simd reduction(+ : ax, ay, az, arc, ddt) reduction(max : vmax, cut)
+  for (int a = 0; a < m; ++a) {
+    const physics::FluidPairTerms t = physics::fluid_pair_terms<M, Mdbc, true>(
+        pc, f.view<D>(kernel, a, vxi, vyi, vzi, rhoi, irhoi, pi));
+    ax += t.ax;
+    ay += t.ay;
+    az += t.az;
+    arc += t.arc;
+    ddt += t.ddt;
+    vmax = std::max(vmax, t.vdt);
+    cut = std::max(cut, t.cuts ? 1 : 0);
+  }
+  return {ax, ay, az, arc, ddt, vmax, cut};
+}
+
+template <int D, physics::DiffusionMode M, class Kernel>
 PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
                      const PassConstants& k, const Kernel& kernel, int threads) {
   const long n = long(s.size());
@@ -87,7 +162,7 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
   const float* inv_rho = d.inv_rho.data();
   const float* press = d.press.data();
   const float* mass = d.mass.data();
-  const std::uint8_t* bound = d.bound.data();
+  const std::int32_t* bound = d.bound.data();
   const std::uint8_t* floating = d.floating.data();
   const int nx = cells.grid.n[0], ny = cells.grid.n[1];
 
@@ -104,7 +179,8 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
     const float rhoi = rho[i], irhoi = inv_rho[i], pi = press[i];
     const bool bi = bound[i] != 0;
     physics::PairSums ps;  // the pair terms of physics/sph_pair.hpp, shared with the GPU
-    ps.ddt_on = k.ddt != DensityDiffusion::none;
+    ps.ddt_on = M != physics::DiffusionMode::none;
+    thread_local NeighbourList nl;
     auto view = [&](std::uint32_t j, float dx, float dy, float dz, float r2) {
       physics::PairView q;
       q.dx = dx;
@@ -158,15 +234,66 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
       visc_max = std::max(visc_max, double(ps.vmax));
       continue;
     }
-    for (int r = 0; r < nr; ++r)
+    // First the candidates within the support, compacted into this thread's list (a
+    // branch-free append), then the pair terms over the list in one vectorised loop:
+    // momentum, viscosity, continuity, density diffusion (physics/sph_pair.hpp). The sums'
+    // order depends on the list alone, so results do not depend on the thread count.
+    std::uint32_t cand = 0;
+    for (int r = 0; r < nr; ++r) cand += re[r] - rb[r];
+    nl.fit(cand);
+    std::uint32_t* lj = nl.j.data();
+    float* ldx = nl.dx.data();
+    float* ldy = nl.dy.data();
+    float* ldz = nl.dz.data();
+    float* lr2 = nl.r2.data();
+    int m = 0;
+    float dz_max = 0.f;
+    for (int r = 0; r < nr; ++r) {
+      const float shy = sh[r];
       for (std::uint32_t j = rb[r]; j < re[r]; ++j) {
         const float dx = xi - px[j], dz = zi - pz[j];
-        const float dy = D == 3 ? yi - (py[j] + sh[r]) : 0.f;
+        const float dy = D == 3 ? yi - (py[j] + shy) : 0.f;
         const float r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= k.support2 || r2 < 1e-18f) continue;
-        // Momentum, viscosity, continuity, density diffusion (physics/sph_pair.hpp).
-        physics::add_fluid_pair(pc, view(j, dx, dy, dz, r2), ps);
+        lj[m] = j;
+        ldx[m] = dx;
+        ldy[m] = dy;
+        ldz[m] = dz;
+        lr2[m] = r2;
+        const bool in = r2 < k.support2 && r2 >= 1e-18f;
+        dz_max = in ? std::max(dz_max, std::abs(dz)) : dz_max;
+        m += in ? 1 : 0;
       }
+    }
+    const NeighbourArrays arrays{vx,    vy, vz,  rho, inv_rho, press, mass,
+                                 bound, lj, ldx, ldy, ldz,     lr2};
+    float sax = 0.f, say = 0.f, saz = 0.f, sarc = 0.f, sddt = 0.f, svmax = 0.f;
+    int cut = 0;
+    // Fourtakas's hydrostatic term takes pow beyond the series' range (large h or dz):
+    // such particles (none in a usual flume) go through the same terms without the series.
+    const bool series =
+        float(k.diff.ddtgz) * dz_max < float(physics::DensityDiffusionEval<float>::kSeriesLimit);
+    if (series) {
+      const ListSums t =
+          k.mdbc ? list_sums<D, M, true>(pc, kernel, arrays, m, vxi, vyi, vzi, rhoi, irhoi, pi)
+                 : list_sums<D, M, false>(pc, kernel, arrays, m, vxi, vyi, vzi, rhoi, irhoi, pi);
+      sax = t.ax;
+      say = t.ay;
+      saz = t.az;
+      sarc = t.arc;
+      sddt = t.ddt;
+      svmax = t.vmax;
+      cut = t.cut;
+    } else {
+      for (int a = 0; a < m; ++a)
+        physics::add_fluid_pair(pc, arrays.view<D>(kernel, a, vxi, vyi, vzi, rhoi, irhoi, pi), ps);
+    }
+    ps.acx += sax;
+    ps.acy += say;
+    ps.acz += saz;
+    ps.arc += sarc;
+    ps.ddt_sum += sddt;
+    ps.vmax = std::max(ps.vmax, svmax);
+    ps.ddt_on = ps.ddt_on && cut == 0;
     const double axi = double(ps.acx) + k.gx, ayi = D == 3 ? double(ps.acy) + k.gy : 0.0,
                  azi = double(ps.acz) + k.gz;
     s.ax[std::size_t(i)] = axi;
@@ -216,14 +343,29 @@ PassExtrema Simulation::interact(const StepContext& /*ctx*/) {
   k.diff.rho0 = float(c.rho0);
   k.diff.inv_gamma = float(1.0 / c.gamma);
   const int th = options_.threads;
+  auto by_mode = [&](auto dims, const auto& kernel) {
+    constexpr int D = decltype(dims)::value;
+    using physics::DiffusionMode;
+    switch (p.density_dt) {
+      case DensityDiffusion::none:
+        return cpu::run_pass<D, DiffusionMode::none>(data, cl, s_, k, kernel, th);
+      case DensityDiffusion::molteni:
+        return cpu::run_pass<D, DiffusionMode::molteni>(data, cl, s_, k, kernel, th);
+      case DensityDiffusion::fourtakas:
+        return cpu::run_pass<D, DiffusionMode::fourtakas>(data, cl, s_, k, kernel, th);
+      case DensityDiffusion::fourtakas_full:
+        break;
+    }
+    return cpu::run_pass<D, DiffusionMode::fourtakas_full>(data, cl, s_, k, kernel, th);
+  };
+  using two = std::integral_constant<int, 2>;
+  using three = std::integral_constant<int, 3>;
   if (case_.two_d) {
-    if (p.kernel == KernelType::wendland)
-      return cpu::run_pass<2>(data, cl, s_, k, physics::WendlandC2<2, float>(h), th);
-    return cpu::run_pass<2>(data, cl, s_, k, physics::CubicSpline<2, float>(h), th);
+    if (p.kernel == KernelType::wendland) return by_mode(two{}, physics::WendlandC2<2, float>(h));
+    return by_mode(two{}, physics::CubicSpline<2, float>(h));
   }
-  if (p.kernel == KernelType::wendland)
-    return cpu::run_pass<3>(data, cl, s_, k, physics::WendlandC2<3, float>(h), th);
-  return cpu::run_pass<3>(data, cl, s_, k, physics::CubicSpline<3, float>(h), th);
+  if (p.kernel == KernelType::wendland) return by_mode(three{}, physics::WendlandC2<3, float>(h));
+  return by_mode(three{}, physics::CubicSpline<3, float>(h));
 }
 
 }  // namespace wavetank::solver

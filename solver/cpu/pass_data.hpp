@@ -12,7 +12,9 @@ namespace wavetank::solver::cpu {
 
 struct PassData {
   std::vector<float> px, py, pz, vx, vy, vz, rho, inv_rho, press, mass;
-  std::vector<std::uint8_t> bound;     ///< 1 for fixed, moving and floating particles
+  /// 1 for fixed, moving and floating particles; 32-bit, as the vectorised pair loop gathers
+  /// it (GCC does not vectorise a loop that gathers bytes).
+  std::vector<std::int32_t> bound;
   std::vector<std::uint8_t> floating;  ///< 1 for floating-body particles
 
   void fill(const ParticleState& s, const Case& c, const double origin[3], int threads);

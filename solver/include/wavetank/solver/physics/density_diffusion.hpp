@@ -29,20 +29,32 @@ struct DensityDiffusionEval {
   WAVETANK_HD Real molteni(Real rho_i, Real rho_j, Real m_j, Real r_dot_gradw, Real r2) const {
     return ddtkh * c0 * (rho_i / rho_j - Real(1)) / (r2 + eta2) * r_dot_gradw * m_j;
   }
-  /// rho0 ((1 + x)^(1/gamma) - 1), x = ddtgz dz: for |x| < 0.01 (always, within a kernel
-  /// support of a weakly compressible flow) the binomial series to second order, whose
-  /// remainder (< 0.04 |x|^3 < 4e-8 relative) is below float precision; pow otherwise.
+  /// The largest |x| = |ddtgz dz| for which hydrostatic_series is exact to float precision.
+  static constexpr double kSeriesLimit = 0.01;
+  /// rho0 ((1 + x)^(1/gamma) - 1) by the binomial series to second order, x = ddtgz dz
+  /// [kg/m^3]: for |x| < kSeriesLimit its remainder (< 0.04 |x|^3 < 4e-8 relative) is below
+  /// float precision. Branch-free, so that a CPU pair loop vectorises (interaction.cpp).
+  WAVETANK_HD Real hydrostatic_series(Real dz) const {
+    const Real x = ddtgz * dz;
+    return rho0 * x * inv_gamma * (Real(1) + Real(0.5) * (inv_gamma - Real(1)) * x);
+  }
+  /// rho0 ((1 + x)^(1/gamma) - 1), x = ddtgz dz [kg/m^3]: the series for |x| < kSeriesLimit
+  /// (always, within a kernel support of a weakly compressible flow), pow otherwise.
   WAVETANK_HD Real hydrostatic_difference(Real dz) const {
     const Real x = ddtgz * dz;
-    if (x < Real(0.01) && x > Real(-0.01))
-      return rho0 * x * inv_gamma * (Real(1) + Real(0.5) * (inv_gamma - Real(1)) * x);
+    if (x < Real(kSeriesLimit) && x > Real(-kSeriesLimit)) return hydrostatic_series(dz);
     return rho0 * std::pow(Real(1) + x, inv_gamma) - rho0;
+  }
+  /// Fourtakas et al. (2019) pair term [kg/(m^3 s)] with the hydrostatic density difference
+  /// drho_h [kg/m^3] of the pair already computed.
+  WAVETANK_HD Real fourtakas_with(Real rho_i, Real rho_j, Real m_j, Real drho_h, Real r_dot_gradw,
+                                  Real r2) const {
+    return -ddtkh * c0 * ((rho_j - rho_i) - drho_h) / (r2 + eta2) * r_dot_gradw * m_j / rho_j;
   }
   /// Fourtakas et al. (2019) pair term [kg/(m^3 s)]; dz = z_i - z_j [m].
   WAVETANK_HD Real fourtakas(Real rho_i, Real rho_j, Real m_j, Real dz, Real r_dot_gradw,
                              Real r2) const {
-    const Real drho_h = hydrostatic_difference(dz);
-    return -ddtkh * c0 * ((rho_j - rho_i) - drho_h) / (r2 + eta2) * r_dot_gradw * m_j / rho_j;
+    return fourtakas_with(rho_i, rho_j, m_j, hydrostatic_difference(dz), r_dot_gradw, r2);
   }
 };
 

@@ -44,8 +44,11 @@ struct WendlandC2 {
   /// F(r) = W'(r) / r [1/m^(D+2)]: W' = -5 a_D q (1 - q/2)^3 / h, so F = -5 a_D (1 - q/2)^3 / h^2.
   WAVETANK_HD Real f(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2)) return Real(0);
-    const Real a = Real(1) - Real(0.5) * q;
+    return q < Real(2) ? f_inside(r) : Real(0);
+  }
+  /// F(r) for 0 < r < 2h, without the support test (pair loops over a neighbour list).
+  WAVETANK_HD Real f_inside(Real r) const {
+    const Real a = Real(1) - Real(0.5) * r * inv_h;
     return Real(-5) * alpha * a * a * a * inv_h * inv_h;
   }
 };
@@ -73,11 +76,16 @@ struct CubicSpline {
   /// F(r) = W'(r) / r: W' = s_D (-3 q + 2.25 q^2) / h for q < 1, -0.75 s_D (2 - q)^2 / h after.
   WAVETANK_HD Real f(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2)) return Real(0);
-    if (q < Real(1)) return sigma * (Real(-3) + Real(2.25) * q) * inv_h * inv_h;
+    return q < Real(2) ? f_inside(r) : Real(0);
+  }
+  /// F(r) for 0 < r < 2h, without the support test (pair loops over a neighbour list); both
+  /// branches computed and one selected, so that such loops vectorise.
+  WAVETANK_HD Real f_inside(Real r) const {
+    const Real q = r * inv_h;
+    const Real inner = sigma * (Real(-3) + Real(2.25) * q) * inv_h * inv_h;
     const Real b = Real(2) - q;
-    // r > 0 here (q >= 1).
-    return Real(-0.75) * sigma * b * b * inv_h / r;
+    const Real outer = Real(-0.75) * sigma * b * b * inv_h / r;  // r > 0 in the support
+    return q < Real(1) ? inner : outer;
   }
 };
 

@@ -54,42 +54,87 @@ struct PairView {
   bool bj;              ///< the neighbour is a boundary particle
 };
 
-/// Adds neighbour j to fluid particle i (momentum, continuity, diffusion, viscous dt).
-WAVETANK_HD inline void add_fluid_pair(const PairConstants& k, const PairView& q, PairSums& s) {
+/// The contributions of one neighbour j to fluid particle i.
+struct FluidPairTerms {
+  float ax, ay, az;  ///< pair acceleration [m/s^2]
+  float arc;         ///< continuity [kg/(m^3 s)]
+  float ddt;         ///< density diffusion [kg/(m^3 s)]; 0 where `cuts`
+  float vdt;         ///< v_ij.r_ij/(r^2+eta^2) [1/s], for the viscous time step
+  bool cuts;         ///< this neighbour switches the particle's density diffusion off
+};
+
+/// The terms of neighbour j for fluid particle i (momentum, continuity, diffusion, viscous dt)
+/// under diffusion mode M, free of branches so that the CPU's loop over a neighbour list
+/// vectorises. With SeriesOnly the hydrostatic difference of Fourtakas's term is the series
+/// form, which the caller may choose only where every neighbour has |ddtgz dz| below
+/// DensityDiffusionEval::kSeriesLimit (there it is what hydrostatic_difference returns).
+/// Mdbc must equal k.mdbc (a template argument, as a run-time flag keeps GCC from
+/// vectorising Molteni's switch).
+template <DiffusionMode M, bool Mdbc, bool SeriesOnly = false>
+WAVETANK_HD inline FluidPairTerms fluid_pair_terms(const PairConstants& k, const PairView& q) {
+  FluidPairTerms t;
   const float frx = q.fac * q.dx, fry = q.fac * q.dy, frz = q.fac * q.dz;
   // Momentum: pressure gradient (DualSPHysics eq. 3.2), symmetric in i, j.
   const float prs = (q.pi + q.pj) * (q.irhoi * q.irhoj);
   // Viscosity (Monaghan 1992).
   const float dot = q.dvx * q.dx + q.dvy * q.dy + q.dvz * q.dz;
   const float dot_rr2 = dot / (q.r2 + k.eta2);
-  s.vmax = dot_rr2 > s.vmax ? dot_rr2 : s.vmax;
-  const float piv = (q.bj ? k.visc_bound : k.visc_fluid).pi(dot, dot_rr2, q.rhoi, q.rhoj);
+  t.vdt = dot_rr2;
+  MonaghanViscosity<float> visc = k.visc_fluid;  // same h and c0; ViscoBoundFactor in alpha
+  visc.alpha = q.bj ? k.visc_bound.alpha : k.visc_fluid.alpha;
+  const float piv = visc.pi(dot, dot_rr2, q.rhoi, q.rhoj);
   const float coef = -(prs + piv) * q.mj;
-  s.acx += coef * frx;
-  s.acy += coef * fry;
-  s.acz += coef * frz;
+  t.ax = coef * frx;
+  t.ay = coef * fry;
+  t.az = coef * frz;
   // Continuity.
-  s.arc += q.mj * (q.dvx * frx + q.dvy * fry + q.dvz * frz) * (q.rhoi * q.irhoj);
-  // Density diffusion.
-  if (!s.ddt_on) return;
+  t.arc = q.mj * (q.dvx * frx + q.dvy * fry + q.dvz * frz) * (q.rhoi * q.irhoj);
+  // Density diffusion, with DualSPHysics's switches (see the file comment).
   const float rdotw = q.dx * frx + q.dy * fry + q.dz * frz;
+  t.cuts = false;
+  t.ddt = 0.f;
+  if constexpr (M == DiffusionMode::molteni) {
+    t.cuts = Mdbc ? false : q.bj;
+    const float d = k.diff.molteni(q.rhoi, q.rhoj, q.mj, rdotw, q.r2);
+    t.ddt = t.cuts ? 0.f : d;
+  } else if constexpr (M == DiffusionMode::fourtakas || M == DiffusionMode::fourtakas_full) {
+    if constexpr (M == DiffusionMode::fourtakas) t.cuts = q.bj;
+    const float drho_h =
+        SeriesOnly ? k.diff.hydrostatic_series(q.dz) : k.diff.hydrostatic_difference(q.dz);
+    const float d = k.diff.fourtakas_with(q.rhoi, q.rhoj, q.mj, drho_h, rdotw, q.r2);
+    t.ddt = q.bj ? 0.f : d;
+  }
+  return t;
+}
+
+/// Sums terms t of one neighbour into s.
+WAVETANK_HD inline void accumulate(const FluidPairTerms& t, PairSums& s) {
+  s.acx += t.ax;
+  s.acy += t.ay;
+  s.acz += t.az;
+  s.arc += t.arc;
+  s.ddt_sum += t.ddt;
+  s.vmax = t.vdt > s.vmax ? t.vdt : s.vmax;
+  s.ddt_on = s.ddt_on && !t.cuts;
+}
+
+/// Adds neighbour j to fluid particle i (momentum, continuity, diffusion, viscous dt).
+WAVETANK_HD inline void add_fluid_pair(const PairConstants& k, const PairView& q, PairSums& s) {
   switch (k.ddt) {
+    case DiffusionMode::none:
+      accumulate(fluid_pair_terms<DiffusionMode::none, false>(k, q), s);
+      break;
     case DiffusionMode::molteni:
-      if (q.bj && !k.mdbc)
-        s.ddt_on = false;
+      if (k.mdbc)
+        accumulate(fluid_pair_terms<DiffusionMode::molteni, true>(k, q), s);
       else
-        s.ddt_sum += k.diff.molteni(q.rhoi, q.rhoj, q.mj, rdotw, q.r2);
+        accumulate(fluid_pair_terms<DiffusionMode::molteni, false>(k, q), s);
       break;
     case DiffusionMode::fourtakas:
-      if (q.bj)
-        s.ddt_on = false;
-      else
-        s.ddt_sum += k.diff.fourtakas(q.rhoi, q.rhoj, q.mj, q.dz, rdotw, q.r2);
+      accumulate(fluid_pair_terms<DiffusionMode::fourtakas, false>(k, q), s);
       break;
     case DiffusionMode::fourtakas_full:
-      if (!q.bj) s.ddt_sum += k.diff.fourtakas(q.rhoi, q.rhoj, q.mj, q.dz, rdotw, q.r2);
-      break;
-    case DiffusionMode::none:
+      accumulate(fluid_pair_terms<DiffusionMode::fourtakas_full, false>(k, q), s);
       break;
   }
 }

@@ -19,9 +19,10 @@ struct MonaghanViscosity {
   /// Pi_ij [m^5/(kg s^2)] from dot = v_ij . r_ij [m^2/s], dot_rr2 = dot / (r^2 + eta^2) [1/s]
   /// and the densities [kg/m^3]; 0 for separating pairs.
   WAVETANK_HD Real pi(Real dot, Real dot_rr2, Real rho_i, Real rho_j) const {
-    if (dot >= Real(0)) return Real(0);
+    // A select rather than an early return, so that pair loops vectorise.
     const Real mu = h * dot_rr2;
-    return -alpha * cbar * mu / (Real(0.5) * (rho_i + rho_j));
+    const Real v = -alpha * cbar * mu / (Real(0.5) * (rho_i + rho_j));
+    return dot < Real(0) ? v : Real(0);
   }
 };
 
