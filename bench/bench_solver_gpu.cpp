@@ -216,10 +216,12 @@ int main(int argc, char** argv) {
           static_cast<unsigned long long>(r.diagnostics.excluded()), r.outputs);
       return 0;
     }
-    // The default options (CudaOptions{}: lanes 1, exact, whole cell block) first and last
-    // (the run's spread), then lanes x exact/fast-math with and without the trimmed ranges
-    // at the default cells (1.1 h searched two deep), then other cells, blocks and no graph.
-    const Variant v2[] = {{"default", 1, false, 0, 128, true, false},
+    // The first defaults (a36daa6: lanes 1, exact, whole cell block) first and last (the
+    // run's spread), then the present defaults (CudaOptions{}: automatic lanes, fast-math,
+    // trimmed), lanes x exact/fast-math with and without the trimmed ranges at the default
+    // cells (1.1 h searched two deep), then other cells, blocks and no graph.
+    const Variant v2[] = {{"baseline (l1 exact whole)", 1, false, 0, 128, true, false},
+                          {"default (auto fast trim)", 0, true, 0, 128, true},
                           {"lanes4 exact no-trim", 4, false, 0, 128, true, false},
                           {"lanes8 exact no-trim", 8, false, 0, 128, true, false},
                           {"lanes8 fast no-trim", 8, true, 0, 128, true, false},
@@ -235,15 +237,16 @@ int main(int argc, char** argv) {
                           {"lanes8 fast reach1 trim", 8, true, 1, 128, true},
                           {"lanes8 fast reach3 trim", 8, true, 3, 128, true},
                           {"lanes8 fast no-graph trim", 8, true, 0, 128, false},
-                          {"default again", 1, false, 0, 128, true, false}};
-    const Variant v3[] = {{"default", 1, false, 0, 128, true, false},
+                          {"baseline again", 1, false, 0, 128, true, false}};
+    const Variant v3[] = {{"baseline (l1 exact whole)", 1, false, 0, 128, true, false},
+                          {"default (auto fast trim)", 0, true, 0, 128, true},
                           {"lanes1 fast no-trim", 1, true, 0, 128, true, false},
                           {"lanes4 exact no-trim", 4, false, 0, 128, true, false},
                           {"lanes1 exact trim", 1, false, 0, 128, true},
                           {"lanes1 fast trim", 1, true, 0, 128, true},
                           {"lanes2 fast trim", 2, true, 0, 128, true},
                           {"lanes4 fast trim", 4, true, 0, 128, true},
-                          {"default again", 1, false, 0, 128, true, false}};
+                          {"baseline again", 1, false, 0, 128, true, false}};
     if (!case_only) {
       FlumeSpec fs;
       fs.dp = 0.002;
@@ -272,7 +275,7 @@ int main(int argc, char** argv) {
         sweep("flume3d_w0.05_dp0.002", f5, 3, quick ? 20 : 60, v3, sizeof v3 / sizeof v3[0]);
         if (full3d) {
           const Case f20 = extrude(f2, 0.2);
-          const Variant vf[] = {{"default", 1, false, 0, 128, true, false}};
+          const Variant vf[] = {{"baseline (l1 exact whole)", 1, false, 0, 128, true, false}};
           sweep("flume3d_w0.20_dp0.002", f20, 3, quick ? 20 : 40, vf, 1);
         }
       }
@@ -283,8 +286,8 @@ int main(int argc, char** argv) {
       std::printf("case %s: %zu particles, read in %.1f s\n", case_xml.c_str(), c.particles.size(),
                   seconds(t0));
       std::fflush(stdout);
-      const Variant vc[] = {{"default", 1, false, 0, 128, true, false},
-                            {"lanes1 fast trim", 1, true, 0, 128, true},
+      const Variant vc[] = {{"default (auto fast trim)", 0, true, 0, 128, true},
+                            {"baseline (l1 exact whole)", 1, false, 0, 128, true, false},
                             {"lanes4 fast trim", 4, true, 0, 128, true}};
       sweep("case", c, case_warmup, case_steps, vc, quick ? 1 : sizeof vc / sizeof vc[0]);
     }

@@ -286,11 +286,12 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   const int n = int(s.size());
   Params& p = m.p;
   p.n = n;
-  // Threads per particle: enough threads to fill the device (about 2^20), at most 8.
+  // Threads per particle: enough threads to fill the device (about 2^18: measured on an
+  // H100, 4 lanes beat 8 on the 80k-particle 2D flume and 1 beats 2 at 2.1M), at most 8.
   m.lanes = options.lanes;
   if (m.lanes == 0) {
     m.lanes = 1;
-    while (m.lanes < 8 && std::int64_t(n) * m.lanes < (std::int64_t(1) << 20)) m.lanes *= 2;
+    while (m.lanes < 8 && std::int64_t(n) * m.lanes < (std::int64_t(1) << 18)) m.lanes *= 2;
   }
   p.two_d = c.two_d;
   p.mdbc = pr.boundary == BoundaryMethod::mdbc;

@@ -41,20 +41,22 @@ struct CudaOptions {
   /// (3x3(x3) block), 2 = cells of 1.1h (5x5(x5) block: fewer candidates outside the
   /// support, more ranges), 3 = cells of 0.73h.
   int cell_reach = 0;
-  // The defaults below are the configuration measured on an H100 (bench/RESULTS.md, commit
-  // a36daa6). lanes > 1, fast_math and trim_ranges are built and covered by the gpu tests,
-  // but no GPU could be obtained to time them (2026-12-13): they become the defaults once
-  // bench/gpu_session.sh shows them faster and the gpu tests pass.
+  // The defaults below are the fastest configuration measured on an H100 (bench/RESULTS.md,
+  // "CUDA backend, second session", commit 2a1632e): 2D flume at 80k particles 5.47 -> 4.56
+  // ns per particle-step (4 lanes, fast-math, trimmed), the seed's 3D flume at 6.7M 21.2 ->
+  // 13.5 (1 lane, fast-math, trimmed), the CPU-vs-GPU tests passing with each.
   /// Threads per particle in the interaction pass (power of two <= 32); 0: automatic (more
-  /// lanes for small cases, up to 8, so that about 2^20 threads run).
-  int lanes = 1;
+  /// lanes for small cases, up to 8, so that about 2^18 threads run: 4 for the 80k-particle
+  /// 2D flume, 1 from 262k particles on).
+  int lanes = 0;
   /// The interaction pass compiled with --use_fast_math (approximate division and square
-  /// root in the pair loop); false: IEEE float division and square root.
-  bool fast_math = false;
+  /// root in the pair loop, as DualSPHysics builds its GPU code); false: IEEE float division
+  /// and square root.
+  bool fast_math = true;
   /// Skip the candidate rows and cells that lie entirely outside the support of a particle
   /// (the same neighbours, the same sums; on random particles 43 % fewer candidates in 3D,
   /// 24 % in 2D, with no neighbour missed: a host emulation against brute force).
-  bool trim_ranges = false;
+  bool trim_ranges = true;
 };
 
 /// One gauge's reading on the device: swl and maxz give value[2] = surface z [m] and the
