@@ -16,7 +16,7 @@ namespace wavetank::solver {
 
 namespace {
 constexpr char kMagic[8] = {'W', 'T', 'S', 'I', 'M', 'C', 'K', '1'};
-constexpr std::uint32_t kVersion = 2;  // 2: floating bodies and mooring lines
+constexpr std::uint32_t kVersion = 3;  // 2: floating bodies and mooring lines; 3: DtMin streak
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -75,6 +75,7 @@ void Simulation::save(std::ostream& out) const {
   w.put(dt_next_);
   w.put(diag_.steps);
   w.put(diag_.dt_min_hits);
+  w.put(diag_.dt_min_streak);
   w.put(diag_.excluded_position);
   w.put(diag_.excluded_density);
   w.put(diag_.excluded_nan);
@@ -125,6 +126,7 @@ void Simulation::load(std::istream& in) {
   dt_next_ = r.get<double>();
   diag_.steps = r.get<std::uint64_t>();
   diag_.dt_min_hits = r.get<std::uint64_t>();
+  diag_.dt_min_streak = r.get<std::uint64_t>();
   diag_.excluded_position = r.get<std::uint64_t>();
   diag_.excluded_density = r.get<std::uint64_t>();
   diag_.excluded_nan = r.get<std::uint64_t>();

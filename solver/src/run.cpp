@@ -15,6 +15,7 @@
 
 #include "wavetank/solver/gauges.hpp"
 #include "wavetank/solver/io/body_series.hpp"
+#include "wavetank/solver/io/excluded_series.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/physics/eos.hpp"
@@ -266,6 +267,7 @@ RunResult run_case(const Case& c, const RunOptions& o) {
   fs::create_directories(o.out);
   const fs::path gfile = o.out / "gauges.csv", pfile = o.out / "probes.csv";
   const fs::path bfile = o.out / "bodies.csv", mfile = o.out / "mooring.csv";
+  const fs::path xfile = o.out / "excluded.csv";
   const FloatingBodies& bodies = sim.bodies();
   const bool with_bodies = !bodies.empty(), with_lines = bodies.moorings() != nullptr;
   Schedule sch;
@@ -275,7 +277,13 @@ RunResult run_case(const Case& c, const RunOptions& o) {
     truncate_csv(pfile, sim.time());
     if (with_bodies) truncate_csv(bfile, sim.time());
     if (with_lines) truncate_csv(mfile, sim.time());
+    // Rows up to the checkpoint are the particles it no longer holds: keep them, as gauges.csv.
+    if (fs::exists(xfile))
+      truncate_csv(xfile, sim.time());
+    else
+      std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
   } else {
+    std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
     std::ofstream(gfile, std::ios::trunc) << gauge_header(se, two_d) << '\n';
     std::ofstream(pfile, std::ios::trunc) << probe_header(se, two_d) << '\n';
     if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(bodies) << '\n';
@@ -289,6 +297,16 @@ RunResult run_case(const Case& c, const RunOptions& o) {
   if (with_lines) mout.open(mfile, std::ios::app);
   if ((with_bodies && !bout) || (with_lines && !mout))
     throw std::runtime_error("run: cannot write " + bfile.string());
+  std::ofstream xout(xfile, std::ios::app);
+  if (!xout) throw std::runtime_error("run: cannot write " + xfile.string());
+  // Excluded particles after every step, flushed at once: they are few, and a run that stops
+  // or is killed then keeps every one it excluded.
+  auto record_excluded = [&] {
+    const auto rows = sim.take_excluded();
+    if (rows.empty()) return;
+    io::write_excluded_rows(xout, rows);
+    xout.flush();
+  };
   gout.precision(9);
   pout.precision(9);
   bout.precision(9);
@@ -360,8 +378,9 @@ RunResult run_case(const Case& c, const RunOptions& o) {
   try {
     while (sim.time() < t_end - 1e-12) {
       sim.step();
+      record_excluded();
       measure(sim.time() >= sch.next_out - 1e-12);
-      if ((with_bodies && !bout) || (with_lines && !mout) || !gout || !pout) {
+      if ((with_bodies && !bout) || (with_lines && !mout) || !gout || !pout || !xout) {
         const std::string why = "run: writing the series in " + o.out.string() +
                                 " failed at t = " + num(sim.time()) + " s (" +
                                 std::strerror(errno) +
@@ -403,6 +422,7 @@ RunResult run_case(const Case& c, const RunOptions& o) {
       }
     }
   } catch (const SimulationError& e) {
+    record_excluded();  // a PartsOutMax stop: the step's exclusions, the last one named
     checkpoint();
     const std::string why = std::string(e.what()) + "; outputs written, last checkpoint " +
                             (o.out / "checkpoint.bin").string() + " at t = " + num(sim.time()) +
@@ -424,7 +444,7 @@ RunResult run_case(const Case& c, const RunOptions& o) {
                            " steps had their dt raised to DtMin");
   if (res.diagnostics.excluded() > 0)
     res.warnings.push_back(std::to_string(res.diagnostics.excluded()) +
-                           " fluid particles were excluded");
+                           " fluid particles were excluded (each in " + xfile.string() + ")");
   return res;
 }
 

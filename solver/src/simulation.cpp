@@ -167,13 +167,11 @@ double Simulation::step() {
   damping(cor);          // 6. damping zones
   move_boundaries({t_ + dt, dt, Stage::corrector});
   check_state_finite();  // NaN: back to the step's start, stop
-  // 7c. next dt: the smaller of both passes' estimates, never below DtMin.
-  double dtn = std::min(dt_from(ep), dt_from(ec));
-  if (dtn < dt_min_) {
-    dtn = dt_min_;
-    ++diag_.dt_min_hits;
-  }
-  dt_next_ = dtn;
+  // 7c. next dt: the smaller of both passes' estimates, never below DtMin (DualSPHysics
+  // clamps it and counts: check_dt_collapse).
+  const double dt_p = dt_from(ep), dt_c = dt_from(ec);
+  const double estimate = std::min(dt_p, dt_c);
+  dt_next_ = std::max(estimate, dt_min_);
   t_ += dt;
   ++diag_.steps;
   diag_.last_dt = dt;
@@ -187,6 +185,7 @@ double Simulation::step() {
     d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
   }
   if (d2 > cell_margin_ * cell_margin_) sort_into_cells();
+  check_dt_collapse(estimate, dt_p <= dt_c ? ep : ec);  // may stop, the step complete
   return dt;
 }
 
@@ -197,58 +196,6 @@ void Simulation::wrap_periodic() {
     const double f = (s_.y[i] - period_lo_) / period_y_;
     if (f < 0.0 || f >= 1.0) s_.y[i] -= period_y_ * std::floor(f);
   }
-}
-
-void Simulation::check_state_finite() {
-  for (std::size_t i = 0; i < s_.size(); ++i) {
-    const bool finite = std::isfinite(s_.x[i]) && std::isfinite(s_.y[i]) &&
-                        std::isfinite(s_.z[i]) && std::isfinite(s_.vx[i]) &&
-                        std::isfinite(s_.vy[i]) && std::isfinite(s_.vz[i]) &&
-                        std::isfinite(s_.rho[i]);
-    if (!finite) {
-      const std::uint32_t id = s_.id[i];
-      restore_step_start();
-      throw SimulationError("instability: particle " + std::to_string(id) +
-                            " has a non-finite state (NaN) after the step from t = " + fmt_t(t_) +
-                            " s (step " + std::to_string(diag_.steps + 1) + ")");
-    }
-  }
-}
-
-void Simulation::exclude_particles() {
-  const auto& p = case_.parameters;
-  const std::size_t n = s_.size();
-  std::vector<std::uint8_t> keep(n, 1);
-  std::size_t removed = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s_.kind[i] != ParticleKind::fluid) continue;
-    bool out = s_.x[i] < dom_lo_[0] || s_.x[i] > dom_hi_[0] || s_.z[i] < dom_lo_[2] ||
-               s_.z[i] > dom_hi_[2];
-    if (!case_.two_d && !(period_y_ > 0.0))
-      out = out || s_.y[i] < dom_lo_[1] || s_.y[i] > dom_hi_[1];
-    if (out) {
-      keep[i] = 0;
-      ++diag_.excluded_position;
-      ++removed;
-    } else if (s_.rho[i] < p.rho_out_min || s_.rho[i] > p.rho_out_max) {
-      keep[i] = 0;
-      ++diag_.excluded_density;
-      ++removed;
-    }
-  }
-  if (removed) {
-    s_.compact(keep);
-    cells_stale_ = true;
-    sort_into_cells();
-  }
-  const double allowed = p.parts_out_max * double(diag_.initial_fluid);
-  if (double(diag_.excluded()) > allowed)
-    throw SimulationError("PartsOutMax: " + std::to_string(diag_.excluded()) + " of " +
-                          std::to_string(diag_.initial_fluid) + " fluid particles excluded (" +
-                          std::to_string(diag_.excluded_position) + " out of the domain, " +
-                          std::to_string(diag_.excluded_density) +
-                          " out of [RhopOutMin, RhopOutMax]) at t = " + fmt_t(t_) +
-                          " s, more than PartsOutMax = " + std::to_string(p.parts_out_max));
 }
 
 }  // namespace wavetank::solver

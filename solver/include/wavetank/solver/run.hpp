@@ -4,6 +4,8 @@
 //   probes.csv   t [s], then per velocity probe u, (v,) w and the interval's peak speed [m/s]
 //   bodies.csv   floating bodies (io/body_series.hpp), when the case has floatings
 //   mooring.csv  mooring line end tensions and their peaks per interval, with moorings
+//   excluded.csv every fluid particle excluded (out of the domain or density range): when,
+//                which, why, and its state (io/excluded_series.hpp); rows flushed at once
 //   snapshots/part_NNNN.vtu   the particles every TimeOut (ParaView)
 //   checkpoint.bin            restart file (every `checkpoint_minutes` of wall time, at exit
 //                             and before stopping on an error)

@@ -38,10 +38,45 @@ struct SimulationError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Why a fluid particle was excluded (DualSPHysics's PartOut record, JSphCpu::RunCellDivide:
+/// out of the domain, or density out of [RhopOutMin, RhopOutMax]).
+enum class ExclusionReason : std::uint8_t { position, density };
+const char* to_string(ExclusionReason r);  ///< "position" or "density"
+
+/// One excluded fluid particle as it was when excluded: what OUT/excluded.csv holds.
+struct ExcludedParticle {
+  double t = 0.0;          ///< end of the step that excluded it [s]
+  std::uint64_t step = 0;  ///< that step's number (the first step is 1)
+  std::uint32_t id = 0;    ///< the particle's id (its index in the case)
+  ExclusionReason reason = ExclusionReason::position;
+  Vec3 x{};          ///< position [m]
+  Vec3 v{};          ///< velocity [m/s]
+  double rho = 0.0;  ///< density [kg/m^3]
+};
+
+/// The dt-collapse stop (issue 8; Simulation::check_dt_collapse). DualSPHysics
+/// (JSphCpu::DtVariable) raises a dt estimate below DtMin to DtMin, counts it (DtModif) and
+/// warns at the 1st, 10th, 100th ... such step, but never stops on it; it stops only on a NaN
+/// or infinite dt. We keep that clamping, and stop where a clamped run can no longer be
+/// trusted, on either of two rules:
+///  1. The estimate stays below DtMin over consecutive steps spanning more than
+///     kDtCollapseSpan * h / c0 of simulated time. A transient that clamps dt (two particles
+///     meeting, a slam on a wall) is a pressure pulse that leaves the kernel support (2h) at
+///     the speed of sound, i.e. within 2 h / c0; an estimate still below DtMin after that is a
+///     state, not a transient: the run is being integrated by DtMin instead of its CFL limit.
+///     (At DualSPHysics's default DtMin = 0.05 h / c0 that is 40 clamped steps in a row.)
+///  2. The estimate falls below CFLnumber * DtMin: the clamped step DtMin is then longer than
+///     the stability bound min(dt_f, dt_cv) itself (the estimate without its safety factor
+///     CFLnumber), so the step about to be taken is outside the scheme's stability limit. At
+///     DtMin = 0.05 h / c0 that needs |a| > 400 c0^2 / h or a speed above 2 c0: a blow-up.
+/// Neither applies to DtFixed (the dt is the user's, not the flow's).
+inline constexpr double kDtCollapseSpan = 2.0;  ///< rule 1, in units of h / c0 [-]
+
 /// Counters and extrema of the run so far.
 struct Diagnostics {
   std::uint64_t steps = 0;
-  std::uint64_t dt_min_hits = 0;        ///< steps whose dt was raised to DtMin
+  std::uint64_t dt_min_hits = 0;        ///< steps whose next dt was raised to DtMin
+  std::uint64_t dt_min_streak = 0;      ///< consecutive steps, up to the last, raised to DtMin
   std::uint64_t excluded_position = 0;  ///< fluid particles that left the domain
   std::uint64_t excluded_density = 0;   ///< fluid particles outside [RhopOutMin, RhopOutMax]
   std::uint64_t excluded_nan = 0;       ///< fluid particles whose state became non-finite
@@ -78,6 +113,10 @@ class Simulation {
   FloatingBodies& bodies() { return bodies_; }
   int threads() const { return options_.threads; }
 
+  /// The fluid particles excluded since the last call, in the order excluded (the run writes
+  /// them to excluded.csv after every step); clears the list.
+  std::vector<ExcludedParticle> take_excluded();
+
   /// Checkpoint: the complete dynamic state, so that a restored run continues bitwise.
   void save(std::ostream& out) const;
   void load(std::istream& in);
@@ -102,8 +141,12 @@ class Simulation {
   void wrap_periodic();
   /// reads x; writes v of fluid particles in damping zones.
   void damping(const StepContext& ctx);
-  /// reads x, rho; removes excluded fluid particles; throws past PartsOutMax.
+  /// reads x, v, rho; removes excluded fluid particles and records them (take_excluded);
+  /// throws past PartsOutMax, naming the last one excluded.
   void exclude_particles();
+  /// reads the next dt's estimate and the state; counts clamped steps; throws when dt
+  /// collapses (kDtCollapseSpan), naming the particle that set the estimate.
+  void check_dt_collapse(double estimate, const PassExtrema& e);
   /// DualSPHysics's variable dt from the reductions of a pass [s].
   double dt_from(const PassExtrema& e) const;
 
@@ -126,6 +169,7 @@ class Simulation {
   double period_lo_ = 0.0;    ///< periodic y: lower end of the period [m]
   std::array<double, 3> dom_lo_{}, dom_hi_{};
   Diagnostics diag_;
+  std::vector<ExcludedParticle> excluded_;  ///< since the last take_excluded()
 };
 
 }  // namespace wavetank::solver
