@@ -126,8 +126,8 @@ void run_run(const RunCliOptions& o) {
   fmt::print("run: {} to t = {:.4f} s in {} steps, {:.1f} s wall ({:.0f} ns per particle-step)\n",
              c.name, r.t_end, r.steps, r.wall_seconds, nsps);
   fmt::print(
-      "  outputs in {}: gauges.csv, probes.csv, snapshots/, checkpoint.bin, run_status.json\n",
-      ro.out.string());
+      "  outputs in {}: gauges.csv, probes.csv, {}snapshots/, checkpoint.bin, run_status.json\n",
+      ro.out.string(), o.device == "cuda" ? "" : "excluded.csv, ");
 }
 }  // namespace
 
