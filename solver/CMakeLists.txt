@@ -13,9 +13,10 @@ if(WAVETANK_SOLVER_SOURCES)
   target_include_directories(wavetank_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wavetank_solver PUBLIC wavetank::wavetheory
                         PRIVATE pugixml::pugixml fmt::fmt OpenMP::OpenMP_CXX)
-  # The pair pass is written to vectorise (cpu/interaction.cpp); the machine's own vector
-  # width (AVX2 / AVX-512 with gathers) is what makes that pay. Only that file, so that the
-  # rest of the build stays portable; WAVETANK_NATIVE=OFF for a binary to copy elsewhere.
+  # The pair pass is written to vectorise (cpu/interaction.cpp, cpu/candidates.hpp); the
+  # machine's own vector width (AVX2 / AVX-512) is what makes that pay. Only that file, so
+  # that the rest of the build stays portable; WAVETANK_NATIVE=OFF for a binary to copy
+  # elsewhere.
   # -fno-math-errno: sqrt without the errno branch, without which no pair loop vectorises.
   set(WAVETANK_PAIR_FLAGS -fno-math-errno)
   include(CheckCXXCompilerFlag)

@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "cpu/candidates.hpp"
 #include "cpu/pass_data.hpp"
 #include "wavetank/solver/physics/density_diffusion.hpp"
 #include "wavetank/solver/physics/eos.hpp"
@@ -67,31 +68,32 @@ struct PassConstants {
 
 /// One thread's list of the neighbours of the particle at hand (grown, never shrunk).
 struct NeighbourList {
-  std::vector<std::uint32_t> j;
-  std::vector<float> dx, dy, dz, r2;  ///< x_i - x_j [m], |x_i - x_j|^2 [m^2]
+  std::vector<std::uint32_t> j;  ///< neighbour indices
+  std::vector<float> sy;         ///< 3D: the periodic image's y shift of each [m]
   void fit(std::size_t n) {
+    n += kListSlack;  // compress_row's full-width stores
     if (j.size() >= n) return;
-    for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(n);
     j.resize(n);
+    sy.resize(n);
   }
 };
 
 /// The pass's arrays and one neighbour list, for the pair view of list entry a.
 struct NeighbourArrays {
-  const float *vx, *vy, *vz, *rho, *inv_rho, *press, *mass;
+  const float *px, *py, *pz, *vx, *vy, *vz, *rho, *inv_rho, *press, *mass;
   const std::int32_t* bound;
   const std::uint32_t* j;
-  const float *dx, *dy, *dz, *r2;
+  const float* sy;
 
   template <int D, class Kernel>
-  physics::PairView view(const Kernel& kernel, int a, float vxi, float vyi, float vzi, float rhoi,
-                         float irhoi, float pi) const {
+  physics::PairView view(const Kernel& kernel, int a, float xi, float yi, float zi, float vxi,
+                         float vyi, float vzi, float rhoi, float irhoi, float pi) const {
     const std::uint32_t n = j[a];
     physics::PairView q;
-    q.dx = dx[a];
-    q.dy = dy[a];
-    q.dz = dz[a];
-    q.r2 = r2[a];
+    q.dx = xi - px[n];
+    q.dy = D == 3 ? yi - (py[n] + sy[a]) : 0.f;
+    q.dz = zi - pz[n];
+    q.r2 = q.dx * q.dx + q.dy * q.dy + q.dz * q.dz;
     q.fac = kernel.f_inside(std::sqrt(q.r2));
     q.dvx = vxi - vx[n];
     q.dvy = D == 3 ? vyi - vy[n] : 0.f;
@@ -111,31 +113,35 @@ struct NeighbourArrays {
 /// The sums of the pair terms of a fluid particle over its neighbour list.
 struct ListSums {
   float ax, ay, az, arc, ddt, vmax;
-  int cut;  ///< 1 where a neighbour switched the density diffusion off
+  float dz_max;  ///< largest |z_i - z_j| in the list [m]
+  int cut;       ///< 1 where a neighbour switched the density diffusion off
 };
 
-/// The vectorised loop over a neighbour list (every |ddtgz dz| within the series' range): a
-/// function of its own, so that the arrays' addresses are plain arguments the vectoriser
-/// can keep in registers (inside the OpenMP region they are reloaded and nothing vectorises).
+/// The vectorised loop over a neighbour list, with the series form of Fourtakas's
+/// hydrostatic term (the caller checks dz_max against its range): a function of its own, so
+/// that the arrays' addresses are plain arguments the vectoriser can keep in registers
+/// (inside the OpenMP region they are reloaded and nothing vectorises).
 template <int D, physics::DiffusionMode M, bool Mdbc, class Kernel>
 [[gnu::noinline]] ListSums list_sums(const physics::PairConstants& pc, const Kernel kernel,
-                                     const NeighbourArrays f, int m, float vxi, float vyi,
-                                     float vzi, float rhoi, float irhoi, float pi) {
-  float ax = 0.f, ay = 0.f, az = 0.f, arc = 0.f, ddt = 0.f, vmax = 0.f;
+                                     const NeighbourArrays f, int m, float xi, float yi, float zi,
+                                     float vxi, float vyi, float vzi, float rhoi, float irhoi,
+                                     float pi) {
+  float ax = 0.f, ay = 0.f, az = 0.f, arc = 0.f, ddt = 0.f, vmax = 0.f, dzm = 0.f;
   int cut = 0;
-#pragma omp simd reduction(+ : ax, ay, az, arc, ddt) reduction(max : vmax, cut)
+#pragma omp simd reduction(+ : ax, ay, az, arc, ddt) reduction(max : vmax, dzm, cut)
   for (int a = 0; a < m; ++a) {
-    const physics::FluidPairTerms t = physics::fluid_pair_terms<M, Mdbc, true>(
-        pc, f.view<D>(kernel, a, vxi, vyi, vzi, rhoi, irhoi, pi));
+    const physics::PairView q = f.view<D>(kernel, a, xi, yi, zi, vxi, vyi, vzi, rhoi, irhoi, pi);
+    const physics::FluidPairTerms t = physics::fluid_pair_terms<M, Mdbc, true>(pc, q);
     ax += t.ax;
     ay += t.ay;
     az += t.az;
     arc += t.arc;
     ddt += t.ddt;
     vmax = std::max(vmax, t.vdt);
+    dzm = std::max(dzm, std::abs(q.dz));
     cut = std::max(cut, t.cuts ? 1 : 0);
   }
-  return {ax, ay, az, arc, ddt, vmax, cut};
+  return {ax, ay, az, arc, ddt, vmax, dzm, cut};
 }
 
 template <int D, physics::DiffusionMode M, class Kernel>
@@ -234,58 +240,39 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
       visc_max = std::max(visc_max, double(ps.vmax));
       continue;
     }
-    // First the candidates within the support, compacted into this thread's list (a
-    // branch-free append), then the pair terms over the list in one vectorised loop:
-    // momentum, viscosity, continuity, density diffusion (physics/sph_pair.hpp). The sums'
-    // order depends on the list alone, so results do not depend on the thread count.
+    // First the candidates inside the support, as a list (candidates.hpp), then the pair
+    // terms over the list in one vectorised loop: momentum, viscosity, continuity, density
+    // diffusion (physics/sph_pair.hpp). The sums' order depends on the list alone, so
+    // results do not depend on the thread count.
     std::uint32_t cand = 0;
     for (int r = 0; r < nr; ++r) cand += re[r] - rb[r];
     nl.fit(cand);
     std::uint32_t* lj = nl.j.data();
-    float* ldx = nl.dx.data();
-    float* ldy = nl.dy.data();
-    float* ldz = nl.dz.data();
-    float* lr2 = nl.r2.data();
+    float* lsy = nl.sy.data();
     int m = 0;
-    float dz_max = 0.f;
     for (int r = 0; r < nr; ++r) {
-      const float shy = sh[r];
-      for (std::uint32_t j = rb[r]; j < re[r]; ++j) {
-        const float dx = xi - px[j], dz = zi - pz[j];
-        const float dy = D == 3 ? yi - (py[j] + shy) : 0.f;
-        const float r2 = dx * dx + dy * dy + dz * dz;
-        lj[m] = j;
-        ldx[m] = dx;
-        ldy[m] = dy;
-        ldz[m] = dz;
-        lr2[m] = r2;
-        const bool in = r2 < k.support2 && r2 >= 1e-18f;
-        dz_max = in ? std::max(dz_max, std::abs(dz)) : dz_max;
-        m += in ? 1 : 0;
-      }
+      const int m0 = m;
+      m = compress_row<D>(px, py, pz, rb[r], re[r], xi, yi - sh[r], zi, k.support2, lj, m);
+      if constexpr (D == 3)
+        for (int a = m0; a < m; ++a) lsy[a] = sh[r];
     }
-    const NeighbourArrays arrays{vx,    vy, vz,  rho, inv_rho, press, mass,
-                                 bound, lj, ldx, ldy, ldz,     lr2};
-    float sax = 0.f, say = 0.f, saz = 0.f, sarc = 0.f, sddt = 0.f, svmax = 0.f;
-    int cut = 0;
+    const NeighbourArrays arrays{px, py, pz, vx, vy, vz, rho, inv_rho, press, mass, bound, lj, lsy};
+    const ListSums t = k.mdbc ? list_sums<D, M, true>(pc, kernel, arrays, m, xi, yi, zi, vxi, vyi,
+                                                      vzi, rhoi, irhoi, pi)
+                              : list_sums<D, M, false>(pc, kernel, arrays, m, xi, yi, zi, vxi, vyi,
+                                                       vzi, rhoi, irhoi, pi);
+    float sax = t.ax, say = t.ay, saz = t.az, sarc = t.arc, sddt = t.ddt, svmax = t.vmax;
+    int cut = t.cut;
     // Fourtakas's hydrostatic term takes pow beyond the series' range (large h or dz):
-    // such particles (none in a usual flume) go through the same terms without the series.
-    const bool series =
-        float(k.diff.ddtgz) * dz_max < float(physics::DensityDiffusionEval<float>::kSeriesLimit);
-    if (series) {
-      const ListSums t =
-          k.mdbc ? list_sums<D, M, true>(pc, kernel, arrays, m, vxi, vyi, vzi, rhoi, irhoi, pi)
-                 : list_sums<D, M, false>(pc, kernel, arrays, m, vxi, vyi, vzi, rhoi, irhoi, pi);
-      sax = t.ax;
-      say = t.ay;
-      saz = t.az;
-      sarc = t.arc;
-      sddt = t.ddt;
-      svmax = t.vmax;
-      cut = t.cut;
-    } else {
+    // such particles (none in a usual flume) are summed again without the series.
+    if (M != physics::DiffusionMode::none && M != physics::DiffusionMode::molteni &&
+        !(float(k.diff.ddtgz) * t.dz_max <
+          float(physics::DensityDiffusionEval<float>::kSeriesLimit))) {
+      sax = say = saz = sarc = sddt = svmax = 0.f;
+      cut = 0;
       for (int a = 0; a < m; ++a)
-        physics::add_fluid_pair(pc, arrays.view<D>(kernel, a, vxi, vyi, vzi, rhoi, irhoi, pi), ps);
+        physics::add_fluid_pair(
+            pc, arrays.view<D>(kernel, a, xi, yi, zi, vxi, vyi, vzi, rhoi, irhoi, pi), ps);
     }
     ps.acx += sax;
     ps.acy += say;
