@@ -9,6 +9,7 @@
 // acceleration it is CFL h / max(c0, 10 |v|max). The expectations below come from that, from
 // straight-line motion to the domain's edge, and from the rules documented in simulation.hpp.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -76,7 +77,9 @@ void launch(Case& c, std::size_t id, double x0, double v) {
 double estimate(double v) { return kCfl * kH / std::max(kC0, 10.0 * v); }
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) / ("wavetank_faults_" + name);
+  // The process id: two builds' test runs at once (release, sanitizers) never share a folder.
+  const fs::path d =
+      fs::path(testing::TempDir()) / ("wavetank_faults_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   return d;
 }
