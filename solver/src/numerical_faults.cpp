@@ -53,8 +53,9 @@ void Simulation::check_state_finite() {
 }
 
 void Simulation::exclude_particles() {
-  // DualSPHysics's exclusion (JSphCpu / JCellDivCpu: a fluid particle outside the domain or
-  // with a density outside [RhopOutMin, RhopOutMax] leaves the run), with its PartOut record.
+  // DualSPHysics.s exclusion (JCellDivCpu, JSph::AddParticlesOut: a fluid particle outside the
+  // domain or with a density outside [RhopOutMin, RhopOutMax] leaves the run), with its PartOut
+  // record.
   const auto& p = case_.parameters;
   const std::size_t n = s_.size();
   std::vector<std::uint8_t> keep(n, 1);

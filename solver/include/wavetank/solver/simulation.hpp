@@ -38,7 +38,7 @@ struct SimulationError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Why a fluid particle was excluded (DualSPHysics's PartOut record, JSphCpu::RunCellDivide:
+/// Why a fluid particle was excluded (DualSPHysics keeps each in JPartsOut, JSph::AddParticlesOut:
 /// out of the domain, or density out of [RhopOutMin, RhopOutMax]).
 enum class ExclusionReason : std::uint8_t { position, density };
 const char* to_string(ExclusionReason r);  ///< "position" or "density"
