@@ -53,7 +53,7 @@ void Simulation::check_state_finite() {
 }
 
 void Simulation::exclude_particles() {
-  // DualSPHysics.s exclusion (JCellDivCpu, JSph::AddParticlesOut: a fluid particle outside the
+  // DualSPHysics's exclusion (JCellDivCpu, JSph::AddParticlesOut: a fluid particle outside the
   // domain or with a density outside [RhopOutMin, RhopOutMax] leaves the run), with its PartOut
   // record.
   const auto& p = case_.parameters;
