@@ -24,8 +24,11 @@ ctest --test-dir build --output-on-failure -j "$jobs" --timeout 1800
 
 if [ "${WAVETANK_SKIP_SANITIZE:-0}" != "1" ]; then
   echo "== unit tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
+  # WAVETANK_NATIVE=OFF: the portable (non-AVX-512) paths of the CPU pair pass are the ones
+  # this build tests, the Release build above the machine's own.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWAVETANK_SANITIZE=ON \
-        -DWAVETANK_UNIT_TESTS_ONLY=ON -DWAVETANK_BUILD_BENCH=OFF -DWAVETANK_WITH_CUDA=OFF >/dev/null
+        -DWAVETANK_UNIT_TESTS_ONLY=ON -DWAVETANK_BUILD_BENCH=OFF -DWAVETANK_WITH_CUDA=OFF \
+        -DWAVETANK_NATIVE=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit --timeout 1800

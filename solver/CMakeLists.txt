@@ -13,10 +13,10 @@ if(WAVETANK_SOLVER_SOURCES)
   target_include_directories(wavetank_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wavetank_solver PUBLIC wavetank::wavetheory
                         PRIVATE pugixml::pugixml fmt::fmt OpenMP::OpenMP_CXX)
-  # The pair pass is written to vectorise (cpu/interaction.cpp, cpu/candidates.hpp); the
-  # machine's own vector width (AVX2 / AVX-512) is what makes that pay. Only that file, so
-  # that the rest of the build stays portable; WAVETANK_NATIVE=OFF for a binary to copy
-  # elsewhere.
+  # The pair and mDBC passes are written to vectorise (cpu/interaction.cpp, cpu/mdbc.cpp,
+  # cpu/candidates.hpp); the machine's own vector width (AVX2 / AVX-512) is what makes that
+  # pay. Only those files, so that the rest of the build stays portable; WAVETANK_NATIVE=OFF
+  # for a binary to copy elsewhere.
   # -fno-math-errno: sqrt without the errno branch, without which no pair loop vectorises.
   set(WAVETANK_PAIR_FLAGS -fno-math-errno)
   include(CheckCXXCompilerFlag)
@@ -25,6 +25,7 @@ if(WAVETANK_SOLVER_SOURCES)
     list(APPEND WAVETANK_PAIR_FLAGS -march=native)
   endif()
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpu/interaction.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/cpu/mdbc.cpp
                               PROPERTIES COMPILE_OPTIONS "${WAVETANK_PAIR_FLAGS}")
 else()
   add_library(wavetank_solver INTERFACE)

@@ -14,7 +14,10 @@
 // rho0, as DualSPHysics does for boundaries, so that walls never attract the fluid.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
+#include "cpu/candidates.hpp"
 #include "wavetank/solver/physics/kernels.hpp"
 #include "wavetank/solver/physics/mdbc.hpp"
 #include "wavetank/solver/simulation.hpp"
@@ -23,31 +26,102 @@ namespace wavetank::solver {
 
 namespace {
 
+/// One thread's list of the fluid neighbours of a ghost node (grown, never shrunk).
+struct GhostList {
+  std::vector<std::uint32_t> j;
+  std::vector<double> sy;  ///< 3D: the periodic image's y shift of each [m]
+  void fit(std::size_t n) {
+    n += cpu::kListSlack;
+    if (j.size() >= n) return;
+    j.resize(n);
+    sy.resize(n);
+  }
+};
+
+/// The sums of physics::MdbcSums<D>::add over the list, in one vectorised loop (named
+/// accumulators: GCC does not vectorise a reduction over the struct's arrays). With r =
+/// x_g - x_j, x_j - x_g = -r and grad W = F(r) r, in the (x, z[, y]) order of MdbcSums.
+template <int D, class Kernel>
+[[gnu::noinline]] physics::MdbcSums<D> ghost_sums(const Kernel kernel, int m,
+                                                  const std::uint32_t* lj, const double* lsy,
+                                                  const double* x, const double* y, const double* z,
+                                                  const double* rho, double gx, double gy,
+                                                  double gz, double mass) {
+  double a00 = 0, a01 = 0, a02 = 0, a03 = 0, a10 = 0, a11 = 0, a12 = 0, a13 = 0, a20 = 0;
+  double a21 = 0, a22 = 0, a23 = 0, a30 = 0, a31 = 0, a32 = 0, a33 = 0;
+  double b0 = 0, b1 = 0, b2 = 0, b3 = 0;
+#pragma omp simd reduction(+ : a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23, a30, \
+                               a31, a32, a33, b0, b1, b2, b3)
+  for (int k = 0; k < m; ++k) {
+    const std::uint32_t n = lj[k];
+    const double rx = gx - x[n], rz = gz - z[n];
+    const double ry = D == 3 ? gy - (y[n] + lsy[k]) : 0.0;
+    const float r = float(std::sqrt(rx * rx + ry * ry + rz * rz));
+    const double w = double(kernel.w_inside(r)), f = double(kernel.f_inside(r));
+    const double vol = mass / rho[n];  // m_j / rho_j [m^3]
+    const double d0 = -rx, d1 = -rz, g0 = f * rx, g1 = f * rz;
+    a00 += vol * w;
+    a01 += vol * d0 * w;
+    a02 += vol * d1 * w;
+    a10 += vol * g0;
+    a20 += vol * g1;
+    a11 += vol * d0 * g0;
+    a12 += vol * d1 * g0;
+    a21 += vol * d0 * g1;
+    a22 += vol * d1 * g1;
+    b0 += mass * w;
+    b1 += mass * g0;
+    b2 += mass * g1;
+    if constexpr (D == 3) {
+      const double d2 = -ry, g2 = f * ry;
+      a03 += vol * d2 * w;
+      a30 += vol * g2;
+      a13 += vol * d2 * g0;
+      a23 += vol * d2 * g1;
+      a31 += vol * d0 * g2;
+      a32 += vol * d1 * g2;
+      a33 += vol * d2 * g2;
+      b3 += mass * g2;
+    }
+  }
+  physics::MdbcSums<D> sums;
+  const double a[4][4] = {
+      {a00, a01, a02, a03}, {a10, a11, a12, a13}, {a20, a21, a22, a23}, {a30, a31, a32, a33}};
+  const double b[4] = {b0, b1, b2, b3};
+  for (int r = 0; r <= D; ++r) {
+    sums.b[r] = b[r];
+    for (int c = 0; c <= D; ++c) sums.a[r][c] = a[r][c];
+  }
+  return sums;
+}
+
 template <int D, class Kernel>
 void mdbc_pass(ParticleState& s, const CellList& cl, const Kernel& kernel, double mass_fluid,
                double rho0, int threads) {
   const long n = long(s.size());
   const double support2 = 4.0 * kernel.h * kernel.h;
+  const auto* kind = reinterpret_cast<const std::uint8_t*>(s.kind.data());
+  const auto fluid = std::uint8_t(ParticleKind::fluid);
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (long ii = 0; ii < n; ++ii) {
     const std::size_t i = std::size_t(ii);
     if (s.kind[i] == ParticleKind::fluid) continue;
     const double gx = s.x[i] + s.nx[i], gy = s.y[i] + s.ny[i], gz = s.z[i] + s.nz[i];
-    physics::MdbcSums<D> sums;  // physics/mdbc.hpp: the system, its solution, the fallbacks
+    // The fluid neighbours of the ghost node as a list (cpu/candidates.hpp), then their sums
+    // (physics/mdbc.hpp: the system, its solution, the fallbacks).
+    thread_local GhostList gl;
+    int m = 0;
     cl.for_each_range(gx, gy, gz, [&](std::uint32_t beg, std::uint32_t end, double sy) {
-      for (std::uint32_t j = beg; j < end; ++j) {
-        if (s.kind[j] != ParticleKind::fluid) continue;
-        // r = x_g - x_j, so grad_g W = F(r) r and x_j - x_g = -r.
-        const double rx = gx - s.x[j], rz = gz - s.z[j];
-        const double ry = D == 3 ? gy - (s.y[j] + sy) : 0.0;
-        const double r2 = rx * rx + ry * ry + rz * rz;
-        if (r2 >= support2) continue;
-        const double r = std::sqrt(r2);
-        const double w = double(kernel.w(float(r)));
-        const double f = double(kernel.f(float(r)));
-        sums.add(rx, ry, rz, w, f, mass_fluid / s.rho[j], mass_fluid);
-      }
+      gl.fit(std::size_t(m) + (end - beg));
+      const int m0 = m;
+      m = cpu::compress_ghost_row<D>(s.x.data(), s.y.data(), s.z.data(), kind, fluid, beg, end, gx,
+                                     gy - sy, gz, support2, gl.j.data(), m);
+      if constexpr (D == 3)
+        for (int a = m0; a < m; ++a) gl.sy[std::size_t(a)] = sy;
     });
+    const physics::MdbcSums<D> sums =
+        ghost_sums<D>(kernel, m, gl.j.data(), gl.sy.data(), s.x.data(), s.y.data(), s.z.data(),
+                      s.rho.data(), gx, gy, gz, mass_fluid);
     double rho_b = 0.0;
     if (sums.density(s.nx[i], s.ny[i], s.nz[i], rho0, rho_b)) s.rho[i] = rho_b;
   }

@@ -34,9 +34,10 @@ struct WendlandC2 {
   /// Support radius 2h [m].
   WAVETANK_HD Real support() const { return Real(2) * h; }
   /// W(r) [1/m^D]; 0 for r >= 2h.
-  WAVETANK_HD Real w(Real r) const {
+  WAVETANK_HD Real w(Real r) const { return r * inv_h < Real(2) ? w_inside(r) : Real(0); }
+  /// W(r) for 0 <= r < 2h, without the support test (loops over a neighbour list).
+  WAVETANK_HD Real w_inside(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2)) return Real(0);
     const Real a = Real(1) - Real(0.5) * q;
     const Real a2 = a * a;
     return alpha * a2 * a2 * (Real(2) * q + Real(1));
@@ -66,12 +67,14 @@ struct CubicSpline {
     return D == 2 ? Real(10.0 / (7.0 * kPi)) / (h_ * h_) : Real(1.0 / kPi) / (h_ * h_ * h_);
   }
   WAVETANK_HD Real support() const { return Real(2) * h; }
-  WAVETANK_HD Real w(Real r) const {
+  WAVETANK_HD Real w(Real r) const { return r * inv_h < Real(2) ? w_inside(r) : Real(0); }
+  /// W(r) for 0 <= r < 2h, without the support test; both branches computed, one selected.
+  WAVETANK_HD Real w_inside(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2)) return Real(0);
-    if (q < Real(1)) return sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
+    const Real inner = sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
     const Real b = Real(2) - q;
-    return sigma * Real(0.25) * b * b * b;
+    const Real outer = sigma * Real(0.25) * b * b * b;
+    return q < Real(1) ? inner : outer;
   }
   /// F(r) = W'(r) / r: W' = s_D (-3 q + 2.25 q^2) / h for q < 1, -0.75 s_D (2 - q)^2 / h after.
   WAVETANK_HD Real f(Real r) const {
