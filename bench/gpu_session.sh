@@ -12,6 +12,9 @@
 #           `wavetank run ... --device cuda --no-snapshots`, without building the CLI)
 #   run2    the same at dp 0.002
 #   gtests  the fast gpu tests only (one-step CPU-vs-GPU, trimmed ranges, checkpoints)
+#   bodies  the floating-body gpu tests (GpuBodies.*, GpuCheckpoint.*)
+#   decay   data/decay/decay_ci.xml through bench_solver_gpu --run to 0.8 s; bodies.csv comes
+#           back as $OUT/decay_ci_bodies.csv (analyse with `wavetank decay`)
 # Set CLI=0 to skip the CLI build.
 # Usage, from the repository root on the device machine, with .devdeps and .devsnap carried
 # (.devsnap/head.tar: `git archive HEAD`, so that other people's uncommitted edits stay out):
@@ -138,6 +141,22 @@ EOF
     echo "tests rc=$?" >>"$OUT/tests.log"
     grep -E "^\[  (FAILED|PASSED|SKIPPED) |^\[       OK|cpu-vs-gpu|Failure|Expected|Which is|tests rc" \
       "$OUT/tests.log" | head -80 | tee -a "$S"
+    ;;
+  bodies)
+    timeout "$(limit 200)" $B/tests/solver/gpu/test_solver_gpu \
+      --gtest_filter='GpuBodies.*:GpuCheckpoint.*' >"$OUT/bodies.log" 2>&1
+    echo "tests rc=$?" >>"$OUT/bodies.log"
+    grep -E "^\[  (FAILED|PASSED|SKIPPED) |^\[       OK|gpu-bodies|Failure|Expected|Which is|tests rc" \
+      "$OUT/bodies.log" | head -80 | tee -a "$S"
+    ;;
+  decay)
+    d=$RUNS/decay_ci
+    timeout "$(limit 200)" $B/bench/bench_solver_gpu --run data/decay/decay_ci.xml --out $d \
+      --tmax ${DECAY_TMAX:-0.8} >$d.json 2>$d.err
+    echo "rc=$?" >>$d.json
+    tee -a "$S" <$d.json
+    tail -c 300 $d.err | tee -a "$S"
+    cp $d/bodies.csv "$OUT/decay_ci_bodies.csv" 2>/dev/null
     ;;
   *) echo "unknown step $step" | tee -a "$S" ;;
   esac

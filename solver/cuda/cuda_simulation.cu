@@ -66,7 +66,9 @@ struct CudaSimulation::Impl {
   std::vector<Gauge> gauge_defs;
   std::vector<void*> gauge_allocs;
   std::uint64_t initial_fluid = 0;
-  int lanes = 1;  ///< threads per particle in the interaction pass
+  BodyData bd{};                  ///< floating bodies on the device (bodies.cu)
+  mutable FloatingBodies bodies;  ///< their host mirror (definitions, last read state)
+  int lanes = 1;                  ///< threads per particle in the interaction pass
   cudaGraphExec_t exec[2] = {nullptr, nullptr};
   std::vector<void*> allocs;
 
@@ -116,15 +118,18 @@ struct CudaSimulation::Impl {
     launch_begin_step(d_ctl, d_bounds, has_motion, s);
     launch_move(p, from, st, mt, d_ctl, 0.0, s);                         // 1. boundaries at t
     launch_sort(p, g, from, to, w, sort_temp, sort_bytes, key_bits, s);  // 2. cells
-    launch_mdbc(p, g, to, w, st, d_ctl, false, s);                       // 3. mDBC
+    launch_body_slots(p, bd, to, d_ctl, false, s);
+    launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3. mDBC
     launch_pack(p, g, to, w, d_ctl, false, s);
     interact(to, 0, false, s);                      // 4. predictor pass
     launch_predictor(p, to, w, d_ctl, s);           // 7a.
+    launch_bodies(p, bd, to, w, d_ctl, 0, s);       // 5. bodies at t + dt/2
     launch_move(p, to, st, mt, d_ctl, 0.5, s);      // 1. at t + dt/2
     launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3.
     launch_pack(p, g, to, w, d_ctl, false, s);
     interact(to, 1, false, s);                              // 4. corrector pass
     launch_corrector(p, to, w, d_ctl, s);                   // 7b.
+    launch_bodies(p, bd, to, w, d_ctl, 1, s);               // 5. bodies at t + dt
     launch_damping(p, to, d_ctl, s);                        // 6.
     launch_move(p, to, st, mt, d_ctl, 1.0, s);              // 1. at t + dt
     launch_finish_step(p, d_ctl, s);                        // 7c. dt, t
@@ -241,6 +246,84 @@ struct CudaSimulation::Impl {
     return done;
   }
 
+  /// The floating bodies of the CPU simulation `cpu` (its state at t = 0): definitions,
+  /// particle list in id order with the offsets of FloatingBodies (x - c, normals at t = 0),
+  /// neighbour masses by id. nx, ny, nz: the device normals by id, which place rotates.
+  void init_bodies(const Simulation& cpu, double* nx, double* ny, double* nz) {
+    bodies = cpu.bodies();
+    if (bodies.empty()) return;
+    const std::size_t np = c.particles.size();
+    std::vector<float> mass(np);
+    std::vector<std::vector<std::uint32_t>> ids(bodies.size());
+    for (std::size_t id = 0; id < np; ++id) {
+      const bool fluid = c.particles.kind[id] == ParticleKind::fluid;
+      mass[id] = float(fluid ? c.constants.massfluid : c.constants.massbound);
+      if (c.particles.kind[id] != ParticleKind::floating) continue;
+      for (std::size_t b = 0; b < bodies.size(); ++b)
+        if (bodies.def(b).mkbound + c.mk_bound_first == c.particles.mk[id]) {
+          mass[id] = float(bodies.def(b).particle_mass);
+          ids[b].push_back(std::uint32_t(id));
+        }
+    }
+    std::vector<BodyDev> dev(bodies.size());
+    std::vector<std::uint32_t> eid;
+    std::vector<std::int32_t> owner;
+    std::vector<double> r0, n0;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const FloatingDef& d = bodies.def(b);
+      BodyDev& B = dev[b];
+      B.s = B.s0 = bodies.state(b);
+      auto v3 = [](const Vec3& a) { return physics::V3{a[0], a[1], a[2]}; };
+      B.inertia = {v3(d.inertia[0]), v3(d.inertia[1]), v3(d.inertia[2])};
+      for (std::size_t a = 0; a < 3; ++a) {
+        B.dof.translation[a] = d.translation_free[a];
+        B.dof.rotation[a] = d.rotation_free[a];
+      }
+      B.mass = d.mass;
+      B.particle_mass = d.particle_mass;
+      B.force = B.moment = physics::V3{};
+      B.first = int(eid.size());
+      B.count = int(ids[b].size());
+      for (const std::uint32_t id : ids[b]) {
+        eid.push_back(id);
+        owner.push_back(std::int32_t(b));
+        for (std::size_t a = 0; a < 3; ++a) {
+          r0.push_back(c.particles.position[id][a] - d.centre[a]);
+          n0.push_back(c.particles.normal[id][a]);
+        }
+      }
+    }
+    p.mass_by_id = upload(mass);
+    bd.n_bodies = int(dev.size());
+    bd.n_entries = int(eid.size());
+    bd.body = upload(dev);
+    bd.id = upload(eid);
+    bd.owner = upload(owner);
+    bd.r0 = upload(r0);
+    bd.n0 = upload(n0);
+    bd.nx = nx;
+    bd.ny = ny;
+    bd.nz = nz;
+    bd.slot = alloc<std::uint32_t>(np);
+    bd.gx = c.constants.gravity[0];
+    bd.gy = c.constants.gravity[1];
+    bd.gz = c.constants.gravity[2];
+    bd.ft_pause = c.parameters.ft_pause;
+  }
+
+  /// The bodies' device state copied into the host mirror.
+  void read_bodies() const {
+    if (bodies.empty()) return;
+    WT_CUDA(cudaStreamSynchronize(stream));
+    const auto dev = down(bd.body, bodies.size());
+    for (std::size_t b = 0; b < dev.size(); ++b) {
+      BodyLoads l;
+      l.fluid_force = dev[b].force;
+      l.fluid_moment = dev[b].moment;
+      bodies.set_mirror(b, dev[b].s, l);
+    }
+  }
+
   template <typename T>
   std::vector<T> down(const T* d, std::size_t n) const {
     std::vector<T> v(n);
@@ -252,10 +335,12 @@ struct CudaSimulation::Impl {
 CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  if (!c.floatings.empty())
+  if (c.moorings)
     throw std::invalid_argument(
-        "CUDA backend: floating bodies (<floatings>) are not implemented on the GPU yet; run "
-        "this case with --device cpu");
+        c.source +
+        ": <moorings>: mooring lines are not coupled on the CUDA backend (the lines run on the "
+        "host and would need a host synchronisation every step); run this case with --device "
+        "cpu");
   for (std::size_t a = 0; a < 3; ++a)
     if (c.parameters.periodic[a])
       throw std::invalid_argument(
@@ -452,9 +537,13 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     m.st.xref = m.upload(xr);
     m.st.yref = m.upload(yr);
     m.st.zref = m.upload(zr);
-    m.st.nx = m.upload(nx);
-    m.st.ny = m.upload(ny);
-    m.st.nz = m.upload(nz);
+    double* dnx = m.upload(nx);
+    double* dny = m.upload(ny);
+    double* dnz = m.upload(nz);
+    m.st.nx = dnx;
+    m.st.ny = dny;
+    m.st.nz = dnz;
+    m.init_bodies(cpu, dnx, dny, dnz);
   }
   if (m.has_motion) {
     const std::size_t doubles = 2 + c.motions.size() * kTableNodes * 6;
@@ -499,6 +588,7 @@ PassExtrema CudaSimulation::interact() {
   launch_begin_step(m.d_ctl, m.d_bounds, m.has_motion, s);
   launch_move(m.p, from, m.st, m.mt, m.d_ctl, 0.0, s);
   launch_sort(m.p, m.g, from, to, m.w, m.sort_temp, m.sort_bytes, m.key_bits, s);
+  launch_body_slots(m.p, m.bd, to, m.d_ctl, true, s);
   launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, true, s);
   launch_pack(m.p, m.g, to, m.w, m.d_ctl, true, s);
   m.interact(to, 0, true, s);
@@ -524,6 +614,11 @@ double CudaSimulation::next_dt() const {
 }
 
 const Case& CudaSimulation::case_def() const { return impl_->c; }
+
+const FloatingBodies& CudaSimulation::bodies() const {
+  impl_->read_bodies();
+  return impl_->bodies;
+}
 
 std::string CudaSimulation::device_name() const {
   cudaDeviceProp prop{};
@@ -750,13 +845,16 @@ std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) co
 //   "WTGPUCK1" | u32 version | u64 payload bytes | payload | u64 FNV-1a 64 (payload)
 // payload: u64 case particles, dp [m], h [m], u64 sizeof(Control), the control block as it
 // is on the device (t, dt, counters), u64 n, then x, y, z (double), vx, vy, vz, rho (float),
-// id (u32), kind (u8) of the current buffer in its current order. The same format idea as the
-// CPU's io/checkpoint.cpp; the arrays differ (float velocities, excluded particles kept).
+// id (u32), kind (u8) of the current buffer in its current order; version 2 adds u64 bodies,
+// their device records (BodyDev: state, step-start state, last loads) and, with bodies, the
+// mDBC normals by id (rotated with the bodies). Version 1 files (no bodies) still load. The
+// same format idea as the CPU's io/checkpoint.cpp; the arrays differ (float velocities,
+// excluded particles kept).
 namespace wavetank::solver {
 
 namespace {
 constexpr char kGpuMagic[8] = {'W', 'T', 'G', 'P', 'U', 'C', 'K', '1'};
-constexpr std::uint32_t kGpuVersion = 1;
+constexpr std::uint32_t kGpuVersion = 2;
 
 std::uint64_t fnv1a64(const std::string& s) {  // FNV-1a, 64 bit (Fowler, Noll, Vo)
   std::uint64_t h = 1469598103934665603ull;
@@ -797,6 +895,18 @@ void CudaSimulation::save(std::ostream& out) const {
   arr(f.rho);
   arr(f.id);
   arr(f.kind);
+  const std::size_t nb = m.bodies.size();
+  put64(nb);
+  if (nb > 0) {
+    WT_CUDA(cudaStreamSynchronize(m.stream));
+    const auto dev = m.down(m.bd.body, nb);
+    put(dev.data(), nb * sizeof(BodyDev));
+    const std::size_t np = m.c.particles.size();
+    for (const double* d : {m.st.nx, m.st.ny, m.st.nz}) {
+      const auto v = m.down(d, np);
+      put(v.data(), np * sizeof(double));
+    }
+  }
   out.write(kGpuMagic, sizeof kGpuMagic);
   out.write(reinterpret_cast<const char*>(&kGpuVersion), sizeof kGpuVersion);
   const std::uint64_t bytes = buf.size(), sum = fnv1a64(buf);
@@ -816,7 +926,7 @@ void CudaSimulation::load(std::istream& in) {
         "with --device cpu)");
   std::uint32_t ver = 0;
   in.read(reinterpret_cast<char*>(&ver), sizeof ver);
-  if (!in || ver != kGpuVersion)
+  if (!in || (ver != kGpuVersion && ver != 1))
     throw std::runtime_error("checkpoint: version " + std::to_string(ver) +
                              " not supported (expected " + std::to_string(kGpuVersion) + ")");
   std::uint64_t bytes = 0;
@@ -866,6 +976,21 @@ void CudaSimulation::load(std::istream& in) {
   arr(f.rho);
   arr(f.id);
   arr(f.kind);
+  std::uint64_t nb = 0;
+  if (ver >= 2) get(&nb, sizeof nb);
+  if (nb != m.bodies.size())
+    throw std::runtime_error("checkpoint: written for " + std::to_string(nb) +
+                             " floating bodies, this case has " + std::to_string(m.bodies.size()));
+  if (nb > 0) {
+    std::vector<BodyDev> dev(nb);
+    get(dev.data(), nb * sizeof(BodyDev));
+    WT_CUDA(cudaMemcpy(m.bd.body, dev.data(), nb * sizeof(BodyDev), cudaMemcpyHostToDevice));
+    for (double* d : {m.bd.nx, m.bd.ny, m.bd.nz}) {
+      std::vector<double> v(np);
+      get(v.data(), np * sizeof(double));
+      WT_CUDA(cudaMemcpy(d, v.data(), np * sizeof(double), cudaMemcpyHostToDevice));
+    }
+  }
   if (pos != buf.size()) throw std::runtime_error("checkpoint: trailing bytes in the payload");
   m.cur = 0;
   *m.h_ctl = ctl;

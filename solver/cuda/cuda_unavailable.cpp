@@ -32,6 +32,9 @@ Diagnostics CudaSimulation::diagnostics() const { return {}; }
 const Case& CudaSimulation::case_def() const {
   throw std::runtime_error("CUDA backend: not built");
 }
+const FloatingBodies& CudaSimulation::bodies() const {
+  throw std::runtime_error("CUDA backend: not built");
+}
 std::string CudaSimulation::device_name() const { return {}; }
 void CudaSimulation::save(std::ostream&) const {}
 void CudaSimulation::load(std::istream&) {}

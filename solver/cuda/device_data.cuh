@@ -11,6 +11,7 @@
 #include <string>
 
 #include "wavetank/solver/physics/damping.hpp"
+#include "wavetank/solver/physics/rigid_body.hpp"
 #include "wavetank/solver/physics/sph_pair.hpp"
 
 namespace wavetank::solver::cuda {
@@ -115,6 +116,38 @@ struct Params {
   physics::PairConstants pair;
   int n_damping;
   const physics::DampingProfile* damping;
+  /// By particle id: the mass a neighbour sees [kg] (massbound, or a floating body's
+  /// masspart); null without floating bodies (boundary neighbours weigh massbound).
+  const float* mass_by_id;
+};
+
+/// One floating body on the device (the state FloatingBodies keeps on the host).
+struct BodyDev {
+  physics::RigidState s;   ///< now
+  physics::RigidState s0;  ///< at the step's start
+  physics::M3 inertia;     ///< body frame (= case axes at t = 0) [kg m^2]
+  physics::Dof dof;
+  double mass;                ///< [kg] (2D: [kg/m])
+  double particle_mass;       ///< masspart [kg]
+  physics::V3 force, moment;  ///< fluid loads of the last stage [N], [N m]
+  int first, count;           ///< its entries in BodyData's particle list
+};
+
+/// The floating bodies: a list of their particles ("entries", body by body, in id order)
+/// with the body-frame offsets of t = 0, and the slot of each particle id in the current
+/// (sorted) order, rewritten after every sort.
+struct BodyData {
+  int n_bodies;
+  int n_entries;
+  BodyDev* body;
+  const std::uint32_t* id;    ///< [entry] particle id
+  const std::int32_t* owner;  ///< [entry] body
+  const double* r0;           ///< [entry][3] x - c at t = 0 [m]
+  const double* n0;           ///< [entry][3] mDBC normal at t = 0 [m]
+  double *nx, *ny, *nz;       ///< by id: the normals mDBC reads (Static's arrays) [m]
+  std::uint32_t* slot;        ///< by id: index in the sorted arrays (body particles only)
+  double gx, gy, gz;          ///< [m/s^2]
+  double ft_pause;            ///< bodies held still before this time [s]
 };
 
 /// Gauges measured on the device every step.
@@ -156,6 +189,12 @@ void launch_corrector(const Params& p, Fields f, Work w, const Control* ctl, cud
 void launch_damping(const Params& p, Fields f, const Control* ctl, cudaStream_t s);
 void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s);
 void launch_exclude(const Params& p, Fields f, Control* ctl, cudaStream_t s);
+/// Floating bodies (bodies.cu): slots after the sort; per stage (pass 0: predictor at t,
+/// 1: corrector at t + dt/2) the force reduction, the body's step and its particles.
+void launch_body_slots(const Params& p, const BodyData& b, Fields f, const Control* ctl, bool force,
+                       cudaStream_t s);
+void launch_bodies(const Params& p, const BodyData& b, Fields f, Work w, const Control* ctl,
+                   int pass, cudaStream_t s);
 void launch_gauges(const Params& p, const Grid& g, Fields f, Work w, Gauges gs, const Control* ctl,
                    bool force, bool update_peak, cudaStream_t s);
 

@@ -2,7 +2,9 @@
 // cpu/interaction.cpp: one thread per particle, a gather over the 3 (2D) or 9 (3D) candidate
 // x-rows of its cell block, the pair terms of physics/sph_pair.hpp (the same functions the CPU
 // loop calls), the time-step reductions (max viscous term, max |a|^2 and |v|^2 of the fluid)
-// by warp reduction and one atomic per warp into the control block. Also the pack kernel
+// by warp reduction and one atomic per warp into the control block; floating-body particles
+// gather the fluid's force on them (physics::add_body_pair) and their speed enters the
+// time step, as on the CPU. Also the pack kernel
 // that builds the float copies the pass reads (CPU: PassData::fill): float4 (x - origin,
 // pressure) and float4 (v, rho with the sign marking boundaries), 32 bytes per neighbour in
 // two 16-byte loads.
@@ -74,7 +76,7 @@ __global__ void interact_kernel(InteractArgs a) {
   physics::PairSums s;
   s.ddt_on = p.pair.ddt != physics::DiffusionMode::none;
   const bool valid = i < p.n && a.f.kind[i] != kExcluded;
-  bool bi = false;
+  bool bi = false, fi = false;
   float4 vi4 = make_float4(0.f, 0.f, 0.f, 0.f);
   if (valid) {
     const Kernel kernel(float(p.h));
@@ -83,6 +85,7 @@ __global__ void interact_kernel(InteractArgs a) {
     const float4 pi4 = a.w.pos[i];
     vi4 = a.w.vel[i];
     bi = vi4.w < 0.f;
+    fi = a.f.kind[i] == kFloating;
     const float rhoi = bi ? -vi4.w : vi4.w;
     const float irhoi = 1.f / rhoi;
     const CellCoords cc = cell_of_index(a.g, a.w.cell[i]);
@@ -102,7 +105,7 @@ __global__ void interact_kernel(InteractArgs a) {
       q.irhoj = 1.f / q.rhoj;
       q.pi = pi4.w;
       q.pj = pj4.w;
-      q.mj = q.bj ? mb : mf;
+      q.mj = q.bj ? (p.mass_by_id ? __ldg(&p.mass_by_id[a.f.id[j]]) : mb) : mf;
       q.fac = kernel.f(sqrtf(q.r2));
       q.dvx = vi4.x - vj4.x;
       q.dvy = D == 3 ? vi4.y - vj4.y : 0.f;
@@ -120,12 +123,16 @@ __global__ void interact_kernel(InteractArgs a) {
         for_each_range(a.g, a.w.start, cc, fn);
     };
     if (bi) {
-      if (!p.mdbc) {
+      // As cpu/interaction.cpp: DBC continuity from fluid neighbours, and for a floating-body
+      // particle the fluid's force on it (its body sums them, bodies.cu).
+      if (!p.mdbc || fi) {
         ranges([&](std::uint32_t b, std::uint32_t e) {
           for (std::uint32_t j = b + lane; j < e; j += step) {
             if (__ldg(&a.w.vel[j]).w < 0.f) continue;  // fluid neighbours only
             physics::PairView q;
-            if (view(j, q)) physics::add_boundary_pair(p.pair, q, s);
+            if (!view(j, q)) continue;
+            if (!p.mdbc) physics::add_boundary_pair(p.pair, q, s);
+            if (fi) physics::add_body_pair(p.pair, q, s);
           }
         });
       }
@@ -152,10 +159,12 @@ __global__ void interact_kernel(InteractArgs a) {
   s.ddt_on = on != 0;
   if (valid && lane == 0) {
     if (bi) {
-      a.w.ax[i] = 0.f;
-      a.w.ay[i] = 0.f;
-      a.w.az[i] = 0.f;
+      a.w.ax[i] = fi ? s.acx : 0.f;
+      a.w.ay[i] = fi && D == 3 ? s.acy : 0.f;
+      a.w.az[i] = fi ? s.acz : 0.f;
       a.w.ar[i] = s.arc;
+      // DualSPHysics: the time step from the fluid's and the floating particles' speeds.
+      if (fi) vel2 = vi4.x * vi4.x + vi4.y * vi4.y + vi4.z * vi4.z;
     } else {
       const float axi = s.acx + float(p.gx), ayi = D == 3 ? s.acy + float(p.gy) : 0.f,
                   azi = s.acz + float(p.gz);

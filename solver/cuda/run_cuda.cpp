@@ -2,7 +2,8 @@
 // between two output times run on the device without a host read (CudaSimulation::advance
 // stops after the first step that reaches the output time); the gauges and probes are
 // measured on the device after every step (for the interval peaks) and read at output
-// times; snapshots copy the state back. The outputs have run.cpp's names and columns.
+// times; snapshots copy the state back; floating bodies are read at output times into
+// bodies.csv (io/body_series.hpp). The outputs have run.cpp's names and columns.
 // Checkpoints (CudaSimulation::save, the CUDA backend's own format) are written right after
 // an output row, once `checkpoint_minutes` of wall time have passed and at the end, so that
 // the gauge peaks (not saved) restart as they do after any row; --resume drops the CSV rows
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "wavetank/solver/cuda_backend.hpp"
+#include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/physics/eos.hpp"
 
@@ -162,17 +164,26 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
 
   fs::create_directories(o.out);
   std::uint64_t snapshot = 0;
+  const bool with_bodies = !sim.bodies().empty();
   if (o.resume) {
     snapshot = read_checkpoint(o.out, sim);
     const double t_ck = sim.time();
     truncate_rows(o.out / "gauges.csv", t_ck);
     truncate_rows(o.out / "probes.csv", t_ck);
+    if (with_bodies) truncate_rows(o.out / "bodies.csv", t_ck);
   }
   const auto mode = o.resume ? std::ios::app : std::ios::trunc;
   std::ofstream gout(o.out / "gauges.csv", mode), pout(o.out / "probes.csv", mode);
   if (!gout || !pout) throw std::runtime_error("run: cannot write in " + o.out.string());
   gout.precision(9);
   pout.precision(9);
+  std::ofstream bout;
+  if (with_bodies) {
+    bout.open(o.out / "bodies.csv", mode);
+    if (!bout) throw std::runtime_error("run: cannot write " + (o.out / "bodies.csv").string());
+    bout.precision(9);
+    if (!o.resume) bout << io::bodies_header(sim.bodies()) << '\n';
+  }
   std::ostringstream gh, ph;  // headers (written only to a new run's files)
   gh << "t [s]";
   for (const Gauge& g : elevation) {
@@ -211,6 +222,7 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
       pout << ',' << q.value[2] << ',' << q.peak;
     }
     pout << '\n';
+    if (with_bodies) io::write_bodies_row(bout, t, sim.bodies());
     sim.reset_peaks();
     if (o.snapshots) write_snapshot(o.out, sim, snapshot);
     ++snapshot;
@@ -240,6 +252,7 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
             std::chrono::duration<double>(now - last_ck).count() >= 60.0 * o.checkpoint_minutes) {
           gout.flush();
           pout.flush();
+          bout.flush();
           write_checkpoint(o.out, sim, snapshot);
           last_ck = now;
         }
@@ -265,6 +278,7 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   } catch (const SimulationError& e) {
     gout.flush();
     pout.flush();
+    bout.flush();
     throw SimulationError(std::string(e.what()) + "; outputs up to t = " + num(t) +
                           " s written; the last checkpoint (if any) is " +
                           (o.out / "checkpoint.bin").string() +
@@ -272,6 +286,7 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   }
   gout.flush();
   pout.flush();
+  bout.flush();
   write_checkpoint(o.out, sim, snapshot);
   const Diagnostics d = sim.diagnostics();
   res.t_end = t;

@@ -92,6 +92,10 @@ class CudaSimulation {
   ParticleState state() const;
   Diagnostics diagnostics() const;
   const Case& case_def() const;
+  /// The floating bodies (definitions, and their state and fluid loads after the last
+  /// stage, copied from the device; FloatingBodies's accessors, for io/body_series.hpp).
+  /// Cases with <floatings> run on the device; cases with <moorings> are refused.
+  const FloatingBodies& bodies() const;
 
   /// Checkpoint of the device state: time, next dt, counters and the particle arrays in
   /// their current order, so that a restored run continues bitwise (the same step sequence

@@ -75,6 +75,13 @@ class FloatingBodies {
   /// writes x, y, z, vx, vy, vz, nx, ny, nz of body particles from the body states.
   void place(ParticleState& s) const;
 
+  /// Body b's state and loads as another backend computed them (CudaSimulation's host
+  /// mirror of its device bodies, for bodies.csv).
+  void set_mirror(std::size_t b, const BodyState& s, const BodyLoads& l) {
+    st_[b] = st0_[b] = s;
+    loads_[b] = l;
+  }
+
   /// Bodies and lines as numbers, for checkpoints; set_checkpoint restores them exactly.
   std::vector<double> checkpoint() const;
   void set_checkpoint(const std::vector<double>& v);
