@@ -85,16 +85,18 @@ struct NeighbourArrays {
   const std::uint32_t* j;
   const float* sy;
 
-  template <int D, class Kernel>
-  physics::PairView view(const Kernel& kernel, int a, float xi, float yi, float zi, float vxi,
-                         float vyi, float vzi, float rhoi, float irhoi, float pi) const {
-    const std::uint32_t n = j[a];
+  /// The pair view of neighbour n at x_i - x_n = (dx, dy, dz) [m], |.|^2 = r2 [m^2], F(r) =
+  /// fac, for particle i of velocity (vxi, vyi, vzi) [m/s], density rhoi, its inverse irhoi
+  /// and pressure pi [Pa].
+  template <int D>
+  physics::PairView pair(std::uint32_t n, float dx, float dy, float dz, float r2, float fac,
+                         float vxi, float vyi, float vzi, float rhoi, float irhoi, float pi) const {
     physics::PairView q;
-    q.dx = xi - px[n];
-    q.dy = D == 3 ? yi - (py[n] + sy[a]) : 0.f;
-    q.dz = zi - pz[n];
-    q.r2 = q.dx * q.dx + q.dy * q.dy + q.dz * q.dz;
-    q.fac = kernel.f_inside(std::sqrt(q.r2));
+    q.dx = dx;
+    q.dy = dy;
+    q.dz = dz;
+    q.r2 = r2;
+    q.fac = fac;
     q.dvx = vxi - vx[n];
     q.dvy = D == 3 ? vyi - vy[n] : 0.f;
     q.dvz = vzi - vz[n];
@@ -107,6 +109,18 @@ struct NeighbourArrays {
     q.mj = mass[n];
     q.bj = bound[n] != 0;
     return q;
+  }
+
+  /// The pair view of list entry a for particle i at (xi, yi, zi) [m].
+  template <int D, class Kernel>
+  physics::PairView view(const Kernel& kernel, int a, float xi, float yi, float zi, float vxi,
+                         float vyi, float vzi, float rhoi, float irhoi, float pi) const {
+    const std::uint32_t n = j[a];
+    const float dx = xi - px[n], dz = zi - pz[n];
+    const float dy = D == 3 ? yi - (py[n] + sy[a]) : 0.f;
+    const float r2 = dx * dx + dy * dy + dz * dz;
+    return pair<D>(n, dx, dy, dz, r2, kernel.f_inside(std::sqrt(r2)), vxi, vyi, vzi, rhoi, irhoi,
+                   pi);
   }
 };
 
@@ -187,25 +201,11 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
     physics::PairSums ps;  // the pair terms of physics/sph_pair.hpp, shared with the GPU
     ps.ddt_on = M != physics::DiffusionMode::none;
     thread_local NeighbourList nl;
+    const NeighbourArrays fields{px,      py,    pz,   vx,    vy,      vz,     rho,
+                                 inv_rho, press, mass, bound, nullptr, nullptr};
     auto view = [&](std::uint32_t j, float dx, float dy, float dz, float r2) {
-      physics::PairView q;
-      q.dx = dx;
-      q.dy = dy;
-      q.dz = dz;
-      q.r2 = r2;
-      q.fac = kernel.f(std::sqrt(r2));
-      q.dvx = vxi - vx[j];
-      q.dvy = D == 3 ? vyi - vy[j] : 0.f;
-      q.dvz = vzi - vz[j];
-      q.rhoi = rhoi;
-      q.rhoj = rho[j];
-      q.irhoi = irhoi;
-      q.irhoj = inv_rho[j];
-      q.pi = pi;
-      q.pj = press[j];
-      q.mj = mass[j];
-      q.bj = bound[j] != 0;
-      return q;
+      return fields.pair<D>(j, dx, dy, dz, r2, kernel.f(std::sqrt(r2)), vxi, vyi, vzi, rhoi, irhoi,
+                            pi);
     };
     std::uint32_t rb[CellList::kMaxRanges], re[CellList::kMaxRanges];
     float sh[CellList::kMaxRanges];  // periodic y: the neighbour image's shift [m]
