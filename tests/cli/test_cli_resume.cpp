@@ -2,7 +2,8 @@
 // outputs so far, exits 130 and marks run_status.json "interrupted"; `--resume` then finishes the
 // run, and its gauges.csv and probes.csv are byte-for-byte those of an uninterrupted run (the
 // checkpoint holds the whole state bitwise, the pair sums do not depend on the schedule:
-// docs/solver.md). An unwritable output folder is refused before the run.
+// docs/solver.md), on the CPU and (where there is one) on the GPU. An unwritable output folder
+// is refused before the run.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -52,18 +53,24 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRun) {
-  const fs::path whole = fresh("whole"), split = fresh("split");
+/// The kill-and-resume check on one backend: an uninterrupted run of tmax seconds, the same
+/// run interrupted by SIGINT at 40 % of its wall time and resumed, byte-for-byte the same
+/// gauges.csv and probes.csv.
+void sigint_then_resume(const std::string& device, const std::string& tmax) {
+  const fs::path whole = fresh("whole-" + device), split = fresh("split-" + device);
+  const std::string args = " --tmax " + tmax + " --device " + device +
+                           " --no-snapshots --threads 1 --gauge 0.5 --probe 0.5,0.1";
   const auto tw = std::chrono::steady_clock::now();
-  const auto w = run_cli("run " + kCase + " -o " + whole.string() + kArgs);
+  const auto w = run_cli("run " + kCase + " -o " + whole.string() + args);
   const auto whole_wall = std::chrono::steady_clock::now() - tw;
   ASSERT_EQ(w.exit_code, 0) << w.err;
   EXPECT_NE(slurp(whole / "run_status.json").find("\"completed\": true"), std::string::npos);
 
   // The same run in the background, interrupted once it has written a few output rows.
-  std::vector<std::string> argv_s = {
-      WAVETANK_EXE,     "run",       kCase, "-o",      split.string(), "--tmax",  "0.4",
-      "--no-snapshots", "--threads", "1",   "--gauge", "0.5",          "--probe", "0.5,0.1"};
+  std::vector<std::string> argv_s = {WAVETANK_EXE, "run", kCase,      "-o",   split.string(),
+                                     "--tmax",     tmax,  "--device", device, "--no-snapshots",
+                                     "--threads",  "1",   "--gauge",  "0.5",  "--probe",
+                                     "0.5,0.1"};
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -92,7 +99,7 @@ TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRun) {
   const std::size_t rows_at_stop = lines_of(split / "gauges.csv");
   EXPECT_LT(rows_at_stop, lines_of(whole / "gauges.csv"));
 
-  const auto r = run_cli("run " + kCase + " --resume " + split.string() + kArgs);
+  const auto r = run_cli("run " + kCase + " --resume " + split.string() + args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(slurp(split / "run_status.json").find("\"completed\": true"), std::string::npos);
   // Bitwise: tolerance zero, as the checkpoint is the state's bytes.
@@ -100,6 +107,20 @@ TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRun) {
   EXPECT_EQ(slurp(split / "probes.csv"), slurp(whole / "probes.csv"));
   fs::remove_all(whole);
   fs::remove_all(split);
+}
+
+TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRun) { sigint_then_resume("cpu", "0.4"); }
+
+// The same on the GPU (skipped without a CUDA build and device): a longer run, as the GPU
+// covers 0.4 s of this case in a fraction of a second.
+TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRunOnTheGpu) {
+  const fs::path probe = fresh("probe-cuda");
+  const auto p = run_cli("run " + kCase + " -o " + probe.string() +
+                         " --device cuda --tmax 0.001 --no-snapshots");
+  fs::remove_all(probe);
+  if (p.exit_code != 0 && p.err.find("--device cuda:") != std::string::npos) GTEST_SKIP() << p.err;
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  sigint_then_resume("cuda", "3");
 }
 
 TEST(RunFaults, UnwritableOutputFolderIsRefusedBeforeTheRun) {
