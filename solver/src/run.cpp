@@ -16,6 +16,7 @@
 #include "wavetank/solver/gauges.hpp"
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/io/excluded_series.hpp"
+#include "wavetank/solver/io/run_files.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/physics/eos.hpp"
@@ -102,50 +103,6 @@ struct Schedule {
   std::uint64_t snapshot = 0;
 };
 
-/// The output folder exists and takes a file: checked before the (possibly long) set-up, so
-/// that an unwritable or missing folder is an error before the run, not after it.
-void check_output_folder(const fs::path& out) {
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec)
-    throw std::runtime_error("run: cannot create the output folder " + out.string() + " (" +
-                             ec.message() + "); expected a folder you can write to");
-  const fs::path probe = out / ".wavetank-write-test";
-  bool ok = false;
-  {
-    std::ofstream f(probe, std::ios::trunc);
-    ok = static_cast<bool>(f << "x" << std::flush);
-  }
-  fs::remove(probe, ec);
-  if (!ok)
-    throw std::runtime_error("run: the output folder " + out.string() + " is not writable (" +
-                             std::strerror(errno) + "); expected a folder you can write to");
-}
-
-/// OUT/run_status.json, replaced atomically (temporary file, then rename): whether the run is
-/// running, completed, interrupted or failed, and how far it got; the CSV files themselves stay
-/// plain tables.
-void write_status(const fs::path& out, const char* status, double t, double t_end,
-                  std::uint64_t steps, const std::string& reason) {
-  std::string r;
-  for (const char ch : reason) {
-    if (ch == '"' || ch == '\\') r += '\\';
-    r += ch == '\n' ? ' ' : ch;
-  }
-  const fs::path tmp = out / "run_status.json.tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f.precision(17);
-    f << "{\"status\": \"" << status
-      << "\", \"completed\": " << (std::strcmp(status, "completed") == 0 ? "true" : "false")
-      << ", \"t\": " << t << ", \"t_end\": " << t_end << ", \"steps\": " << steps
-      << ", \"reason\": \"" << r << "\"}\n";
-    if (!f) return;  // the status is advisory: a full disk is reported by the writes it stops
-  }
-  std::error_code ec;
-  fs::rename(tmp, out / "run_status.json", ec);
-}
-
 void write_checkpoint(const fs::path& out, const Simulation& sim, const Schedule& sch,
                       const Series& se) {
   const fs::path tmp = out / "checkpoint.bin.tmp";
@@ -227,7 +184,7 @@ void write_snapshot(const fs::path& out, const Simulation& sim, std::uint64_t in
 RunResult run_case(const Case& c, const RunOptions& o) {
   using clock = std::chrono::steady_clock;
   RunResult res;
-  check_output_folder(o.out);
+  io::check_output_folder(o.out);
   Simulation sim(c, SimulationOptions{o.threads});
   const bool two_d = c.two_d;
   Series se;
@@ -362,7 +319,7 @@ RunResult run_case(const Case& c, const RunOptions& o) {
     sch.next_out = (k + 1.0) * t_out;
   };
   if (!o.resume) measure(true);
-  write_status(o.out, "running", sim.time(), t_end, sim.diagnostics().steps, "");
+  io::write_run_status(o.out, "running", sim.time(), t_end, sim.diagnostics().steps, "");
 
   const auto start = clock::now();
   auto last_ck = start, last_prog = start;
@@ -385,7 +342,7 @@ RunResult run_case(const Case& c, const RunOptions& o) {
                                 " failed at t = " + num(sim.time()) + " s (" +
                                 std::strerror(errno) +
                                 "); the rows before it and the last checkpoint are kept";
-        write_status(o.out, "failed", sim.time(), t_end, sim.diagnostics().steps, why);
+        io::write_run_status(o.out, "failed", sim.time(), t_end, sim.diagnostics().steps, why);
         throw std::runtime_error(why);
       }
       if (const int sig = stop_requested()) {
@@ -395,7 +352,7 @@ RunResult run_case(const Case& c, const RunOptions& o) {
                                 std::to_string(sim.diagnostics().steps) +
                                 "; outputs and checkpoint written in " + o.out.string() +
                                 ": continue with --resume " + o.out.string();
-        write_status(o.out, "interrupted", sim.time(), t_end, sim.diagnostics().steps, why);
+        io::write_run_status(o.out, "interrupted", sim.time(), t_end, sim.diagnostics().steps, why);
         throw RunInterrupted(why, sig);
       }
       const auto now = clock::now();
@@ -427,11 +384,11 @@ RunResult run_case(const Case& c, const RunOptions& o) {
     const std::string why = std::string(e.what()) + "; outputs written, last checkpoint " +
                             (o.out / "checkpoint.bin").string() + " at t = " + num(sim.time()) +
                             " s";
-    write_status(o.out, "failed", sim.time(), t_end, sim.diagnostics().steps, why);
+    io::write_run_status(o.out, "failed", sim.time(), t_end, sim.diagnostics().steps, why);
     throw SimulationError(why);
   }
   checkpoint();
-  write_status(o.out, "completed", sim.time(), t_end, sim.diagnostics().steps, "");
+  io::write_run_status(o.out, "completed", sim.time(), t_end, sim.diagnostics().steps, "");
   res.t_end = sim.time();
   res.steps = sim.diagnostics().steps;
   res.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();

@@ -1,0 +1,24 @@
+// The files every `wavetank run` keeps in its output folder whatever the backend (CPU in
+// src/run.cpp, CUDA in cuda/run_cuda.cpp): the folder check before the set-up and
+// run_status.json, which says whether the run is running, completed, interrupted or failed.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace wavetank::solver::io {
+
+/// The output folder exists (created if missing) and takes a file; checked before the
+/// (possibly long) set-up, so that an unwritable or missing folder is an error before the
+/// run, not after it. Throws std::runtime_error naming the folder and what was expected.
+void check_output_folder(const std::filesystem::path& out);
+
+/// Writes OUT/run_status.json, replaced atomically (temporary file, then rename): status
+/// ("running", "completed", "interrupted" or "failed"), the simulated time t and end time
+/// t_end [s], the steps done and the reason (empty unless interrupted or failed). Advisory:
+/// a write that fails (full disk) is left to the series writes to report.
+void write_run_status(const std::filesystem::path& out, const char* status, double t, double t_end,
+                      std::uint64_t steps, const std::string& reason);
+
+}  // namespace wavetank::solver::io
