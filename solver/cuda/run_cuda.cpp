@@ -8,7 +8,9 @@
 // an output row, once `checkpoint_minutes` of wall time have passed and at the end, so that
 // the gauge peaks (not saved) restart as they do after any row; --resume drops the CSV rows
 // written after the checkpoint's time and continues. No checkpoint is written when a step
-// fails (the device state is then past the last good step); the last one stays.
+// fails (the device state is then past the last good step); the last one stays. SIGINT and
+// SIGTERM stop the run after the batch in flight with a checkpoint and the outputs so far;
+// run_status.json says how the run stands (io/run_files.hpp), as on the CPU.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,8 +24,10 @@
 
 #include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/io/body_series.hpp"
+#include "wavetank/solver/io/run_files.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/physics/eos.hpp"
+#include "wavetank/solver/stop.hpp"
 
 namespace wavetank::solver {
 
@@ -126,6 +130,7 @@ std::uint64_t read_checkpoint(const fs::path& out, CudaSimulation& sim) {
 RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& co) {
   using clock = std::chrono::steady_clock;
   RunResult res;
+  io::check_output_folder(o.out);  // before the set-up, as run.cpp
   CudaSimulation sim(c, co);
   const bool two_d = c.two_d;
   std::vector<Gauge> elevation, probes;
@@ -240,11 +245,25 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   double t = sim.time();
   std::uint64_t steps_at_prog = 0;
   double t_at_prog = t;
+  io::write_run_status(o.out, "running", t, t_end, sim.diagnostics().steps, "");
   try {
     while (t < t_end - 1e-12) {
       const double next_out = (std::floor(t / t_out + 1e-9) + 1.0) * t_out;
       sim.advance(std::numeric_limits<std::uint64_t>::max(), std::min(next_out, t_end));
       t = sim.time();
+      // SIGINT/SIGTERM (stop.hpp): between two output times, the state is a good step's.
+      if (const int sig = stop_requested()) {
+        gout.flush();
+        pout.flush();
+        bout.flush();
+        write_checkpoint(o.out, sim, snapshot);
+        const std::string why = "stopped by signal " + std::to_string(sig) + " at t = " + num(t) +
+                                " s, step " + std::to_string(sim.diagnostics().steps) +
+                                "; outputs and checkpoint written in " + o.out.string() +
+                                ": continue with --resume " + o.out.string();
+        io::write_run_status(o.out, "interrupted", t, t_end, sim.diagnostics().steps, why);
+        throw RunInterrupted(why, sig);
+      }
       const auto now = clock::now();
       if (t >= next_out - 1e-12) {
         write_row(t);
@@ -279,16 +298,19 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
     gout.flush();
     pout.flush();
     bout.flush();
-    throw SimulationError(std::string(e.what()) + "; outputs up to t = " + num(t) +
-                          " s written; the last checkpoint (if any) is " +
-                          (o.out / "checkpoint.bin").string() +
-                          " (none is written from a failed step on the CUDA backend)");
+    const std::string why = std::string(e.what()) + "; outputs up to t = " + num(t) +
+                            " s written; the last checkpoint (if any) is " +
+                            (o.out / "checkpoint.bin").string() +
+                            " (none is written from a failed step on the CUDA backend)";
+    io::write_run_status(o.out, "failed", t, t_end, sim.diagnostics().steps, why);
+    throw SimulationError(why);
   }
   gout.flush();
   pout.flush();
   bout.flush();
   write_checkpoint(o.out, sim, snapshot);
   const Diagnostics d = sim.diagnostics();
+  io::write_run_status(o.out, "completed", t, t_end, d.steps, "");
   res.t_end = t;
   res.steps = d.steps;
   res.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
