@@ -12,6 +12,7 @@
 #           `wavetank run ... --device cuda --no-snapshots`, without building the CLI)
 #   run2    the same at dp 0.002
 #   gtests  the fast gpu tests only (one-step CPU-vs-GPU, trimmed ranges, checkpoints)
+#   killresume  the CLI's SIGINT-then-resume test, CPU and GPU (needs CLI=1)
 #   bodies  the floating-body gpu tests (GpuBodies.*, GpuCheckpoint.*)
 #   decay   data/decay/decay_ci.xml through bench_solver_gpu --run to 0.8 s; bodies.csv comes
 #           back as $OUT/decay_ci_bodies.csv (analyse with `wavetank decay`)
@@ -157,6 +158,15 @@ EOF
     tee -a "$S" <$d.json
     tail -c 300 $d.err | tee -a "$S"
     cp $d/bodies.csv "$OUT/decay_ci_bodies.csv" 2>/dev/null
+    ;;
+  killresume)
+    # The CLI's kill-and-resume test on the GPU (needs the CLI: CLI=1).
+    wait $CLI_PID 2>/dev/null
+    timeout "$(limit 120)" ninja -C $B -j16 test_cli_resume >>"$OUT/build.log" 2>&1
+    timeout "$(limit 120)" $B/tests/cli/test_cli_resume >"$OUT/killresume.log" 2>&1
+    echo "tests rc=$?" >>"$OUT/killresume.log"
+    grep -E "^\[  (FAILED|PASSED|SKIPPED) |^\[       OK|Failure|Expected|Which is|tests rc" \
+      "$OUT/killresume.log" | head -40 | tee -a "$S"
     ;;
   *) echo "unknown step $step" | tee -a "$S" ;;
   esac
