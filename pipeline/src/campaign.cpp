@@ -288,7 +288,7 @@ Campaign read_tables(const toml::table& root, const std::string& name,
   if (r.has("decay")) {
     const TableReader d = r.sub("decay", true);
     d.only({"sph_bodies", "mk", "experiment", "experiment_column", "experiment_period",
-            "sph_period", "window", "synthetic"});
+            "sph_period", "window", "synthetic", "experiment_synthetic", "sph_about"});
     Decay dc;
     dc.sph_bodies = d.opt_existing_path("sph_bodies", "bodies.csv of the decay run");
     if (!dc.sph_bodies.empty()) dc.mk = d.integer("mk", 0, 1 << 20, "the buoy's mkbound");
@@ -302,6 +302,8 @@ Campaign read_tables(const toml::table& root, const std::string& name,
         d.opt_number("sph_period", 0.0, 100.0, "the published SPH damped period [s]").value_or(0.0);
     dc.window = d.opt_window("window");
     dc.synthetic = d.boolean("synthetic", false);
+    dc.experiment_synthetic = d.boolean("experiment_synthetic", false);
+    if (auto v = d.opt_string("sph_about", "a description of the SPH run")) dc.sph_about = *v;
     c.decay = dc;
   }
   return c;

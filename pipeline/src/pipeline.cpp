@@ -223,6 +223,8 @@ PipelineResult run_pipeline(Campaign campaign, const PipelineOptions& options) {
   }
   if (campaign.decay && campaign.decay->synthetic)
     synthetic.push_back("decay test: the SPH and experiment records are SYNTHETIC stand-ins");
+  else if (campaign.decay && campaign.decay->experiment_synthetic)
+    synthetic.push_back("decay test: the experiment record is SYNTHETIC (the SPH run is ours)");
   if (!synthetic.empty()) {
     ctx.report.add_section("Synthetic data",
                            "Parts of this report are computed from synthetic inputs, not "

@@ -231,7 +231,7 @@ void section_decay(Context& ctx) {
     const analysis::Signal h = d.experiment_column == "heave"
                                    ? read_trajectory(d.experiment).heave
                                    : read_column(d.experiment, d.experiment_column);
-    auto w = analyse(label_of("experiment", d.synthetic), h);
+    auto w = analyse(label_of("experiment", d.synthetic || d.experiment_synthetic), h);
     notes.insert(notes.end(), w.begin(), w.end());
   }
   t.rows.push_back({"theory (Hulme 1982 added mass, radiation damping)",
@@ -247,7 +247,8 @@ void section_decay(Context& ctx) {
                          "Heave free decay of the buoy (R = " + num(b.radius) +
                              " m, M = " + num(b.mass) +
                              " kg), analysed from the largest excursion on by "
-                             "analysis::analyse_decay (damped-sine fit, log decrement).");
+                             "analysis::analyse_decay (damped-sine fit, log decrement)." +
+                             (d.sph_about.empty() ? std::string() : " SPH run: " + d.sph_about));
   ctx.report.add_figure(fig);
   ctx.report.add_table(t);
   if (!notes.empty()) ctx.report.add_list(notes);

@@ -82,8 +82,9 @@ void stage_experiment(Context& ctx, WaveState& w) {
         shift({ts.time, ts.channel(e.reflection_columns[i]).values}, off.offset);
 }
 
-std::string stage_tracking(Context& ctx, WaveState& w,
-                           const std::function<void(const std::string&)>& progress) {
+std::string stage_tracking(
+    Context& ctx, WaveState& w,
+    [[maybe_unused]] const std::function<void(const std::string&)>& progress) {
   const Experiment& e = *w.wave->experiment;
   const Buoy& buoy = ctx.campaign->buoy;
   std::string state;

@@ -46,6 +46,11 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
   EXPECT_EQ(c.flume.reflection_gauges.size(), c.waves[2].experiment->reflection_columns.size());
   ASSERT_TRUE(c.decay.has_value());
   EXPECT_NEAR(c.decay->experiment_period, 0.334, 1e-12);
+  // The decay test's SPH record is our own run; only its experiment is a stand-in.
+  EXPECT_FALSE(c.decay->synthetic);
+  EXPECT_TRUE(c.decay->experiment_synthetic);
+  EXPECT_EQ(c.decay->mk, 50);
+  EXPECT_TRUE(std::filesystem::exists(c.decay->sph_bodies)) << c.decay->sph_bodies;
   pl::Campaign r = c;
   pl::resolve_profile(r, pl::find_profile(r, "quick"));
   // quick runs only wave C's SPH; A and B say why they have none.

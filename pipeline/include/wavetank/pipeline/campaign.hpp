@@ -109,7 +109,9 @@ struct Decay {
   double experiment_period = 0.0;  ///< the published experimental damped period [s]
   double sph_period = 0.0;         ///< the published SPH damped period [s] (0: none)
   std::optional<std::pair<double, double>> window;  ///< analysis window [s]
-  bool synthetic = false;
+  bool synthetic = false;                           ///< both records are synthetic stand-ins
+  bool experiment_synthetic = false;                ///< only the experiment's record is synthetic
+  std::string sph_about;  ///< what the SPH run is (resolution, backend), for the report
 };
 
 struct Campaign {
