@@ -3,17 +3,20 @@
 //    rate (its particles weigh 1.25 massbound, so the fluid reads each neighbour's masspart):
 //    body centre, velocity, angular velocity and fluid force against the CPU's. Both start
 //    from the same float-rounded state and differ by the order of the float pair sums (and
-//    nvcc's FMA contraction), which the body's double reduction carries into its force: force
-//    within 1e-4 of the weight, velocities within 1e-4 of the initial heave velocity, the
-//    centre within 1e-5 dp (20 steps of that velocity error are 1e-8 m); the body particles'
+//    nvcc's FMA contraction), which the body's double reduction carries into its force. After
+//    one step: force and moment within 1e-4 of the weight (and weight x width), velocities
+//    within 1e-4 of the initial heave velocity and pitch rate, the centre within 1e-5 dp; after
+//    20 steps ten times these (the density differences of order 1e-6 rho0 grow through the
+//    stiff equation of state, c0^2 drho, into the pressure on the body); the body particles'
 //    first-pass accelerations within 1e-4 of their RMS;
 //  - buoyancy: the box at its equilibrium draft, held still (FtPause) while the fluid settles,
 //    has a mean vertical fluid force within 1 % of its weight and no net horizontal force or
 //    moment; released, it stays within a tenth of its draft of its rest height (the CPU test,
 //    tests/solver/bodies/test_buoyancy.cpp, on the device);
 //  - a checkpoint with a body restores bitwise (body state and particles);
-//  - run_case_cuda writes bodies.csv with the CPU run's header and rows, its heave within
-//    1e-5 m of the CPU run's;
+//  - run_case_cuda writes bodies.csv with the CPU run's header and rows (times within 1e-6
+//    relative: dt comes from float reductions), its heave within 1e-5 m (1e-3 dp) of the CPU
+//    run's over 0.03 s;
 //  - a case with <moorings> is refused naming the element.
 #include <algorithm>
 #include <cmath>
@@ -49,7 +52,8 @@ Case moving_box() {
 double norm(const physics::V3& a) { return std::sqrt(physics::dot(a, a)); }
 double dist(const physics::V3& a, const physics::V3& b) { return norm(physics::sub(a, b)); }
 
-void compare_bodies(const Simulation& cpu, const CudaSimulation& gpu, const Case& c, int steps) {
+void compare_bodies(const Simulation& cpu, const CudaSimulation& gpu, const Case& c, int steps,
+                    double tol) {
   const BodyState& sc = cpu.bodies().state(0);
   const BodyState& sg = gpu.bodies().state(0);
   const BodyLoads lc = cpu.bodies().loads(0), lg = gpu.bodies().loads(0);
@@ -62,11 +66,11 @@ void compare_bodies(const Simulation& cpu, const CudaSimulation& gpu, const Case
       "weight, |dM| %.3g N m (F = %.6g N, z = %.9g m, Vz = %.6g m/s)\n",
       steps, dc / c.dp, dv, dw, df / weight, dm, lc.fluid_force.z, sc.centre.z, sc.velocity.z);
   EXPECT_GT(std::abs(lc.fluid_force.z), 0.5 * weight);  // the fluid carries the body
-  EXPECT_LT(df, 1e-4 * weight);
-  EXPECT_LT(dm, 1e-4 * weight * kBoxNx * c.dp);
-  EXPECT_LT(dv, 1e-4 * std::abs(kHeave));
-  EXPECT_LT(dw, 1e-4 * kPitch);
-  EXPECT_LT(dc, 1e-5 * c.dp);
+  EXPECT_LT(df, tol * weight);
+  EXPECT_LT(dm, tol * weight * kBoxNx * c.dp);
+  EXPECT_LT(dv, tol * std::abs(kHeave));
+  EXPECT_LT(dw, tol * kPitch);
+  EXPECT_LT(dc, 0.1 * tol * c.dp);
   // The body moved as released (heave down, pitching): not a body held still.
   EXPECT_LT(sg.centre.z, c.floatings[0].centre[2]);
   EXPECT_GT(std::abs(sg.q.y), 0.0);
@@ -109,13 +113,13 @@ TEST(GpuBodies, OneAndTwentyStepsMatchTheCpu) {
   CudaSimulation gpu(c);
   const double dtc = cpu.step(), dtg = gpu.step();
   EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
-  compare_bodies(cpu, gpu, c, 1);
+  compare_bodies(cpu, gpu, c, 1, 1e-4);
   for (int k = 1; k < 20; ++k) {
     cpu.step();
     gpu.step();
   }
   EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
-  compare_bodies(cpu, gpu, c, 20);
+  compare_bodies(cpu, gpu, c, 20, 1e-3);
 }
 
 TEST(GpuBodies, FloatingBoxAtItsDraftBalancesItsWeightAndStaysAtRest) {
@@ -228,7 +232,7 @@ TEST(GpuBodies, RunWritesTheCpuRunsBodiesCsv) {
     return std::stod(cell);
   };
   for (std::size_t r = 1; r < lc.size(); ++r) {
-    EXPECT_NEAR(column(lg[r], 0), column(lc[r], 0), 1e-9);
+    EXPECT_NEAR(column(lg[r], 0), column(lc[r], 0), 1e-6 * column(lc[r], 0));
     EXPECT_NEAR(column(lg[r], 3), column(lc[r], 3), 1e-5) << "row " << r;
   }
   std::filesystem::remove_all(base);
