@@ -152,7 +152,7 @@ EOF
     ;;
   decay)
     d=$RUNS/decay_ci
-    timeout "$(limit 200)" $B/bench/bench_solver_gpu --run data/decay/decay_ci.xml --out $d \
+    timeout "$(limit 200)" $B/bench/bench_solver_gpu --run data/decay/decay_ci.xml --floating-bodies --out $d \
       --tmax ${DECAY_TMAX:-0.8} >$d.json 2>$d.err
     echo "rc=$?" >>$d.json
     tee -a "$S" <$d.json

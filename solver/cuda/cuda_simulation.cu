@@ -335,6 +335,11 @@ struct CudaSimulation::Impl {
 CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  if (!c.floatings.empty() && !options.floating_bodies)
+    throw std::invalid_argument(
+        c.source +
+        ": <floatings>: floating bodies on the CUDA backend are not yet verified on a GPU "
+        "(CudaOptions::floating_bodies is off); run this case with --device cpu");
   if (c.moorings)
     throw std::invalid_argument(
         c.source +

@@ -17,7 +17,8 @@
 //  - run_case_cuda writes bodies.csv with the CPU run's header and rows (times within 1e-6
 //    relative: dt comes from float reductions), its heave within 1e-5 m (1e-3 dp) of the CPU
 //    run's over 0.03 s;
-//  - a case with <moorings> is refused naming the element.
+//  - a case with <moorings> is refused naming the element, and one with <floatings> while
+//    CudaOptions::floating_bodies is off.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,12 @@ Case moving_box() {
   // The same float inputs on both backends (the GPU stores velocity and density in float).
   for (auto& r : c.particles.density) r = double(float(r));
   return c;
+}
+
+CudaOptions with_bodies() {
+  CudaOptions o;
+  o.floating_bodies = true;
+  return o;
 }
 
 double norm(const physics::V3& a) { return std::sqrt(physics::dot(a, a)); }
@@ -82,7 +89,7 @@ TEST(GpuBodies, FirstPassForcesOnBodyParticlesMatchTheCpu) {
   WT_REQUIRE_CUDA();
   const Case c = moving_box();
   CpuBackend cpu(c);
-  CudaBackend gpu(c);
+  CudaBackend gpu(c, with_bodies());
   cpu.interact();
   gpu.interact();
   const ParticleState sc = cpu.state(), sg = gpu.state();
@@ -110,7 +117,7 @@ TEST(GpuBodies, OneAndTwentyStepsMatchTheCpu) {
   WT_REQUIRE_CUDA();
   const Case c = moving_box();
   Simulation cpu(c, SimulationOptions{2});
-  CudaSimulation gpu(c);
+  CudaSimulation gpu(c, with_bodies());
   const double dtc = cpu.step(), dtg = gpu.step();
   EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
   compare_bodies(cpu, gpu, c, 1, 1e-4);
@@ -126,7 +133,7 @@ TEST(GpuBodies, FloatingBoxAtItsDraftBalancesItsWeightAndStaysAtRest) {
   WT_REQUIRE_CUDA();
   Case c = floating_box_case();
   c.parameters.ft_pause = 0.4;  // held still while the fluid settles
-  CudaSimulation sim(c);
+  CudaSimulation sim(c, with_bodies());
   const double weight = c.floatings[0].mass * 9.81;
   double fz = 0.0, fx = 0.0, my = 0.0;
   int n = 0;
@@ -167,12 +174,12 @@ TEST(GpuBodies, FloatingBoxAtItsDraftBalancesItsWeightAndStaysAtRest) {
 TEST(GpuCheckpoint, RestoredRunWithAFloatingBodyContinuesBitwise) {
   WT_REQUIRE_CUDA();
   const Case c = moving_box();
-  CudaSimulation a(c);
+  CudaSimulation a(c, with_bodies());
   a.advance(30);
   std::stringstream ck;
   a.save(ck);
   a.advance(40);
-  CudaSimulation b(c);
+  CudaSimulation b(c, with_bodies());
   b.load(ck);
   EXPECT_EQ(b.diagnostics().steps, 30u);
   b.advance(40);
@@ -209,7 +216,7 @@ TEST(GpuBodies, RunWritesTheCpuRunsBodiesCsv) {
     o.t_max = 0.03;
     o.snapshots = false;
     if (gpu)
-      run_case_cuda(c, o);
+      run_case_cuda(c, o, with_bodies());
     else
       run_case(c, o);
     std::ifstream in(o.out / "bodies.csv");
@@ -245,12 +252,28 @@ TEST(GpuBodies, MooringLinesAreRefusedNamingTheElement) {
   c.source = "moored.xml";
   c.moorings = std::make_shared<const mooring::MooringConfig>();
   try {
-    CudaSimulation sim(c);
+    CudaSimulation sim(c, with_bodies());
     FAIL() << "a case with <moorings> ran on the CUDA backend";
   } catch (const std::exception& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("<moorings>"), std::string::npos) << m;
     EXPECT_NE(m.find("moored.xml"), std::string::npos) << m;
+    EXPECT_NE(m.find("--device cpu"), std::string::npos) << m;
+  }
+}
+
+TEST(GpuBodies, FloatingsAreRefusedWithTheOptionOff) {
+  if (!cuda_backend_built()) GTEST_SKIP() << "this build has no CUDA backend";
+  Case c = floating_box_case();
+  c.source = "box.xml";
+  CudaOptions o;
+  o.floating_bodies = false;
+  try {
+    CudaSimulation sim(c, o);
+    FAIL() << "a case with <floatings> ran with CudaOptions::floating_bodies off";
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("box.xml: <floatings>"), std::string::npos) << m;
     EXPECT_NE(m.find("--device cpu"), std::string::npos) << m;
   }
 }

@@ -57,6 +57,10 @@ struct CudaOptions {
   /// (the same neighbours, the same sums; on random particles 43 % fewer candidates in 3D,
   /// 24 % in 2D, with no neighbour missed: a host emulation against brute force).
   bool trim_ranges = true;
+  /// Floating bodies (<floatings>) on the device (cuda/bodies.cu). false: a case with
+  /// <floatings> is refused, naming this option; the device path is switched on by default
+  /// once its GPU tests (GpuBodies.*) have passed on a device.
+  bool floating_bodies = false;
 };
 
 /// One gauge's reading on the device: swl and maxz give value[2] = surface z [m] and the
