@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "backend.hpp"
-#include "floating_box.hpp"
+#include "../bodies/floating_box.hpp"
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/mooring/mooring_config.hpp"
 

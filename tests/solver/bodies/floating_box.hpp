@@ -1,6 +1,6 @@
-// A 2D floating box in a tank of still water (mDBC, the seed's formulation), for the GPU tests
-// of floating bodies: the builder of tests/solver/bodies/test_buoyancy.cpp (the box of density
-// 500 kg/m^3 cut out of the water at its analytic equilibrium draft, half submerged), with an
+// A 2D floating box in a tank of still water (mDBC, the seed's formulation), shared by the
+// buoyancy test (test_buoyancy.cpp) and the GPU tests of floating bodies: the box of density
+// 500 kg/m^3 cut out of the water at its analytic equilibrium draft (half submerged), with an
 // optional initial heave velocity [m/s] and pitch rate [rad/s] so that a short run moves it.
 #pragma once
 
