@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "backend.hpp"
 #include "../bodies/floating_box.hpp"
+#include "backend.hpp"
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/mooring/mooring_config.hpp"
 
