@@ -14,8 +14,9 @@
 #   gtests  the fast gpu tests only (one-step CPU-vs-GPU, trimmed ranges, checkpoints)
 #   killresume  the CLI's SIGINT-then-resume test, CPU and GPU (needs CLI=1)
 #   bodies  the floating-body gpu tests (GpuBodies.*, GpuCheckpoint.*)
-#   decay   data/decay/decay_ci.xml through bench_solver_gpu --run to 0.8 s; bodies.csv comes
-#           back as $OUT/decay_ci_bodies.csv (analyse with `wavetank decay`)
+#   decay   the data/decay cases in DECAY_CASES (default decay_ci) through bench_solver_gpu --run
+#           to DECAY_TMAX (0.8 s); each bodies.csv comes back as $OUT/NAME_bodies.csv (analyse
+#           with `wavetank decay`)
 # Set CLI=0 to skip the CLI build.
 # Usage, from the repository root on the device machine, with .devdeps and .devsnap carried
 # (.devsnap/head.tar: `git archive HEAD`, so that other people's uncommitted edits stay out):
@@ -151,13 +152,24 @@ EOF
       "$OUT/bodies.log" | head -80 | tee -a "$S"
     ;;
   decay)
-    d=$RUNS/decay_ci
-    timeout "$(limit 200)" $B/bench/bench_solver_gpu --run data/decay/decay_ci.xml --floating-bodies --out $d \
-      --tmax ${DECAY_TMAX:-0.8} >$d.json 2>$d.err
-    echo "rc=$?" >>$d.json
-    tee -a "$S" <$d.json
-    tail -c 300 $d.err | tee -a "$S"
-    cp $d/bodies.csv "$OUT/decay_ci_bodies.csv" 2>/dev/null
+    # DECAY_CASES: the data/decay cases to run in turn (default decay_ci); after the first, only
+    # when the floating-body tests passed in this call (a bodies step before), since a wrong
+    # body force would waste the budget on a long run.
+    first=1
+    for name in ${DECAY_CASES:-decay_ci}; do
+      if [ $first = 0 ] && ! grep -q "tests rc=0" "$OUT/bodies.log" 2>/dev/null; then
+        echo "skip $name: the GpuBodies tests did not pass in this call" | tee -a "$S"
+        break
+      fi
+      first=0
+      d=$RUNS/$name
+      timeout "$(limit 400)" $B/bench/bench_solver_gpu --run data/decay/$name.xml --floating-bodies \
+        --out $d --tmax ${DECAY_TMAX:-0.8} >$d.json 2>$d.err
+      echo "rc=$?" >>$d.json
+      tee -a "$S" <$d.json
+      tail -c 300 $d.err | tee -a "$S"
+      cp $d/bodies.csv "$OUT/${name}_bodies.csv" 2>/dev/null
+    done
     ;;
   killresume)
     # The CLI's kill-and-resume test on the GPU (needs the CLI: CLI=1).
