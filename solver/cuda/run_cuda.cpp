@@ -251,19 +251,6 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
       const double next_out = (std::floor(t / t_out + 1e-9) + 1.0) * t_out;
       sim.advance(std::numeric_limits<std::uint64_t>::max(), std::min(next_out, t_end));
       t = sim.time();
-      // SIGINT/SIGTERM (stop.hpp): between two output times, the state is a good step's.
-      if (const int sig = stop_requested()) {
-        gout.flush();
-        pout.flush();
-        bout.flush();
-        write_checkpoint(o.out, sim, snapshot);
-        const std::string why = "stopped by signal " + std::to_string(sig) + " at t = " + num(t) +
-                                " s, step " + std::to_string(sim.diagnostics().steps) +
-                                "; outputs and checkpoint written in " + o.out.string() +
-                                ": continue with --resume " + o.out.string();
-        io::write_run_status(o.out, "interrupted", t, t_end, sim.diagnostics().steps, why);
-        throw RunInterrupted(why, sig);
-      }
       const auto now = clock::now();
       if (t >= next_out - 1e-12) {
         write_row(t);
@@ -275,6 +262,20 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
           write_checkpoint(o.out, sim, snapshot);
           last_ck = now;
         }
+      }
+      // SIGINT/SIGTERM (stop.hpp): after the row of an output time that this batch reached, so
+      // that the resumed run (which continues to the next output time) does not skip it.
+      if (const int sig = stop_requested()) {
+        gout.flush();
+        pout.flush();
+        bout.flush();
+        write_checkpoint(o.out, sim, snapshot);
+        const std::string why = "stopped by signal " + std::to_string(sig) + " at t = " + num(t) +
+                                " s, step " + std::to_string(sim.diagnostics().steps) +
+                                "; outputs and checkpoint written in " + o.out.string() +
+                                ": continue with --resume " + o.out.string();
+        io::write_run_status(o.out, "interrupted", t, t_end, sim.diagnostics().steps, why);
+        throw RunInterrupted(why, sig);
       }
       const double since = std::chrono::duration<double>(now - last_prog).count();
       if (o.on_progress && since >= o.progress_seconds) {
