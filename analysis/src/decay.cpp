@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -88,6 +90,32 @@ std::vector<std::size_t> hysteresis_crossings(const Signal& s, double level, dou
   return out;
 }
 
+/// Turning points by reversal (a zig-zag filter): a running maximum becomes a crest once the
+/// signal has fallen `band` below it, a running minimum a trough once it has risen `band` above
+/// it. Unlike crossings of a fixed level, this holds when the rest level drifts or the record
+/// starts far from it (a release). Returns (sample index, is crest) in time order; a turning
+/// point on the record's first or last sample is not one (the record starts or ends there).
+std::vector<std::pair<std::size_t, bool>> turning_points(const Signal& s, double band) {
+  std::vector<std::pair<std::size_t, bool>> out;
+  std::size_t imax = 0, imin = 0;
+  int dir = 0;  // +1 rising (tracking a crest), -1 falling (tracking a trough), 0 unknown
+  for (std::size_t i = 1; i < s.x.size(); ++i) {
+    if (s.x[i] > s.x[imax]) imax = i;
+    if (s.x[i] < s.x[imin]) imin = i;
+    if (dir >= 0 && s.x[i] < s.x[imax] - band) {  // fell from a crest
+      if (dir > 0 || imax > imin) out.emplace_back(imax, true);
+      dir = -1;
+      imin = i;
+    } else if (dir <= 0 && s.x[i] > s.x[imin] + band) {  // rose from a trough
+      if (dir < 0 || imin > imax) out.emplace_back(imin, false);
+      dir = 1;
+      imax = i;
+    }
+  }
+  std::erase_if(out, [&](const auto& e) { return e.first == 0 || e.first + 1 >= s.x.size(); });
+  return out;
+}
+
 /// Equally spaced events: the slope of a line through (index, time) [s per index].
 double spacing(const std::vector<double>& t) {
   const auto n = static_cast<double>(t.size());
@@ -109,32 +137,23 @@ DecayResult analyse_decay(const Signal& s, const DecayOptions& o) {
   const auto [mn, mx] = std::minmax_element(s.x.begin(), s.x.end());
   const double range = *mx - *mn;
   if (!(range > 0.0)) throw std::invalid_argument("decay: the record is constant");
-  // 1. Rough crossings of the mean with a hysteresis of 10 % of the range, rough period.
-  double level = mean(s.x);
-  auto idx = hysteresis_crossings(s, level, 0.1 * range);
-  if (idx.size() < 3) {
+  // 1. Turning points that reverse by more than 10 % of the range (above the noise of a
+  //    tracked video; a fixed level's crossings failed when the rest level drifted), rough
+  //    period from their spacing.
+  const double level = mean(s.x);
+  const auto turns = turning_points(s, 0.1 * range);
+  if (turns.size() < 3) {
     throw std::invalid_argument(
-        "decay: fewer than 3 crossings of the mean level: not an oscillation");
+        fmt::format("decay: {} turning point(s) reversing by more than 10 % of the range: not an "
+                    "oscillation (at least 3 crests and troughs are needed)",
+                    turns.size()));
   }
   std::vector<double> rough;
-  for (auto i : idx) rough.push_back(s.t[i]);
+  for (const auto& [i, crest] : turns) rough.push_back(s.t[i]);
   const double t_rough = 2.0 * spacing(rough);
-  // 2. One extremum between successive crossings (and before the first / after the last).
-  std::vector<std::size_t> bounds{0};
-  bounds.insert(bounds.end(), idx.begin(), idx.end());
-  bounds.push_back(s.x.size());
-  for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
-    const std::size_t a = bounds[k], b = bounds[k + 1];
-    if (b <= a + 1) continue;
-    const bool above = s.x[(a + b) / 2] > level;
-    std::size_t best = a;
-    for (std::size_t i = a; i < b; ++i)
-      if (above ? s.x[i] > s.x[best] : s.x[i] < s.x[best]) best = i;
-    if (best == 0 || best + 1 >= s.x.size()) continue;  // at the record's edge: not an extremum
-    // Interior segments only, except a first/last one that holds a true turning point.
-    if ((k == 0 || k + 2 == bounds.size()) && (best == a || best + 1 == b)) continue;
-    r.extrema.push_back(refine_extremum(s, best, t_rough / 10.0, above));
-  }
+  // 2. Each turning point refined by a local parabola.
+  for (const auto& [i, crest] : turns)
+    r.extrema.push_back(refine_extremum(s, i, t_rough / 10.0, crest));
   // Keep the leading run of alternating extrema about half a period apart: once the amplitude
   // sinks into the hysteresis band, crossings merge and the segments no longer hold one extremum.
   for (std::size_t i = 1; i < r.extrema.size(); ++i) {
@@ -161,7 +180,7 @@ DecayResult analyse_decay(const Signal& s, const DecayOptions& o) {
   std::sort(q.begin(), q.end());
   r.equilibrium = q.empty() ? level : q[q.size() / 2];
   // 4. Crossings of the equilibrium.
-  idx = hysteresis_crossings(s, r.equilibrium, 0.02 * range);
+  const auto idx = hysteresis_crossings(s, r.equilibrium, 0.02 * range);
   for (auto i : idx) r.crossings.push_back(refine_crossing(s, i, r.equilibrium, t_rough / 16.0));
   // 5. Periods (crests and troughs are each T_d/2 apart, so are the crossings).
   std::vector<double> te;

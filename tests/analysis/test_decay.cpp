@@ -81,3 +81,26 @@ TEST(Decay, RejectsNonOscillation) {
   for (double t : s.t) s.x.push_back(t);
   EXPECT_THROW(an::analyse_decay(s), std::invalid_argument);
 }
+
+// A release record as an SPH decay run gives it (bodies.csv at TimeOut 0.005 s): it starts at
+// the release crest, decays fast (zeta 0.18) and its rest level drifts by 2 mm while it settles,
+// so the last trough lies within a millimetre of the record's mean. Crossings of the mean with
+// a hysteresis band lost that trough and found fewer than 3 extrema; turning points by reversal
+// find the crests and troughs and the period.
+TEST(Decay, ReleaseWithDriftingRestLevel) {
+  Truth tr;
+  tr.td = 0.356;
+  tr.zeta = 0.18;
+  an::Signal s;
+  s.t = time_base(0.0, 0.005, 181);  // 0 to 0.9 s
+  const double sg = tr.zeta * tr.wn(), wd = 2 * kPi / tr.td;
+  for (double t : s.t)
+    s.x.push_back(0.002 * (1.0 - std::exp(-t / 0.3)) + tr.a * std::exp(-sg * t) * std::cos(wd * t));
+  const auto r = an::analyse_decay(s);
+  ASSERT_GE(r.extrema.size(), 3u);  // trough, crest, trough (the next crest reverses < 10 %)
+  EXPECT_FALSE(r.extrema.front().maximum);  // the release crest at t = 0 is the record's edge
+  // The model's constant offset cannot follow the drift: a bias of the order of the drift's
+  // share of the amplitude over a period (2 mm of 20 mm over ~1 time constant) in the period.
+  EXPECT_NEAR(r.damped_period, tr.td, 0.015 * tr.td);
+  EXPECT_NEAR(r.period_peaks, tr.td, 0.03 * tr.td);
+}
