@@ -2,11 +2,14 @@
 // the domain or of [RhopOutMin, RhopOutMax]) and recorded, too many excluded (PartsOutMax), and
 // a collapsing time step. Each stop is a SimulationError that names the time, the step, the
 // particle and the reason; run_case then writes the outputs, a checkpoint and run_status.json.
+// The rules are numerical_faults.hpp's and the messages are written here, once, for both
+// backends (the CUDA backend, cuda/cuda_simulation.cu, calls the same functions).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "wavetank/solver/numerical_faults.hpp"
 #include "wavetank/solver/simulation.hpp"
 
 namespace wavetank::solver {
@@ -36,6 +39,11 @@ std::vector<ExcludedParticle> Simulation::take_excluded() {
   return out;
 }
 
+void Simulation::check_finite(const PassExtrema& e, const char* stage) const {
+  if (!std::isfinite(e.ace_max) || !std::isfinite(e.visc_dt_max) || !std::isfinite(e.vel_max))
+    throw SimulationError(nan_pass_message(stage, t_, diag_.steps + 1));
+}
+
 void Simulation::check_state_finite() {
   for (std::size_t i = 0; i < s_.size(); ++i) {
     const bool finite = std::isfinite(s_.x[i]) && std::isfinite(s_.y[i]) &&
@@ -45,9 +53,7 @@ void Simulation::check_state_finite() {
     if (!finite) {
       const std::uint32_t id = s_.id[i];
       restore_step_start();
-      throw SimulationError("instability: particle " + std::to_string(id) +
-                            " has a non-finite state (NaN) after the step from t = " + g6(t_) +
-                            " s (step " + std::to_string(diag_.steps + 1) + ")");
+      throw SimulationError(nan_particle_message(id, t_, diag_.steps + 1));
     }
   }
 }
@@ -57,17 +63,24 @@ void Simulation::exclude_particles() {
   // domain or with a density outside [RhopOutMin, RhopOutMax] leaves the run), with its PartOut
   // record.
   const auto& p = case_.parameters;
+  ExclusionLimits lim{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    lim.lo[a] = dom_lo_[a];
+    lim.hi[a] = dom_hi_[a];
+  }
+  lim.check_y = !case_.two_d && !(period_y_ > 0.0);
+  lim.rho_min = p.rho_out_min;
+  lim.rho_max = p.rho_out_max;
   const std::size_t n = s_.size();
   std::vector<std::uint8_t> keep(n, 1);
   std::size_t removed = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (s_.kind[i] != ParticleKind::fluid) continue;
-    bool out = s_.x[i] < dom_lo_[0] || s_.x[i] > dom_hi_[0] || s_.z[i] < dom_lo_[2] ||
-               s_.z[i] > dom_hi_[2];
-    if (!case_.two_d && !(period_y_ > 0.0))
-      out = out || s_.y[i] < dom_lo_[1] || s_.y[i] > dom_hi_[1];
-    const bool dense = !out && (s_.rho[i] < p.rho_out_min || s_.rho[i] > p.rho_out_max);
-    if (!out && !dense) continue;
+    // Non-finite states stopped the step before (check_state_finite): position or density.
+    const ExclusionCheck why =
+        exclusion_check(lim, s_.x[i], s_.y[i], s_.z[i], s_.vx[i], s_.vy[i], s_.vz[i], s_.rho[i]);
+    if (why == ExclusionCheck::keep) continue;
+    const bool out = why != ExclusionCheck::density;
     keep[i] = 0;
     ++removed;
     ++(out ? diag_.excluded_position : diag_.excluded_density);
@@ -84,52 +97,65 @@ void Simulation::exclude_particles() {
     cells_stale_ = true;
     sort_into_cells();
   }
-  const double allowed = p.parts_out_max * double(diag_.initial_fluid);
-  if (double(diag_.excluded()) <= allowed) return;
-  std::string last;
-  if (!excluded_.empty()) {
-    const ExcludedParticle& e = excluded_.back();
-    last = "; the last: particle " + std::to_string(e.id) + " (" + to_string(e.reason) + ") at " +
-           at(e.x[0], e.x[1], e.x[2], case_.two_d) + ", rho = " + g6(e.rho) + " kg/m^3";
-  }
-  throw SimulationError("PartsOutMax: " + std::to_string(diag_.excluded()) + " of " +
-                        std::to_string(diag_.initial_fluid) + " fluid particles excluded (" +
-                        std::to_string(diag_.excluded_position) + " out of the domain, " +
-                        std::to_string(diag_.excluded_density) +
-                        " out of [RhopOutMin, RhopOutMax]) by t = " + g6(t_) + " s (step " +
-                        std::to_string(diag_.steps) +
-                        "), more than PartsOutMax = " + g6(p.parts_out_max) + " allows (" +
-                        g6(allowed) + ")" + last + "; every excluded particle is in excluded.csv");
+  if (!parts_out_exceeded(diag_.excluded(), diag_.initial_fluid, p.parts_out_max)) return;
+  throw SimulationError(parts_out_max_message(
+      diag_, t_, p.parts_out_max, excluded_.empty() ? nullptr : &excluded_.back(), case_.two_d));
 }
 
 void Simulation::check_dt_collapse(double estimate, const PassExtrema& e) {
-  if (!(estimate < dt_min_)) {
-    diag_.dt_min_streak = 0;
-    return;
-  }
-  ++diag_.dt_min_hits;
-  ++diag_.dt_min_streak;
   const auto& k = case_.constants;
-  const auto& p = case_.parameters;
-  if (p.dt_fixed > 0.0) return;  // DtFixed: the user's dt, clamped as DualSPHysics does
-  // The rules and their reasons: kDtCollapseSpan in simulation.hpp.
-  const double span = kDtCollapseSpan * k.h / k.c0;
-  const double streak_time = double(diag_.dt_min_streak) * dt_min_;
-  const bool unstable = estimate < k.cflnumber * dt_min_;
-  if (!unstable && !(streak_time > span)) return;
+  const DtLimits lim{dt_min_, case_.parameters.dt_fixed, k.cflnumber, k.h, k.c0};
+  const DtCollapse rule = dt_collapse_step(estimate, lim, diag_.dt_min_hits, diag_.dt_min_streak);
+  if (rule == DtCollapse::none) return;
+  throw SimulationError(dt_collapse_message(rule, estimate, e, s_, case_, dt_min_,
+                                            diag_.dt_min_streak, t_, diag_.steps));
+}
 
+std::string parts_out_max_message(const Diagnostics& d, double t, double parts_out_max,
+                                  const ExcludedParticle* last, bool two_d) {
+  const double allowed = parts_out_max * double(d.initial_fluid);
+  std::string named;
+  if (last)
+    named = "; the last: particle " + std::to_string(last->id) + " (" + to_string(last->reason) +
+            ") at " + at(last->x[0], last->x[1], last->x[2], two_d) + ", rho = " + g6(last->rho) +
+            " kg/m^3";
+  return "PartsOutMax: " + std::to_string(d.excluded()) + " of " + std::to_string(d.initial_fluid) +
+         " fluid particles excluded (" + std::to_string(d.excluded_position) +
+         " out of the domain, " + std::to_string(d.excluded_density) +
+         " out of [RhopOutMin, RhopOutMax]) by t = " + g6(t) + " s (step " +
+         std::to_string(d.steps) + "), more than PartsOutMax = " + g6(parts_out_max) + " allows (" +
+         g6(allowed) + ")" + named + "; every excluded particle is in excluded.csv";
+}
+
+std::string nan_particle_message(std::uint32_t id, double t_start, std::uint64_t step) {
+  return "instability: particle " + std::to_string(id) +
+         " has a non-finite state (NaN) after the step from t = " + g6(t_start) + " s (step " +
+         std::to_string(step) + ")";
+}
+
+std::string nan_pass_message(const char* stage, double t_start, std::uint64_t step) {
+  return "instability: non-finite acceleration or velocity in the " + std::string(stage) +
+         " pass at t = " + g6(t_start) + " s (step " + std::to_string(step) + ")";
+}
+
+std::string dt_collapse_message(DtCollapse rule, double estimate, const PassExtrema& e,
+                                const ParticleState& s, const Case& c, double dt_min,
+                                std::uint64_t streak, double t, std::uint64_t step) {
+  const auto& k = c.constants;
+  const double span = kDtCollapseSpan * k.h / k.c0;
+  const double streak_time = double(streak) * dt_min;
   // Which term of the estimate set it (physics::variable_dt), and the particle behind it: the
   // largest |a| of the fluid (its accelerations of the last pass are in the state), or the
   // fastest fluid particle for the Courant and viscous terms (the pass keeps no pair index).
   const double dt_f = e.ace_max > 0.0 ? std::sqrt(k.h / e.ace_max) : 1e300;
   const double dt_cv = k.h / (std::max(k.c0, 10.0 * e.vel_max) + k.h * e.visc_dt_max);
   const bool by_ace = dt_f < dt_cv;
-  std::size_t who = s_.size();
+  std::size_t who = s.size();
   double best = -1.0;
-  for (std::size_t i = 0; i < s_.size(); ++i) {
-    if (s_.kind[i] != ParticleKind::fluid) continue;
-    const double q = by_ace ? s_.ax[i] * s_.ax[i] + s_.ay[i] * s_.ay[i] + s_.az[i] * s_.az[i]
-                            : s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i] + s_.vz[i] * s_.vz[i];
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != ParticleKind::fluid) continue;
+    const double q = by_ace ? s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]
+                            : s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
     if (q > best) {
       best = q;
       who = i;
@@ -144,24 +170,24 @@ void Simulation::check_dt_collapse(double estimate, const PassExtrema& e) {
   else
     term = "the viscous term h max(v_ij.r_ij/(r^2+eta^2)) = " + g6(k.h * e.visc_dt_max) + " m/s";
   std::string particle = "no fluid particle left";
-  if (who < s_.size())
+  if (who < s.size())
     particle =
         std::string(by_ace ? "largest |a|: " : "fastest: ") + "particle " +
-        std::to_string(s_.id[who]) + " at " + at(s_.x[who], s_.y[who], s_.z[who], case_.two_d) +
+        std::to_string(s.id[who]) + " at " + at(s.x[who], s.y[who], s.z[who], c.two_d) +
         ", |a| = " +
-        g6(std::sqrt(s_.ax[who] * s_.ax[who] + s_.ay[who] * s_.ay[who] + s_.az[who] * s_.az[who])) +
+        g6(std::sqrt(s.ax[who] * s.ax[who] + s.ay[who] * s.ay[who] + s.az[who] * s.az[who])) +
         " m/s^2, |v| = " +
-        g6(std::sqrt(s_.vx[who] * s_.vx[who] + s_.vy[who] * s_.vy[who] + s_.vz[who] * s_.vz[who])) +
+        g6(std::sqrt(s.vx[who] * s.vx[who] + s.vy[who] * s.vy[who] + s.vz[who] * s.vz[who])) +
         " m/s";
-  const std::string rule = unstable ? "below CFLnumber x DtMin = " + g6(k.cflnumber * dt_min_) +
-                                          " s (DtMin would step past the stability limit)"
-                                    : "below DtMin = " + g6(dt_min_) + " s on " +
-                                          std::to_string(diag_.dt_min_streak) +
-                                          " steps in a row (" + g6(streak_time) + " s, more than " +
-                                          g6(kDtCollapseSpan) + " h/c0 = " + g6(span) + " s)";
-  throw SimulationError("dt collapse: the time step estimate " + g6(estimate) + " s fell " + rule +
-                        " at t = " + g6(t_) + " s (step " + std::to_string(diag_.steps) +
-                        "); set by " + term + "; " + particle);
+  const std::string why = rule == DtCollapse::unstable
+                              ? "below CFLnumber x DtMin = " + g6(k.cflnumber * dt_min) +
+                                    " s (DtMin would step past the stability limit)"
+                              : "below DtMin = " + g6(dt_min) + " s on " + std::to_string(streak) +
+                                    " steps in a row (" + g6(streak_time) + " s, more than " +
+                                    g6(kDtCollapseSpan) + " h/c0 = " + g6(span) + " s)";
+  return "dt collapse: the time step estimate " + g6(estimate) + " s fell " + why +
+         " at t = " + g6(t) + " s (step " + std::to_string(step) + "); set by " + term + "; " +
+         particle;
 }
 
 }  // namespace wavetank::solver

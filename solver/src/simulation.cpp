@@ -14,13 +14,6 @@ namespace wavetank::solver {
 namespace {
 constexpr double kCellFactor = 1.1;  ///< search radius = 2h * kCellFactor (margin for motion)
 constexpr int kReach = 2;            ///< cells per search radius (cells of 1.1 h)
-
-std::string fmt_t(double t) {
-  std::ostringstream o;
-  o.precision(6);
-  o << t;
-  return o.str();
-}
 }  // namespace
 
 Simulation::Simulation(const Case& c, SimulationOptions options) : case_(c), options_(options) {
@@ -112,13 +105,6 @@ double Simulation::dt_from(const PassExtrema& e) const {
   if (p.dt_fixed > 0.0) return p.dt_fixed;
   // DualSPHysics JSphCpu::DtVariable (physics/time_step.hpp, shared with the GPU).
   return physics::variable_dt(k.h, k.c0, k.cflnumber, e.ace_max, e.vel_max, e.visc_dt_max);
-}
-
-void Simulation::check_finite(const PassExtrema& e, const char* stage) const {
-  if (!std::isfinite(e.ace_max) || !std::isfinite(e.visc_dt_max) || !std::isfinite(e.vel_max))
-    throw SimulationError("instability: non-finite acceleration or velocity in the " +
-                          std::string(stage) + " pass at t = " + fmt_t(t_) + " s (step " +
-                          std::to_string(diag_.steps + 1) + ")");
 }
 
 void Simulation::floating_bodies(const StepContext& ctx) {

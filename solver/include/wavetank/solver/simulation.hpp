@@ -15,6 +15,7 @@
 #include "wavetank/solver/bodies/floating.hpp"
 #include "wavetank/solver/case/case.hpp"
 #include "wavetank/solver/cell_list.hpp"
+#include "wavetank/solver/numerical_faults.hpp"
 #include "wavetank/solver/particle_state.hpp"
 
 namespace wavetank::solver {
@@ -54,23 +55,7 @@ struct ExcludedParticle {
   double rho = 0.0;  ///< density [kg/m^3]
 };
 
-/// The dt-collapse stop (issue 8; Simulation::check_dt_collapse). DualSPHysics
-/// (JSphCpu::DtVariable) raises a dt estimate below DtMin to DtMin, counts it (DtModif) and
-/// warns at the 1st, 10th, 100th ... such step, but never stops on it; it stops only on a NaN
-/// or infinite dt. We keep that clamping, and stop where a clamped run can no longer be
-/// trusted, on either of two rules:
-///  1. The estimate stays below DtMin over consecutive steps spanning more than
-///     kDtCollapseSpan * h / c0 of simulated time. A transient that clamps dt (two particles
-///     meeting, a slam on a wall) is a pressure pulse that leaves the kernel support (2h) at
-///     the speed of sound, i.e. within 2 h / c0; an estimate still below DtMin after that is a
-///     state, not a transient: the run is being integrated by DtMin instead of its CFL limit.
-///     (At DualSPHysics's default DtMin = 0.05 h / c0 that is 40 clamped steps in a row.)
-///  2. The estimate falls below CFLnumber * DtMin: the clamped step DtMin is then longer than
-///     the stability bound min(dt_f, dt_cv) itself (the estimate without its safety factor
-///     CFLnumber), so the step about to be taken is outside the scheme's stability limit. At
-///     DtMin = 0.05 h / c0 that needs |a| > 400 c0^2 / h or a speed above 2 c0: a blow-up.
-/// Neither applies to DtFixed (the dt is the user's, not the flow's).
-inline constexpr double kDtCollapseSpan = 2.0;  ///< rule 1, in units of h / c0 [-]
+// The dt-collapse and exclusion rules and kDtCollapseSpan: numerical_faults.hpp (both backends).
 
 /// Counters and extrema of the run so far.
 struct Diagnostics {
