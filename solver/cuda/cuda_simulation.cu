@@ -66,9 +66,15 @@ struct CudaSimulation::Impl {
   std::vector<Gauge> gauge_defs;
   std::vector<void*> gauge_allocs;
   std::uint64_t initial_fluid = 0;
-  BodyData bd{};                  ///< floating bodies on the device (bodies.cu)
-  mutable FloatingBodies bodies;  ///< their host mirror (definitions, last read state)
-  int lanes = 1;                  ///< threads per particle in the interaction pass
+  BodyData bd{};                           ///< floating bodies on the device (bodies.cu)
+  mutable FloatingBodies bodies;           ///< their host mirror (definitions, last read state)
+  int lanes = 1;                           ///< threads per particle in the interaction pass
+  Faults faults{};                         ///< the fault rules' constants and the record buffer
+  unsigned long long records_base = 0;     ///< Control::records at the batch start
+  std::vector<std::uint8_t> recorded;      ///< by id: excluded and recorded (or NaN)
+  std::vector<ExcludedParticle> excluded;  ///< since the last take_excluded()
+  bool has_last = false;                   ///< `last` is an exclusion of this run
+  ExcludedParticle last{};                 ///< the latest one recorded
   cudaGraphExec_t exec[2] = {nullptr, nullptr};
   std::vector<void*> allocs;
 
@@ -115,7 +121,7 @@ struct CudaSimulation::Impl {
 
   void enqueue_step(int par, cudaStream_t s) {
     Fields from = f[par], to = f[1 - par];
-    launch_begin_step(d_ctl, d_bounds, has_motion, s);
+    launch_begin_step(d_ctl, d_bounds, has_motion, faults, s);
     launch_move(p, from, st, mt, d_ctl, 0.0, s);                         // 1. boundaries at t
     launch_sort(p, g, from, to, w, sort_temp, sort_bytes, key_bits, s);  // 2. cells
     launch_body_slots(p, bd, to, d_ctl, false, s);
@@ -133,7 +139,7 @@ struct CudaSimulation::Impl {
     launch_damping(p, to, d_ctl, s);                        // 6.
     launch_move(p, to, st, mt, d_ctl, 1.0, s);              // 1. at t + dt
     launch_finish_step(p, d_ctl, s);                        // 7c. dt, t
-    launch_exclude(p, to, d_ctl, s);                        // exclusion
+    launch_exclude(p, to, d_ctl, d_bounds, faults, s);      // exclusion, its records
     launch_gauges(p, g, to, w, gs, d_ctl, false, true, s);  // gauges, peaks
   }
 
@@ -170,6 +176,7 @@ struct CudaSimulation::Impl {
   void write_bounds(double t_stop, std::uint64_t limit, double t, double span) {
     h_bounds->t_stop = t_stop;
     h_bounds->step_limit = limit;
+    h_bounds->records_base = records_base;
     h_bounds->table_end = std::numeric_limits<double>::infinity();
     if (has_motion) {
       const double dt_tab = span / double(kTableNodes - 1);
@@ -191,26 +198,113 @@ struct CudaSimulation::Impl {
     WT_CUDA(cudaMemcpyAsync(d_bounds, h_bounds, sizeof(Bounds), cudaMemcpyHostToDevice, stream));
   }
 
+  Diagnostics diag() const {
+    Diagnostics d;
+    d.steps = h_ctl->steps;
+    d.dt_min_hits = h_ctl->dt_min_hits;
+    d.dt_min_streak = h_ctl->dt_min_streak;
+    d.excluded_position = h_ctl->excl_pos;
+    d.excluded_density = h_ctl->excl_rho;
+    d.excluded_nan = h_ctl->excl_nan;
+    d.initial_fluid = initial_fluid;
+    d.last_dt = h_ctl->last_dt;
+    d.max_fluid_speed = h_ctl->max_speed;
+    return d;
+  }
+
+  /// The stops, in Simulation::step's order, with its messages (numerical_faults.hpp). The
+  /// device ran no step after the one that caused it: h_ctl is that step's.
   void check_stop() const {
     const Control& k = *h_ctl;
-    auto fmt_t = [](double t) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.6g", t);
-      return std::string(b);
-    };
-    if (k.nan_flag)
+    const double t_start = k.t - k.last_dt;  // the failed step's start [s]
+    if (k.nan_flag == 3) throw SimulationError(nan_particle_message(k.nan_id, t_start, k.steps));
+    if (k.nan_flag != 0)
       throw SimulationError(
-          "instability: a non-finite acceleration, velocity or particle state "
-          "(NaN) on the CUDA backend in the step from about t = " +
-          fmt_t(k.t) + " s (step " + std::to_string(k.steps) + ")");
-    const std::uint64_t excl = k.excl_pos + k.excl_rho + k.excl_nan;
-    const double allowed = c.parameters.parts_out_max * double(initial_fluid);
-    if (double(excl) > allowed)
-      throw SimulationError(
-          "PartsOutMax: " + std::to_string(excl) + " of " + std::to_string(initial_fluid) +
-          " fluid particles excluded (" + std::to_string(k.excl_pos) + " out of the domain, " +
-          std::to_string(k.excl_rho) + " out of [RhopOutMin, RhopOutMax]) at t = " + fmt_t(k.t) +
-          " s, more than PartsOutMax = " + std::to_string(c.parameters.parts_out_max));
+          nan_pass_message(k.nan_flag == 1 ? "predictor" : "corrector", t_start, k.steps));
+    const double pom = c.parameters.parts_out_max;
+    if (parts_out_exceeded(k.excl_pos + k.excl_rho + k.excl_nan, initial_fluid, pom))
+      throw SimulationError(parts_out_max_message(
+          diag(), k.t, pom, has_last && last.step == k.steps ? &last : nullptr, c.two_d));
+    if (k.dt_collapse != 0) {
+      PassExtrema e;
+      e.visc_dt_max = double(bits_float(k.collapse_red[0]));
+      e.ace_max = std::sqrt(double(bits_float(k.collapse_red[1])));
+      e.vel_max = std::sqrt(double(bits_float(k.collapse_red[2])));
+      throw SimulationError(dt_collapse_message(DtCollapse(k.dt_collapse), k.dt_estimate, e,
+                                                download_state(), c, p.dt_min, k.dt_min_streak, k.t,
+                                                k.steps));
+    }
+  }
+
+  static float bits_float(unsigned int b) {
+    float v;
+    std::memcpy(&v, &b, sizeof v);
+    return v;
+  }
+
+  void keep_record(const ExcludedParticle& e) {
+    excluded.push_back(e);
+    last = e;
+    has_last = true;
+    recorded[e.id] = 1;
+  }
+
+  /// After a batch (h_ctl just read): the exclusion records it wrote, into `excluded`. A
+  /// batch that overflowed the buffer ended with the step that did (begin_step), so the
+  /// particles marked excluded but not yet recorded are exactly that step's rest: they are
+  /// found in the particle arrays (still as excluded), their reason by the same rule.
+  void drain_records() {
+    const unsigned long long fresh = h_ctl->records - records_base;
+    if (fresh == 0) return;
+    const std::size_t held = std::size_t(std::min<unsigned long long>(fresh, faults.capacity));
+    const auto rec = down(faults.records, held);
+    for (const ExclusionRecord& r : rec)
+      keep_record({r.t,
+                   r.step,
+                   r.id,
+                   r.reason == std::uint32_t(ExclusionCheck::density) ? ExclusionReason::density
+                                                                      : ExclusionReason::position,
+                   {r.x, r.y, r.z},
+                   {double(r.vx), double(r.vy), double(r.vz)},
+                   double(r.rho)});
+    if (fresh > held) {
+      const std::size_t n = std::size_t(p.n);
+      const Fields& cf = f[cur];
+      const auto kind = down(cf.kind, n);
+      const auto id = down(cf.id, n);
+      const auto x = down(cf.x, n), y = down(cf.y, n), z = down(cf.z, n);
+      const auto vx = down(cf.vx, n), vy = down(cf.vy, n), vz = down(cf.vz, n);
+      const auto rho = down(cf.rho, n);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (kind[i] != kExcluded || recorded[id[i]]) continue;
+        if (c.particles.kind[id[i]] != ParticleKind::fluid) continue;
+        const ExclusionCheck why = exclusion_check(p.excl, x[i], y[i], z[i], double(vx[i]),
+                                                   double(vy[i]), double(vz[i]), double(rho[i]));
+        if (why == ExclusionCheck::non_finite) {  // named by nan_id, stops the run
+          recorded[id[i]] = 1;
+          continue;
+        }
+        keep_record(
+            {h_ctl->t,
+             h_ctl->steps,
+             id[i],
+             why == ExclusionCheck::density ? ExclusionReason::density : ExclusionReason::position,
+             {x[i], y[i], z[i]},
+             {double(vx[i]), double(vy[i]), double(vz[i])},
+             double(rho[i])});
+      }
+    }
+    records_base = h_ctl->records;
+  }
+
+  /// Marks the ids the device state holds as excluded (after a load: recorded before).
+  void mark_recorded_from_device() {
+    std::fill(recorded.begin(), recorded.end(), std::uint8_t(0));
+    const std::size_t n = std::size_t(p.n);
+    const auto kind = down(f[cur].kind, n);
+    const auto id = down(f[cur].id, n);
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] == kExcluded) recorded[id[i]] = 1;
   }
 
   std::uint64_t advance(std::uint64_t n, double t_stop) {
@@ -230,6 +324,7 @@ struct CudaSimulation::Impl {
       write_bounds(t_stop, steps0 + batch, t, 4.0 * double(batch + 1) * dt);
       for (std::uint64_t k = 0; k < batch; ++k) launch_step();
       read_control();
+      drain_records();  // a device-to-host copy only after a batch that excluded particles
       done += h_ctl->steps - steps0;
       if (h_ctl->table_overrun) {
         const int zero = 0;
@@ -309,6 +404,60 @@ struct CudaSimulation::Impl {
     bd.gy = c.constants.gravity[1];
     bd.gz = c.constants.gravity[2];
     bd.ft_pause = c.parameters.ft_pause;
+  }
+
+  /// The particles (cell order, excluded ones left out), copied from the device.
+  ParticleState download_state() const {
+    const Impl& m = *this;
+    WT_CUDA(cudaStreamSynchronize(m.stream));
+    const std::size_t n = std::size_t(m.p.n);
+    const Fields& cf = m.f[m.cur];
+    const auto x = m.down(cf.x, n), y = m.down(cf.y, n), z = m.down(cf.z, n);
+    const auto vx = m.down(cf.vx, n), vy = m.down(cf.vy, n), vz = m.down(cf.vz, n);
+    const auto rho = m.down(cf.rho, n);
+    const auto id = m.down(cf.id, n);
+    const auto kind = m.down(cf.kind, n);
+    const auto ax = m.down(m.w.ax, n), ay = m.down(m.w.ay, n), az = m.down(m.w.az, n),
+               ar = m.down(m.w.ar, n);
+    const auto motion = m.down(m.st.motion, m.c.particles.size());
+    const auto xr = m.down(m.st.xref, m.c.particles.size());
+    const auto yr = m.down(m.st.yref, m.c.particles.size());
+    const auto zr = m.down(m.st.zref, m.c.particles.size());
+    const auto nx = m.down(m.st.nx, m.c.particles.size());
+    const auto ny = m.down(m.st.ny, m.c.particles.size());
+    const auto nz = m.down(m.st.nz, m.c.particles.size());
+    std::size_t live = 0;
+    for (std::size_t i = 0; i < n; ++i) live += kind[i] != kExcluded ? 1 : 0;
+    ParticleState s;
+    s.resize(live);
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kind[i] == kExcluded) continue;
+      const std::uint32_t k = id[i];
+      s.x[j] = x[i];
+      s.y[j] = y[i];
+      s.z[j] = z[i];
+      s.vx[j] = vx[i];
+      s.vy[j] = vy[i];
+      s.vz[j] = vz[i];
+      s.rho[j] = rho[i];
+      s.kind[j] = ParticleKind(kind[i]);
+      s.mk[j] = k < m.c.particles.mk.size() ? m.c.particles.mk[k] : 0;
+      s.id[j] = k;
+      s.motion[j] = motion[k];
+      s.x_ref[j] = xr[k];
+      s.y_ref[j] = yr[k];
+      s.z_ref[j] = zr[k];
+      s.nx[j] = nx[k];
+      s.ny[j] = ny[k];
+      s.nz[j] = nz[k];
+      s.ax[j] = ax[i];
+      s.ay[j] = ay[i];
+      s.az[j] = az[i];
+      s.ar[j] = ar[i];
+      ++j;
+    }
+    return s;
   }
 
   /// The bodies' device state copied into the host mirror.
@@ -403,8 +552,8 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   const bool given = pr.domain_min != pr.domain_max;
   for (int a = 0; a < 3; ++a) {
     if (given) {
-      p.dom_lo[a] = pr.domain_min[std::size_t(a)];
-      p.dom_hi[a] = pr.domain_max[std::size_t(a)];
+      p.excl.lo[a] = pr.domain_min[std::size_t(a)];
+      p.excl.hi[a] = pr.domain_max[std::size_t(a)];
     } else {
       double lo = std::numeric_limits<double>::max(), hi = -lo;
       for (const auto& q : c.particles.position) {
@@ -412,12 +561,13 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
         hi = std::max(hi, q[std::size_t(a)]);
       }
       if (c.particles.size() == 0) lo = hi = 0.0;
-      p.dom_lo[a] = lo;
-      p.dom_hi[a] = hi;
+      p.excl.lo[a] = lo;
+      p.excl.hi[a] = hi;
     }
   }
-  p.rho_out_min = pr.rho_out_min;
-  p.rho_out_max = pr.rho_out_max;
+  p.excl.check_y = !c.two_d;  // no periodic y on the device (refused above)
+  p.excl.rho_min = pr.rho_out_min;
+  p.excl.rho_max = pr.rho_out_max;
   const float hf = float(k.h);
   physics::PairConstants& pc = p.pair;
   pc.eta2 = 0.01f * hf * hf;
@@ -550,6 +700,16 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     m.st.nz = dnz;
     m.init_bodies(cpu, dnx, dny, dnz);
   }
+  // The exclusion records (Faults): each fluid particle is excluded once, so the initial
+  // fluid count never overflows; larger cases hold 65,536 (4 MiB) per batch by default.
+  m.faults.capacity = options.excluded_capacity > 0
+                          ? options.excluded_capacity
+                          : std::min<std::uint64_t>(std::max<std::uint64_t>(m.initial_fluid, 1),
+                                                    std::uint64_t(1) << 16);
+  m.faults.records = m.alloc<ExclusionRecord>(std::size_t(m.faults.capacity));
+  m.faults.initial_fluid = m.initial_fluid;
+  m.faults.parts_out_max = pr.parts_out_max;
+  m.recorded.assign(c.particles.size(), 0);
   if (m.has_motion) {
     const std::size_t doubles = 2 + c.motions.size() * kTableNodes * 6;
     m.d_table = m.alloc<double>(doubles);
@@ -590,7 +750,7 @@ PassExtrema CudaSimulation::interact() {
   cudaStream_t s = m.stream;
   const int par = m.cur;
   Fields from = m.f[par], to = m.f[1 - par];
-  launch_begin_step(m.d_ctl, m.d_bounds, m.has_motion, s);
+  launch_begin_step(m.d_ctl, m.d_bounds, m.has_motion, m.faults, s);
   launch_move(m.p, from, m.st, m.mt, m.d_ctl, 0.0, s);
   launch_sort(m.p, m.g, from, to, m.w, m.sort_temp, m.sort_bytes, m.key_bits, s);
   launch_body_slots(m.p, m.bd, to, m.d_ctl, true, s);
@@ -632,72 +792,22 @@ std::string CudaSimulation::device_name() const {
 }
 
 Diagnostics CudaSimulation::diagnostics() const {
-  Impl& m = *impl_;
-  m.read_control();
-  Diagnostics d;
-  d.steps = m.h_ctl->steps;
-  d.dt_min_hits = m.h_ctl->dt_min_hits;
-  d.excluded_position = m.h_ctl->excl_pos;
-  d.excluded_density = m.h_ctl->excl_rho;
-  d.excluded_nan = m.h_ctl->excl_nan;
-  d.initial_fluid = m.initial_fluid;
-  d.last_dt = m.h_ctl->last_dt;
-  d.max_fluid_speed = m.h_ctl->max_speed;
-  return d;
+  impl_->read_control();
+  return impl_->diag();
 }
 
-ParticleState CudaSimulation::state() const {
-  const Impl& m = *impl_;
-  WT_CUDA(cudaStreamSynchronize(m.stream));
-  const std::size_t n = std::size_t(m.p.n);
-  const Fields& f = m.f[m.cur];
-  const auto x = m.down(f.x, n), y = m.down(f.y, n), z = m.down(f.z, n);
-  const auto vx = m.down(f.vx, n), vy = m.down(f.vy, n), vz = m.down(f.vz, n);
-  const auto rho = m.down(f.rho, n);
-  const auto id = m.down(f.id, n);
-  const auto kind = m.down(f.kind, n);
-  const auto ax = m.down(m.w.ax, n), ay = m.down(m.w.ay, n), az = m.down(m.w.az, n),
-             ar = m.down(m.w.ar, n);
-  const auto motion = m.down(m.st.motion, m.c.particles.size());
-  const auto xr = m.down(m.st.xref, m.c.particles.size());
-  const auto yr = m.down(m.st.yref, m.c.particles.size());
-  const auto zr = m.down(m.st.zref, m.c.particles.size());
-  const auto nx = m.down(m.st.nx, m.c.particles.size());
-  const auto ny = m.down(m.st.ny, m.c.particles.size());
-  const auto nz = m.down(m.st.nz, m.c.particles.size());
-  std::size_t live = 0;
-  for (std::size_t i = 0; i < n; ++i) live += kind[i] != kExcluded ? 1 : 0;
-  ParticleState s;
-  s.resize(live);
-  std::size_t o = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] == kExcluded) continue;
-    const std::uint32_t k = id[i];
-    s.x[o] = x[i];
-    s.y[o] = y[i];
-    s.z[o] = z[i];
-    s.vx[o] = vx[i];
-    s.vy[o] = vy[i];
-    s.vz[o] = vz[i];
-    s.rho[o] = rho[i];
-    s.kind[o] = ParticleKind(kind[i]);
-    s.mk[o] = k < m.c.particles.mk.size() ? m.c.particles.mk[k] : 0;
-    s.id[o] = k;
-    s.motion[o] = motion[k];
-    s.x_ref[o] = xr[k];
-    s.y_ref[o] = yr[k];
-    s.z_ref[o] = zr[k];
-    s.nx[o] = nx[k];
-    s.ny[o] = ny[k];
-    s.nz[o] = nz[k];
-    s.ax[o] = ax[i];
-    s.ay[o] = ay[i];
-    s.az[o] = az[i];
-    s.ar[o] = ar[i];
-    ++o;
-  }
-  return s;
+std::vector<ExcludedParticle> CudaSimulation::take_excluded() {
+  std::vector<ExcludedParticle> out;
+  out.swap(impl_->excluded);
+  return out;
 }
+
+bool CudaSimulation::stopped_on_nan() const {
+  impl_->read_control();
+  return impl_->h_ctl->nan_flag != 0;
+}
+
+ParticleState CudaSimulation::state() const { return impl_->download_state(); }
 
 }  // namespace wavetank::solver
 
@@ -1001,6 +1111,12 @@ void CudaSimulation::load(std::istream& in) {
   *m.h_ctl = ctl;
   WT_CUDA(cudaMemcpy(m.d_ctl, m.h_ctl, sizeof(Control), cudaMemcpyHostToDevice));
   WT_CUDA(cudaDeviceSynchronize());
+  // The exclusions before the checkpoint are in its excluded.csv rows, not to be recorded
+  // again; the record count goes on from the checkpoint's.
+  m.records_base = ctl.records;
+  m.excluded.clear();
+  m.has_last = false;
+  m.mark_recorded_from_device();
 }
 
 }  // namespace wavetank::solver

@@ -29,6 +29,8 @@ double CudaSimulation::time() const { return 0.0; }
 double CudaSimulation::next_dt() const { return 0.0; }
 ParticleState CudaSimulation::state() const { return {}; }
 Diagnostics CudaSimulation::diagnostics() const { return {}; }
+std::vector<ExcludedParticle> CudaSimulation::take_excluded() { return {}; }
+bool CudaSimulation::stopped_on_nan() const { return false; }
 const Case& CudaSimulation::case_def() const {
   throw std::runtime_error("CUDA backend: not built");
 }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "wavetank/solver/numerical_faults.hpp"
 #include "wavetank/solver/physics/damping.hpp"
 #include "wavetank/solver/physics/rigid_body.hpp"
 #include "wavetank/solver/physics/sph_pair.hpp"
@@ -74,6 +75,9 @@ struct Bounds {
   double t_stop;                  ///< no step starts at t >= t_stop [s]
   double table_end;               ///< motion tables cover up to this time [s]
   unsigned long long step_limit;  ///< no step starts once steps == step_limit
+  /// Control::records when the batch started: a record's slot in the buffer is
+  /// records - records_base (the host copies the buffer after each batch).
+  unsigned long long records_base;
 };
 
 struct Control {
@@ -84,9 +88,37 @@ struct Control {
   unsigned long long steps, dt_min_hits, excl_pos, excl_rho, excl_nan;
   unsigned int red[2][3];  ///< float bits of: max visc term, max |a|^2, max |v|^2, per pass
   int active;              ///< this step runs
-  int nan_flag;            ///< a non-finite reduction or particle stopped the run
-  int table_overrun;       ///< a step would have needed motion beyond table_end
-  int pad;
+  /// A non-finite value stopped the run: 1 or 2 a reduction of the predictor or corrector
+  /// pass, 3 the state of particle nan_id (the first found).
+  int nan_flag;
+  int table_overrun;  ///< a step would have needed motion beyond table_end
+  unsigned int nan_id;
+  unsigned long long dt_min_streak;  ///< consecutive steps, up to the last, raised to DtMin
+  unsigned long long records;        ///< exclusion records written since the start (all batches)
+  double dt_estimate;                ///< dt collapse: the estimate of the stop's step [s]
+  unsigned int collapse_red[3];      ///< dt collapse: the reductions (red) of that pass
+  int dt_collapse;                   ///< DtCollapse of the stop (0: none)
+};
+
+/// One fluid particle excluded on the device, as the host writes it to excluded.csv
+/// (ExcludedParticle): written by the exclusion kernel at the end of the step.
+struct ExclusionRecord {
+  double t;                 ///< end of the step [s]
+  unsigned long long step;  ///< that step's number
+  double x, y, z;           ///< [m]
+  float vx, vy, vz;         ///< [m/s]
+  float rho;                ///< [kg/m^3]
+  std::uint32_t id;
+  std::uint32_t reason;  ///< ExclusionCheck::position or density
+};
+
+/// The fault rules' constants and the exclusion record buffer (fixed capacity; a step that
+/// overflows it ends the batch, and the host recovers the records it could not hold).
+struct Faults {
+  ExclusionRecord* records;
+  unsigned long long capacity;
+  unsigned long long initial_fluid;
+  double parts_out_max;  ///< PartsOutMax [-]
 };
 
 /// Motion tables: per motion, nodes at t0 + k dt of (displacement xyz [m], velocity xyz
@@ -111,8 +143,7 @@ struct Params {
   double massfluid, massbound;  ///< [kg]
   double gx, gy, gz;            ///< [m/s^2]
   double dt_min, dt_fixed;      ///< [s]
-  double dom_lo[3], dom_hi[3];  ///< exclusion domain [m]
-  double rho_out_min, rho_out_max;
+  ExclusionLimits excl;         ///< exclusion domain and density range
   physics::PairConstants pair;
   int n_damping;
   const physics::DampingProfile* damping;
@@ -167,7 +198,10 @@ struct Gauges {
 };
 
 // Kernel drivers (one argument struct each; all asynchronous on `stream`).
-void launch_begin_step(Control* ctl, const Bounds* b, bool has_motion, cudaStream_t s);
+/// Runs the step only if no fault stopped the run (NaN, dt collapse, PartsOutMax) and the
+/// record buffer did not overflow in the batch.
+void launch_begin_step(Control* ctl, const Bounds* b, bool has_motion, const Faults& fl,
+                       cudaStream_t s);
 void launch_move(const Params& p, Fields f, Static st, MotionTables mt, const Control* ctl,
                  double frac, cudaStream_t s);
 /// Keys, radix sort, gather from `from` into `to`, cell starts. temp: CUB scratch.
@@ -188,7 +222,9 @@ void launch_predictor(const Params& p, Fields f, Work w, const Control* ctl, cud
 void launch_corrector(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
 void launch_damping(const Params& p, Fields f, const Control* ctl, cudaStream_t s);
 void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s);
-void launch_exclude(const Params& p, Fields f, Control* ctl, cudaStream_t s);
+/// Marks the fluid particles that leave the run (exclusion_check) and records them.
+void launch_exclude(const Params& p, Fields f, Control* ctl, const Bounds* b, const Faults& fl,
+                    cudaStream_t s);
 /// Floating bodies (bodies.cu): slots after the sort; per stage (pass 0: predictor at t,
 /// 1: corrector at t + dt/2) the force reduction, the body's step and its particles.
 void launch_body_slots(const Params& p, const BodyData& b, Fields f, const Control* ctl, bool force,

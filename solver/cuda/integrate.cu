@@ -6,9 +6,11 @@
 //  - move: imposed motions (piston, sinusoid, file) from the host-sampled tables;
 //  - predictor / corrector: physics/symplectic.hpp;
 //  - damping: physics/damping.hpp (DampingProfile::factors);
-//  - finish_step: dt from both passes (physics/time_step.hpp), DtMin, t += dt;
-//  - exclude: fluid particles out of the domain or the density range, or non-finite, are
-//    marked excluded (they sort after every cell and are never neighbours again).
+//  - finish_step: dt from both passes (physics/time_step.hpp), DtMin and the dt-collapse
+//    rules (numerical_faults.hpp's dt_collapse_step, as the CPU), t += dt;
+//  - exclude: fluid particles out of the domain or the density range, or non-finite
+//    (numerical_faults.hpp's exclusion_check, as the CPU), are marked excluded (they sort
+//    after every cell and are never neighbours again) and recorded in the Faults buffer.
 #include "cuda/device_data.cuh"
 #include "wavetank/solver/physics/symplectic.hpp"
 #include "wavetank/solver/physics/time_step.hpp"
@@ -19,9 +21,15 @@ namespace {
 
 int blocks(int n, int b) { return (n + b - 1) / b; }
 
-__global__ void begin_step_kernel(Control* c, const Bounds* b, bool has_motion) {
+__global__ void begin_step_kernel(Control* c, const Bounds* b, bool has_motion, Faults fl) {
   const bool fits = !has_motion || c->t + c->dt <= b->table_end;
-  const bool run = c->nan_flag == 0 && c->steps < b->step_limit && c->t < b->t_stop - 1e-12;
+  // A stop (NaN, dt collapse, PartsOutMax) ends the run at the step that caused it, as on the
+  // CPU; a full record buffer ends the batch so that the host can empty it.
+  const bool stopped = c->nan_flag != 0 || c->dt_collapse != 0 ||
+                       parts_out_exceeded(c->excl_pos + c->excl_rho + c->excl_nan, fl.initial_fluid,
+                                          fl.parts_out_max) ||
+                       c->records - b->records_base > fl.capacity;
+  const bool run = !stopped && c->steps < b->step_limit && c->t < b->t_stop - 1e-12;
   c->active = run && fits ? 1 : 0;
   if (run && !fits) c->table_overrun = 1;
   for (int p = 0; p < 2; ++p)
@@ -174,20 +182,29 @@ __global__ void finish_step_kernel(FinishArgs a) {
   if (!c->active) return;
   for (int p = 0; p < 2; ++p)
     for (int k = 0; k < 3; ++k)
-      if (!finite_bits(c->red[p][k])) c->nan_flag = 1;
+      if (!finite_bits(c->red[p][k]) && c->nan_flag == 0) c->nan_flag = 1 + p;
+  // The smaller of both passes' estimates (the predictor's on a tie, as Simulation::step).
   double dtn = 1e300;
+  int by = 0;
   for (int p = 0; p < 2; ++p) {
     const double visc = double(__uint_as_float(c->red[p][0]));
     const double ace = sqrt(double(__uint_as_float(c->red[p][1])));
     const double vel = sqrt(double(__uint_as_float(c->red[p][2])));
     const double d =
         a.dt_fixed > 0.0 ? a.dt_fixed : physics::variable_dt(a.h, a.c0, a.cfl, ace, vel, visc);
-    dtn = d < dtn ? d : dtn;
+    if (d < dtn) {
+      dtn = d;
+      by = p;
+    }
   }
-  if (dtn < a.dt_min) {
-    dtn = a.dt_min;
-    ++c->dt_min_hits;
+  const DtCollapse rule = dt_collapse_step(dtn, DtLimits{a.dt_min, a.dt_fixed, a.cfl, a.h, a.c0},
+                                           c->dt_min_hits, c->dt_min_streak);
+  if (rule != DtCollapse::none) {
+    c->dt_collapse = int(rule);
+    c->dt_estimate = dtn;
+    for (int k = 0; k < 3; ++k) c->collapse_red[k] = c->red[by][k];
   }
+  if (dtn < a.dt_min) dtn = a.dt_min;  // DualSPHysics's clamp
   c->t += c->dt;
   c->last_dt = c->dt;
   c->dt = dtn;
@@ -199,39 +216,48 @@ struct ExcludeArgs {
   Params p;
   Fields f;
   Control* ctl;
+  const Bounds* b;
+  Faults fl;
 };
-
-__device__ bool finite(double v) { return v - v == 0.0; }
 
 __global__ void exclude_kernel(ExcludeArgs a) {
   if (!a.ctl->active) return;
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= a.p.n || a.f.kind[i] != kFluid) return;
   const double x = a.f.x[i], y = a.f.y[i], z = a.f.z[i];
-  const double rho = a.f.rho[i];
-  const bool ok = finite(x) && finite(y) && finite(z) && finite(double(a.f.vx[i])) &&
-                  finite(double(a.f.vy[i])) && finite(double(a.f.vz[i])) && finite(rho);
-  if (!ok) {
-    a.f.kind[i] = kExcluded;
+  const float vx = a.f.vx[i], vy = a.f.vy[i], vz = a.f.vz[i], rho = a.f.rho[i];
+  const ExclusionCheck why =
+      exclusion_check(a.p.excl, x, y, z, double(vx), double(vy), double(vz), double(rho));
+  if (why == ExclusionCheck::keep) return;
+  a.f.kind[i] = kExcluded;
+  if (why == ExclusionCheck::non_finite) {
     atomicAdd(&a.ctl->excl_nan, 1ull);
-    a.ctl->nan_flag = 1;
+    if (atomicCAS(&a.ctl->nan_flag, 0, 3) == 0) a.ctl->nan_id = a.f.id[i];
     return;
   }
-  bool out = x < a.p.dom_lo[0] || x > a.p.dom_hi[0] || z < a.p.dom_lo[2] || z > a.p.dom_hi[2];
-  if (!a.p.two_d) out = out || y < a.p.dom_lo[1] || y > a.p.dom_hi[1];
-  if (out) {
-    a.f.kind[i] = kExcluded;
-    atomicAdd(&a.ctl->excl_pos, 1ull);
-  } else if (rho < a.p.rho_out_min || rho > a.p.rho_out_max) {
-    a.f.kind[i] = kExcluded;
-    atomicAdd(&a.ctl->excl_rho, 1ull);
-  }
+  atomicAdd(why == ExclusionCheck::position ? &a.ctl->excl_pos : &a.ctl->excl_rho, 1ull);
+  // The record (the few excluded particles of a step; an overflow ends the batch, see Faults).
+  const unsigned long long slot = atomicAdd(&a.ctl->records, 1ull) - a.b->records_base;
+  if (slot >= a.fl.capacity) return;
+  ExclusionRecord& r = a.fl.records[slot];
+  r.t = a.ctl->t;
+  r.step = a.ctl->steps;
+  r.x = x;
+  r.y = y;
+  r.z = z;
+  r.vx = vx;
+  r.vy = vy;
+  r.vz = vz;
+  r.rho = rho;
+  r.id = a.f.id[i];
+  r.reason = std::uint32_t(why);
 }
 
 }  // namespace
 
-void launch_begin_step(Control* ctl, const Bounds* b, bool has_motion, cudaStream_t s) {
-  begin_step_kernel<<<1, 1, 0, s>>>(ctl, b, has_motion);
+void launch_begin_step(Control* ctl, const Bounds* b, bool has_motion, const Faults& fl,
+                       cudaStream_t s) {
+  begin_step_kernel<<<1, 1, 0, s>>>(ctl, b, has_motion, fl);
   WT_CUDA_LAUNCH("begin_step_kernel");
 }
 
@@ -265,9 +291,10 @@ void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s) {
   WT_CUDA_LAUNCH("finish_step_kernel");
 }
 
-void launch_exclude(const Params& p, Fields f, Control* ctl, cudaStream_t s) {
+void launch_exclude(const Params& p, Fields f, Control* ctl, const Bounds* b, const Faults& fl,
+                    cudaStream_t s) {
   if (p.n == 0) return;
-  exclude_kernel<<<blocks(p.n, 256), 256, 0, s>>>(ExcludeArgs{p, f, ctl});
+  exclude_kernel<<<blocks(p.n, 256), 256, 0, s>>>(ExcludeArgs{p, f, ctl, b, fl});
   WT_CUDA_LAUNCH("exclude_kernel");
 }
 

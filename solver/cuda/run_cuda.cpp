@@ -7,11 +7,15 @@
 // Checkpoints (CudaSimulation::save, the CUDA backend's own format) are written right after
 // an output row, once `checkpoint_minutes` of wall time have passed and at the end, so that
 // the gauge peaks (not saved) restart as they do after any row; --resume drops the CSV rows
-// written after the checkpoint's time and continues. No checkpoint is written when a step
-// fails (the device state is then past the last good step); the last one stays. SIGINT and
-// SIGTERM stop the run after the batch in flight with a checkpoint and the outputs so far;
-// run_status.json says how the run stands (io/run_files.hpp), as on the CPU.
+// written after the checkpoint's time and continues. Excluded particles go to excluded.csv
+// after every batch of steps (the device records them; io/excluded_series.hpp, as run.cpp).
+// A PartsOutMax or dt-collapse stop leaves the state of the complete step that caused it
+// and writes a checkpoint of it, as on the CPU; a non-finite state writes none (the device
+// state is then the failed step's); the last one stays. SIGINT and SIGTERM stop the run
+// after the batch in flight with a checkpoint and the outputs so far; run_status.json says
+// how the run stands (io/run_files.hpp), as on the CPU.
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +28,7 @@
 
 #include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/io/body_series.hpp"
+#include "wavetank/solver/io/excluded_series.hpp"
 #include "wavetank/solver/io/run_files.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/physics/eos.hpp"
@@ -170,13 +175,31 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   fs::create_directories(o.out);
   std::uint64_t snapshot = 0;
   const bool with_bodies = !sim.bodies().empty();
+  const fs::path xfile = o.out / "excluded.csv";
   if (o.resume) {
     snapshot = read_checkpoint(o.out, sim);
     const double t_ck = sim.time();
     truncate_rows(o.out / "gauges.csv", t_ck);
     truncate_rows(o.out / "probes.csv", t_ck);
     if (with_bodies) truncate_rows(o.out / "bodies.csv", t_ck);
+    // Rows up to the checkpoint are the particles it no longer holds: keep them (run.cpp).
+    if (fs::exists(xfile))
+      truncate_rows(xfile, t_ck);
+    else
+      std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
+  } else {
+    std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
   }
+  std::ofstream xout(xfile, std::ios::app);
+  if (!xout) throw std::runtime_error("run: cannot write " + xfile.string());
+  // After every batch (CudaSimulation::advance), flushed at once: they are few, and a run
+  // that stops or is killed keeps every one it excluded.
+  auto record_excluded = [&] {
+    const auto rows = sim.take_excluded();
+    if (rows.empty()) return;
+    io::write_excluded_rows(xout, rows);
+    xout.flush();
+  };
   const auto mode = o.resume ? std::ios::app : std::ios::trunc;
   std::ofstream gout(o.out / "gauges.csv", mode), pout(o.out / "probes.csv", mode);
   if (!gout || !pout) throw std::runtime_error("run: cannot write in " + o.out.string());
@@ -250,7 +273,15 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
     while (t < t_end - 1e-12) {
       const double next_out = (std::floor(t / t_out + 1e-9) + 1.0) * t_out;
       sim.advance(std::numeric_limits<std::uint64_t>::max(), std::min(next_out, t_end));
+      record_excluded();
       t = sim.time();
+      if (!xout) {
+        const std::string why = "run: writing " + xfile.string() + " failed at t = " + num(t) +
+                                " s (" + std::strerror(errno) +
+                                "); the rows before it and the last checkpoint are kept";
+        io::write_run_status(o.out, "failed", t, t_end, sim.diagnostics().steps, why);
+        throw std::runtime_error(why);
+      }
       const auto now = clock::now();
       if (t >= next_out - 1e-12) {
         write_row(t);
@@ -296,13 +327,21 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
       }
     }
   } catch (const SimulationError& e) {
+    record_excluded();  // the stop's step: its exclusions, the last one named (PartsOutMax)
     gout.flush();
     pout.flush();
     bout.flush();
-    const std::string why = std::string(e.what()) + "; outputs up to t = " + num(t) +
-                            " s written; the last checkpoint (if any) is " +
-                            (o.out / "checkpoint.bin").string() +
-                            " (none is written from a failed step on the CUDA backend)";
+    t = sim.time();
+    std::string why = e.what();
+    if (sim.stopped_on_nan()) {
+      why += "; outputs up to t = " + num(t) + " s written; the last checkpoint (if any) is " +
+             (o.out / "checkpoint.bin").string() +
+             " (none is written from a step that went non-finite on the CUDA backend)";
+    } else {  // the state of the complete step that stopped it, as run.cpp
+      write_checkpoint(o.out, sim, snapshot);
+      why += "; outputs written, last checkpoint " + (o.out / "checkpoint.bin").string() +
+             " at t = " + num(t) + " s";
+    }
     io::write_run_status(o.out, "failed", t, t_end, sim.diagnostics().steps, why);
     throw SimulationError(why);
   }
@@ -320,7 +359,8 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   if (d.dt_min_hits > 0)
     res.warnings.push_back(std::to_string(d.dt_min_hits) + " steps had their dt raised to DtMin");
   if (d.excluded() > 0)
-    res.warnings.push_back(std::to_string(d.excluded()) + " fluid particles were excluded");
+    res.warnings.push_back(std::to_string(d.excluded()) +
+                           " fluid particles were excluded (each in " + xfile.string() + ")");
   return res;
 }
 

@@ -61,6 +61,11 @@ struct CudaOptions {
   /// <floatings> is refused, naming this option; the device path is switched on by default
   /// once its GPU tests (GpuBodies.*) have passed on a device.
   bool floating_bodies = false;
+  /// Exclusion records the device holds between two host reads (0: the initial fluid
+  /// particles, at most 65,536; 64 bytes each). A batch of steps that excludes more ends
+  /// early and the host recovers the rest from the particle arrays: nothing is lost, so this
+  /// sets only memory and how often a mass exclusion costs a host scan.
+  std::uint64_t excluded_capacity = 0;
 };
 
 /// One gauge's reading on the device: swl and maxz give value[2] = surface z [m] and the
@@ -84,6 +89,9 @@ class CudaSimulation {
   double step();
   /// Up to `n` steps, stopping after the first step that reaches t >= t_stop [s]; returns
   /// the steps done. Launches in batches, reads the device's time between batches only.
+  /// Throws SimulationError with Simulation's messages (numerical_faults.hpp) after the step
+  /// that went non-finite, excluded more than PartsOutMax allows or collapsed dt: the
+  /// device runs no step after it.
   std::uint64_t advance(std::uint64_t n, double t_stop = 1e300);
 
   /// The operators before the first pass of a step at the current time (move boundaries,
@@ -95,6 +103,16 @@ class CudaSimulation {
   /// The particles (cell order, excluded particles left out), copied from the device.
   ParticleState state() const;
   Diagnostics diagnostics() const;
+  /// The fluid particles excluded since the last call, in the order excluded (steps in
+  /// order; within one step in the device's order), as Simulation::take_excluded: the
+  /// device records each one (numerical_faults.hpp's rule) and the host copies the records
+  /// after every batch of steps. Clears the list.
+  std::vector<ExcludedParticle> take_excluded();
+  /// True when the run stopped on a non-finite value: the device state is then that of the
+  /// failed step, not a good one to checkpoint (the CPU restores the step's start instead).
+  /// The other stops (PartsOutMax, dt collapse) leave the state of the complete step that
+  /// triggered them, as on the CPU.
+  bool stopped_on_nan() const;
   const Case& case_def() const;
   /// The floating bodies (definitions, and their state and fluid loads after the last
   /// stage, copied from the device; FloatingBodies's accessors, for io/body_series.hpp).
