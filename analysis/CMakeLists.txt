@@ -11,6 +11,7 @@ wavetank_module(analysis
   src/reflection_arrays.cpp
   src/reflection_healy.cpp
   src/decay.cpp
+  src/decay_release.cpp
   src/damped_sine_fit.cpp
   src/compare.cpp
   src/report.cpp

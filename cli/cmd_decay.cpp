@@ -28,6 +28,7 @@ struct DecayCmd {
   std::optional<double> radius;
   std::optional<double> mass;
   std::optional<double> added_mass;
+  std::optional<double> release;
   double rho = wt::kRhoWater;
   std::string csv;
   std::string report;
@@ -54,6 +55,19 @@ void run_decay(const DecayCmd& o) {
   d.added_mass = o.added_mass;
   if (!d.added_mass && sphere) d.added_mass = sphere->added_mass;  // Hulme (1982) a(w_n)
   const an::DecayResult r = an::analyse_decay(s, d);
+  // The large-amplitude model over the record's own sample times, t = 0 at the release.
+  std::optional<an::SphereReleaseDecay> model;
+  if (o.release) {
+    if (!std::isfinite(*o.release) || std::abs(*o.release) >= sphere->draft)
+      throw UsageError(fmt::format(
+          "--release {} m: expected a height above equilibrium smaller than the draft {:.5f} m",
+          *o.release, sphere->draft));
+    if (s.t.front() < 0.0)
+      throw UsageError(fmt::format(
+          "--release: the record starts at t = {} s; the model needs t = 0 at the release",
+          s.t.front()));
+    model = an::analyse_sphere_release(*sphere, *o.release, s.t, d);
+  }
   std::vector<std::string> warnings = r.warnings;
   if (sphere) warnings.insert(warnings.end(), sphere->warnings.begin(), sphere->warnings.end());
 
@@ -84,6 +98,11 @@ void run_decay(const DecayCmd& o) {
       ex.y.push_back(e.x);
     }
     f.add(ex);
+    if (model) {
+      an::Curve mc{"large-amplitude sphere model", s.t, {}, "lines"};
+      for (double x : model->series.x) mc.y.push_back(x + r.equilibrium);
+      f.add(mc);
+    }
     an::Table t{"Damped period by method",
                 {"method", "T_d [s]"},
                 {{"peak to peak", fmt::format("{:.5f}", r.period_peaks)},
@@ -93,6 +112,9 @@ void run_decay(const DecayCmd& o) {
     if (sphere)
       t.rows.push_back(
           {"sphere theory (Hulme 1982)", fmt::format("{:.5f}", sphere->damped_period)});
+    if (model)
+      t.rows.push_back({fmt::format("large-amplitude sphere model, release {} m", *o.release),
+                        fmt::format("{:.5f}", model->decay.damped_period)});
     an::Report rep("Decay test: " + o.file + ":" + ch->name);
     rep.add_section("Record").add_figure(f).add_table(t).add_table(
         {"Damping",
@@ -150,6 +172,16 @@ void run_decay(const DecayCmd& o) {
         {"damped_period", sphere->damped_period},
         {"damping_ratio", sphere->damping_ratio}};
   }
+  if (model) {
+    doc["theory_release"] = {
+        {"source",
+         "floating sphere released from rest: the cap's hydrostatic force, Hulme (1982) a and b "
+         "at w_n, sampled at the record's times from t = 0 and analysed as the record"},
+        {"release", *o.release},
+        {"damped_period", model->decay.damped_period},
+        {"damping_ratio", model->decay.damping_ratio},
+        {"natural_period", model->decay.natural_period}};
+  }
   if (o.json) {
     print_json(doc);
     return;
@@ -166,6 +198,9 @@ void run_decay(const DecayCmd& o) {
   row("T_d damped-sine fit", r.period_fit,
       sphere ? std::optional(sphere->damped_period) : std::nullopt, "s");
   fmt::print("      (95 % interval +- {:.5f} s)\n", r.fit.damped_period.ci95);
+  if (model)
+    fmt::print("  {:<26}{:>12}{:>14.5f} s   (large-amplitude model, release {} m)\n",
+               "T_d same window", "", model->decay.damped_period, *o.release);
   row("T_n natural", r.natural_period,
       sphere ? std::optional(sphere->natural_period) : std::nullopt, "s");
   row("zeta", r.damping_ratio, sphere ? std::optional(sphere->damping_ratio) : std::nullopt, "-");
@@ -195,13 +230,19 @@ void add_decay(CLI::App& app) {
   r->needs(m);
   sub->add_option("--added-mass", o->added_mass,
                   "Added mass m_a [kg] (default with --sphere-radius: Hulme's a(w_n))");
+  sub->add_option("--release", o->release,
+                  "Release height above equilibrium [m]: the large-amplitude sphere model "
+                  "(the cap's hydrostatic force) over the same window, t = 0 at the release")
+      ->needs(r);
   sub->add_option("--rho", o->rho, "Water density [kg/m^3]");
   sub->add_option("--csv", o->csv, "Write the extrema to this CSV");
   sub->add_option("--report", o->report, "Write an HTML report with figures to this folder");
   sub->add_flag("--json", o->json, "Print one JSON object (SI units)");
   sub->footer(
       "Example:\n  wavetank decay heave.csv --column heave --window 0.2,3 --sphere-radius 0.030795 "
-      "--mass 0.06078\n  wavetank decay FloatingInfo_mk61.csv --column Heave --json");
+      "--mass 0.06078\n  wavetank decay bodies.csv --column \"z(mk50) [m]\" --sphere-radius 0.0308 "
+      "--mass "
+      "0.06078 --release 0.02\n  wavetank decay FloatingInfo_mk61.csv --column Heave --json");
   sub->callback([o] { run_decay(*o); });
 }
 

@@ -104,3 +104,17 @@ TEST(Decay, ReleaseWithDriftingRestLevel) {
   EXPECT_NEAR(r.damped_period, tr.td, 0.015 * tr.td);
   EXPECT_NEAR(r.period_peaks, tr.td, 0.03 * tr.td);
 }
+
+// The sphere model released by 1e-4 R, sampled at a run's TimeOut (0.005 s) and analysed as a
+// record, gives the linear theory's damped period and damping ratio (the cap is linear there).
+TEST(Decay, SmallSphereReleaseAnalysesToTheLinearTheory) {
+  const auto f = wavetank::wavetheory::floating_sphere_heave(0.0308, 0.06078);
+  std::vector<double> t;
+  for (int k = 0; k <= 200; ++k) t.push_back(0.005 * k);
+  const auto r = an::analyse_sphere_release(f, 1e-4 * f.radius, t);
+  EXPECT_NEAR(r.decay.damped_period, f.damped_period, 2e-3 * f.damped_period);
+  EXPECT_NEAR(r.decay.damping_ratio, f.damping_ratio, 0.02 * f.damping_ratio);
+  EXPECT_NEAR(r.series.x.front(), 1e-4 * f.radius, 1e-12);
+  t.front() = -0.1;
+  EXPECT_THROW(an::analyse_sphere_release(f, 0.02, t), std::invalid_argument);
+}

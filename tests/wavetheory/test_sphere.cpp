@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "wavetank/wavetheory/sphere.hpp"
 
@@ -97,4 +98,83 @@ TEST(Sphere, Rejections) {
   EXPECT_THROW(wt::floating_sphere_heave(0.03, 0.2), std::domain_error);  // sinks
   EXPECT_THROW(wt::floating_sphere_heave(0.03, 0.0), std::domain_error);
   EXPECT_THROW(wt::hulme_hemisphere_heave(-1.0), std::domain_error);
+}
+
+namespace {
+/// Times where z crosses zero going down or up (linear interpolation between samples).
+std::vector<double> zero_crossings(const wt::HeaveSeries& h) {
+  std::vector<double> c;
+  for (std::size_t i = 1; i < h.z.size(); ++i)
+    if ((h.z[i - 1] > 0.0) != (h.z[i] > 0.0))
+      c.push_back(h.t[i - 1] + (h.t[i] - h.t[i - 1]) * h.z[i - 1] / (h.z[i - 1] - h.z[i]));
+  return c;
+}
+/// Times of the crests (parabola through the sample and its neighbours).
+std::vector<double> crests(const wt::HeaveSeries& h) {
+  std::vector<double> c;
+  for (std::size_t i = 1; i + 1 < h.z.size(); ++i)
+    if (h.z[i] > h.z[i - 1] && h.z[i] >= h.z[i + 1]) {
+      const double dt = h.t[i] - h.t[i - 1];
+      const double a = h.z[i - 1], b = h.z[i], d = h.z[i + 1];
+      c.push_back(h.t[i] + 0.5 * dt * (a - d) / (a - 2 * b + d));
+    }
+  return c;
+}
+}  // namespace
+
+// At a release of 1e-4 R the cap's force is linear in z: the series' crossings are T_d/2
+// apart, T_d = 2 pi / (w_n sqrt(1 - zeta^2)) of the linear theory.
+TEST(SphereRelease, SmallReleaseHasTheLinearDampedPeriod) {
+  const wt::FloatingSphere f = wt::floating_sphere_heave(0.0308, 0.06078);
+  const wt::HeaveSeries h = wt::sphere_release_heave(f, 1e-4 * f.radius, 1.2, 1e-5);
+  const std::vector<double> c = zero_crossings(h);
+  ASSERT_GE(c.size(), 6u);
+  const double td = 2.0 * (c[5] - c[1]) / 4.0;
+  EXPECT_NEAR(td, f.damped_period, 1e-4 * f.damped_period);
+  // The release is a crest at t = 0: its crests decay by exp(-zeta w_n T_d) per period.
+  const std::vector<double> cr = crests(h);
+  ASSERT_GE(cr.size(), 1u);
+  const auto k = static_cast<std::size_t>(std::lround(cr[0] / 1e-5));
+  EXPECT_NEAR(h.z[k] / h.z[0], std::exp(-f.damping_ratio * f.natural_frequency * cr[0]), 1e-3);
+}
+
+// Undamped at the seed's release of 2 cm: the period of the oscillator in the cap's potential
+// U(z) = M g z - rho g (W(s) - W(s - z)), W(s) = pi (R s^3 / 3 - s^4 / 12) (the integral of the
+// cap volume), from the energy integral T = 2 int dz / sqrt(2 (U(A) - U(z)) / (M + a)), by
+// quadrature, against the crests of the Runge-Kutta series.
+TEST(SphereRelease, UndampedPeriodIsTheEnergyIntegral) {
+  const wt::FloatingSphere f = wt::floating_sphere_heave(0.0308, 0.06078);
+  const double R = f.radius, s0 = f.draft, g = f.gravity, rho = f.rho, A = 0.02;
+  const double m_eff = f.mass + f.added_mass;
+  auto W = [&](double s) { return wt::kPi * (R * s * s * s / 3.0 - s * s * s * s / 12.0); };
+  auto U = [&](double z) { return f.mass * g * z - rho * g * (W(s0) - W(s0 - z)); };
+  // The lower turning point: U(zmin) = U(A), zmin < 0 (bisection).
+  double lo = -s0 + 1e-9, hi = -1e-9;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (U(mid) > U(A) ? lo : hi) = mid;
+  }
+  const double zmin = 0.5 * (lo + hi);
+  ASSERT_LT(s0 - zmin, 2.0 * R);  // the buoy stays partly out of the water
+  // z = zmin + (A - zmin)(1 - cos phi)/2 removes the inverse-square-root end singularities.
+  const int n = 200000;
+  double T = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double phi = (i + 0.5) * wt::kPi / n;
+    const double z = zmin + (A - zmin) * 0.5 * (1.0 - std::cos(phi));
+    const double dz = (A - zmin) * 0.5 * std::sin(phi) * wt::kPi / n;
+    T += 2.0 * dz / std::sqrt(2.0 * (U(A) - U(z)) / m_eff);
+  }
+  const wt::HeaveSeries h = wt::sphere_release_heave(f, A, 3.0 * T, 1e-5, false);
+  const std::vector<double> cr = crests(h);
+  ASSERT_GE(cr.size(), 2u);
+  EXPECT_NEAR(cr[1] - cr[0], T, 1e-5 * T);
+  // The softening cap: longer than the linear natural period (by about 5 % at 2 cm).
+  EXPECT_GT(T, 1.03 * f.natural_period);
+}
+
+TEST(SphereRelease, RejectsANonPositiveStep) {
+  const wt::FloatingSphere f = wt::floating_sphere_heave(0.0308, 0.06078);
+  EXPECT_THROW(wt::sphere_release_heave(f, 0.02, 1.0, 0.0), std::domain_error);
+  EXPECT_THROW(wt::sphere_release_heave(f, 0.02, -1.0, 1e-4), std::domain_error);
 }

@@ -165,4 +165,39 @@ FloatingSphere floating_sphere_heave(double radius, double mass, double rho, dou
   return f;
 }
 
+HeaveSeries sphere_release_heave(const FloatingSphere& f, double release, double t_end, double dt,
+                                 bool with_damping) {
+  positive(dt, "time step dt [s]");
+  positive(t_end, "duration t_end [s]");
+  if (!std::isfinite(release))
+    throw std::domain_error("floating sphere: release height must be finite, got " + num(release));
+  const double m_eff = f.mass + f.added_mass;
+  const double b = with_damping ? f.radiation_damping : 0.0;
+  const double full = 4.0 / 3.0 * kPi * f.radius * f.radius * f.radius;
+  auto accel = [&](double z, double v) {
+    const double s = f.draft - z;  // the cap's height below the free surface
+    const double vol =
+        s <= 0.0 ? 0.0 : (s >= 2.0 * f.radius ? full : spherical_cap_volume(f.radius, s));
+    return (f.rho * f.gravity * vol - f.mass * f.gravity - b * v) / m_eff;
+  };
+  HeaveSeries h;
+  const auto n = static_cast<std::size_t>(std::ceil(t_end / dt - 1e-9));
+  h.t.reserve(n + 1);
+  h.z.reserve(n + 1);
+  double z = release, v = 0.0;
+  h.t.push_back(0.0);
+  h.z.push_back(z);
+  for (std::size_t i = 1; i <= n; ++i) {
+    const double k1z = v, k1v = accel(z, v);
+    const double k2z = v + 0.5 * dt * k1v, k2v = accel(z + 0.5 * dt * k1z, k2z);
+    const double k3z = v + 0.5 * dt * k2v, k3v = accel(z + 0.5 * dt * k2z, k3z);
+    const double k4z = v + dt * k3v, k4v = accel(z + dt * k3z, k4z);
+    z += dt / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z);
+    v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    h.t.push_back(static_cast<double>(i) * dt);
+    h.z.push_back(z);
+  }
+  return h;
+}
+
 }  // namespace wavetank::wavetheory

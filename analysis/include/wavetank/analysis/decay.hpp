@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wavetank/analysis/series.hpp"
+#include "wavetank/wavetheory/sphere.hpp"
 
 namespace wavetank::analysis {
 
@@ -77,5 +78,18 @@ struct DecayResult {
 /// Analyses a free decay (already windowed to start at or after the release). Throws
 /// std::invalid_argument when fewer than 3 extrema are found.
 DecayResult analyse_decay(const Signal& s, const DecayOptions& options = {});
+
+/// The large-amplitude sphere model (wavetheory::sphere_release_heave: the cap's hydrostatic
+/// force, Hulme's a and b at w_n) released `release` [m] above equilibrium at t = 0, sampled at
+/// `times` [s since the release] (linear interpolation of a 1e-5 s Runge-Kutta series) and
+/// analysed as a record: the theory that a measured or simulated release compares with over
+/// the same window, where the linear T_d misses the softening of the cap.
+struct SphereReleaseDecay {
+  Signal series;      ///< the model at the given times [s], [m]
+  DecayResult decay;  ///< its analysis
+};
+SphereReleaseDecay analyse_sphere_release(const wavetheory::FloatingSphere& sphere, double release,
+                                          const std::vector<double>& times,
+                                          const DecayOptions& options = {});
 
 }  // namespace wavetank::analysis

@@ -74,4 +74,22 @@ struct FloatingSphere {
 FloatingSphere floating_sphere_heave(double radius, double mass, double rho = kRhoWater,
                                      double gravity = kGravity);
 
+/// Heave of the sphere released from rest a height `release` [m] above its equilibrium, with
+/// the hydrostatic force of the actual spherical cap, rho g V(s - z) - M g (z the centre's
+/// height above equilibrium [m]; V clamped to 0 out of the water and 4/3 pi R^3 under it), and
+/// the radiation added mass a(w_n) and damping b(w_n) of the linear theory held at the natural
+/// frequency (Cummins's equation with constant coefficients: no memory of the radiated wave):
+///   (M + a) z'' + b z' = rho g V(s - z) - M g.
+/// At a release comparable to R the waterplane shrinks as the buoy leaves the equator (a
+/// sphere floating near half-submerged): the restoring force softens and the period grows
+/// with the amplitude (about +3 % at 1.5 cm for the nanoCIEM buoy), which the linear T_d
+/// above cannot show. Classical fourth-order Runge-Kutta with step dt [s] to t_end [s];
+/// `with_damping` false drops b (an undamped oscillator: its period is the energy integral's).
+struct HeaveSeries {
+  std::vector<double> t;  ///< time since the release [s]
+  std::vector<double> z;  ///< centre height above equilibrium [m]
+};
+HeaveSeries sphere_release_heave(const FloatingSphere& f, double release, double t_end, double dt,
+                                 bool with_damping = true);
+
 }  // namespace wavetank::wavetheory
