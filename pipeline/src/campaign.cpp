@@ -288,7 +288,7 @@ Campaign read_tables(const toml::table& root, const std::string& name,
   if (r.has("decay")) {
     const TableReader d = r.sub("decay", true);
     d.only({"sph_bodies", "mk", "experiment", "experiment_column", "experiment_period",
-            "sph_period", "window", "synthetic", "experiment_synthetic", "sph_about"});
+            "sph_period", "window", "synthetic", "experiment_synthetic", "sph_about", "release"});
     Decay dc;
     dc.sph_bodies = d.opt_existing_path("sph_bodies", "bodies.csv of the decay run");
     if (!dc.sph_bodies.empty()) dc.mk = d.integer("mk", 0, 1 << 20, "the buoy's mkbound");
@@ -304,6 +304,8 @@ Campaign read_tables(const toml::table& root, const std::string& name,
     dc.synthetic = d.boolean("synthetic", false);
     dc.experiment_synthetic = d.boolean("experiment_synthetic", false);
     if (auto v = d.opt_string("sph_about", "a description of the SPH run")) dc.sph_about = *v;
+    dc.release = d.opt_number("release", 1e-6, 1.0, "the release height above equilibrium [m]")
+                     .value_or(0.0);
     c.decay = dc;
   }
   return c;

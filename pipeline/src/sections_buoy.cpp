@@ -195,10 +195,17 @@ void section_decay(Context& ctx) {
   fig.xlabel = "t [s]";
   fig.ylabel = "heave [m]";
   auto& js = ctx.summary["decay"];
+  // The first record's window (times from its release) and rest level, for the release model.
+  std::optional<analysis::Signal> first;
+  double first_rest = 0.0;
   auto analyse = [&](const std::string& label, analysis::Signal s) {
     if (d.window) s = clip(s, d.window->first, d.window->second);
     s = from_release(s);
     const auto r = analysis::analyse_decay(s, opt);
+    if (!first) {
+      first = s;
+      first_rest = r.equilibrium;
+    }
     fig.add(curve(label, s));
     if (r.fit.converged) {
       analysis::Signal f{s.t, std::vector<double>(s.t.size())};
@@ -237,6 +244,24 @@ void section_decay(Context& ctx) {
   t.rows.push_back({"theory (Hulme 1982 added mass, radiation damping)",
                     num(sphere.damped_period, 4), "", num(sphere.damping_ratio, 3),
                     num(sphere.natural_period, 4), dev(sphere.damped_period)});
+  if (d.release > 0.0 && first) {
+    // Released d.release above equilibrium: the cap's hydrostatic force softens as the buoy
+    // leaves its equator, which lengthens the period over the first cycles; sampled at the
+    // first record's times from its release and analysed by the same method.
+    std::vector<double> tt;
+    for (double x : first->t) tt.push_back(x - first->t.front());
+    const auto m = analysis::analyse_sphere_release(sphere, d.release, tt, opt);
+    analysis::Signal c{first->t, m.series.x};
+    for (double& x : c.x) x += first_rest;
+    fig.add(curve("theory, large amplitude", c));
+    t.rows.push_back({"theory, large amplitude (release " + num(d.release) +
+                          " m: the cap's hydrostatic force; same window)",
+                      num(m.decay.damped_period, 4), "", num(m.decay.damping_ratio, 3),
+                      num(m.decay.natural_period, 4), dev(m.decay.damped_period)});
+    js["theory_release"] = {{"release", d.release},
+                            {"damped_period", m.decay.damped_period},
+                            {"damping_ratio", m.decay.damping_ratio}};
+  }
   if (d.sph_period > 0)
     t.rows.push_back({"published: SPH", num(d.sph_period, 4), "", "", "", dev(d.sph_period)});
   if (d.experiment_period > 0)

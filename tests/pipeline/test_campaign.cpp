@@ -50,6 +50,7 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
   EXPECT_FALSE(c.decay->synthetic);
   EXPECT_TRUE(c.decay->experiment_synthetic);
   EXPECT_EQ(c.decay->mk, 50);
+  EXPECT_NEAR(c.decay->release, 0.02, 1e-12);  // seed sec. 6.3: 2 cm above equilibrium
   EXPECT_TRUE(std::filesystem::exists(c.decay->sph_bodies)) << c.decay->sph_bodies;
   pl::Campaign r = c;
   pl::resolve_profile(r, pl::find_profile(r, "quick"));

@@ -112,6 +112,9 @@ struct Decay {
   bool synthetic = false;                           ///< both records are synthetic stand-ins
   bool experiment_synthetic = false;                ///< only the experiment's record is synthetic
   std::string sph_about;  ///< what the SPH run is (resolution, backend), for the report
+  /// Release height above equilibrium [m] (0: not given): adds the large-amplitude sphere
+  /// model (analysis::analyse_sphere_release) over the first record's window.
+  double release = 0.0;
 };
 
 struct Campaign {
