@@ -9,7 +9,8 @@
 //    then takes the body's predictor (pass 0, from t) or corrector (pass 1, at t + dt/2) step
 //    with dt from the device's control block, as FloatingBodies does (FtPause included);
 //  - place: x_p = c + R r_p, v_p = V + omega x R r_p, mDBC normals n_p = R n_p0.
-// Mooring lines are not coupled here (CudaSimulation refuses cases with <moorings>).
+// Mooring lines: their loads (BodyData::moor, written by the host node of cuda/moorings.cu)
+// are added to the fluid's and the weight, as in FloatingBodies::accelerations.
 #include "cuda/device_data.cuh"
 
 namespace wavetank::solver::cuda {
@@ -75,7 +76,7 @@ __global__ void body_kernel(BodyArgs a) {
   if (t != 0) return;
   B.force = {sh[0][0], sh[1][0], sh[2][0]};
   B.moment = {sh[3][0], sh[4][0], sh[5][0]};
-  // FloatingBodies::predictor / corrector (without mooring loads).
+  // FloatingBodies::predictor / corrector.
   const double dt = a.ctl->dt;
   if (a.pass == 0) B.s0 = B.s;
   const double ts = a.pass == 0 ? a.ctl->t : a.ctl->t + 0.5 * dt;
@@ -86,9 +87,17 @@ __global__ void body_kernel(BodyArgs a) {
     return;
   }
   const V3 weight = physics::scale(B.mass, V3{a.b.gx, a.b.gy, a.b.gz});
+  // The lines' load (cuda/moorings.cuh): at t in the predictor, in the corrector the mean of
+  // t and t + dt, added as FloatingBodies::accelerations adds it.
+  V3 fm{}, mm{};
+  if (a.b.moor) {
+    fm = a.b.moor[blockIdx.x].force[a.pass];
+    mm = a.b.moor[blockIdx.x].moment[a.pass];
+  }
   V3 acc, alpha;
   physics::rigid_accelerations(B.mass, B.inertia, B.dof, a.pass == 0 ? B.s0 : B.s,
-                               physics::add(B.force, weight), B.moment, acc, alpha);
+                               physics::add(physics::add(B.force, weight), fm),
+                               physics::add(B.moment, mm), acc, alpha);
   B.s = a.pass == 0 ? physics::rigid_predictor(B.s0, acc, alpha, dt)
                     : physics::rigid_corrector(B.s0, acc, alpha, dt);
 }

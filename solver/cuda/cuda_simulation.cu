@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cuda/device_data.cuh"
+#include "cuda/moorings.cuh"
 #include "wavetank/solver/bodies/damping_zones.hpp"
 #include "wavetank/solver/bodies/motion.hpp"
 #include "wavetank/solver/cuda_backend.hpp"
@@ -68,6 +69,7 @@ struct CudaSimulation::Impl {
   std::uint64_t initial_fluid = 0;
   BodyData bd{};                           ///< floating bodies on the device (bodies.cu)
   mutable FloatingBodies bodies;           ///< their host mirror (definitions, last read state)
+  MooringLink moor;                        ///< its mooring lines, stepped by a host node
   int lanes = 1;                           ///< threads per particle in the interaction pass
   Faults faults{};                         ///< the fault rules' constants and the record buffer
   unsigned long long records_base = 0;     ///< Control::records at the batch start
@@ -130,11 +132,13 @@ struct CudaSimulation::Impl {
     interact(to, 0, false, s);                      // 4. predictor pass
     launch_predictor(p, to, w, d_ctl, s);           // 7a.
     launch_bodies(p, bd, to, w, d_ctl, 0, s);       // 5. bodies at t + dt/2
+    moor.fork(bd, d_ctl, d_bounds, s);              //    lines t -> t + dt on the host
     launch_move(p, to, st, mt, d_ctl, 0.5, s);      // 1. at t + dt/2
     launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3.
     launch_pack(p, g, to, w, d_ctl, false, s);
     interact(to, 1, false, s);                              // 4. corrector pass
     launch_corrector(p, to, w, d_ctl, s);                   // 7b.
+    moor.join(s);                                           //    their loads
     launch_bodies(p, bd, to, w, d_ctl, 1, s);               // 5. bodies at t + dt
     launch_damping(p, to, d_ctl, s);                        // 6.
     launch_move(p, to, st, mt, d_ctl, 1.0, s);              // 1. at t + dt
@@ -326,6 +330,7 @@ struct CudaSimulation::Impl {
       read_control();
       drain_records();  // a device-to-host copy only after a batch that excluded particles
       done += h_ctl->steps - steps0;
+      moor.check();  // the lines' failure in this batch (its last step), as the CPU throws it
       if (h_ctl->table_overrun) {
         const int zero = 0;
         WT_CUDA(cudaMemcpyAsync(reinterpret_cast<char*>(d_ctl) + offsetof(Control, table_overrun),
@@ -404,6 +409,7 @@ struct CudaSimulation::Impl {
     bd.gy = c.constants.gravity[1];
     bd.gz = c.constants.gravity[2];
     bd.ft_pause = c.parameters.ft_pause;
+    bd.moor = moor.init(bodies);
   }
 
   /// The particles (cell order, excluded ones left out), copied from the device.
@@ -469,6 +475,7 @@ struct CudaSimulation::Impl {
       BodyLoads l;
       l.fluid_force = dev[b].force;
       l.fluid_moment = dev[b].moment;
+      moor.mirror(b, l);
       bodies.set_mirror(b, dev[b].s, l);
     }
   }
@@ -489,12 +496,6 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
         c.source +
         ": <floatings>: floating bodies on the CUDA backend are not yet verified on a GPU "
         "(CudaOptions::floating_bodies is off); run this case with --device cpu");
-  if (c.moorings)
-    throw std::invalid_argument(
-        c.source +
-        ": <moorings>: mooring lines are not coupled on the CUDA backend (the lines run on the "
-        "host and would need a host synchronisation every step); run this case with --device "
-        "cpu");
   for (std::size_t a = 0; a < 3; ++a)
     if (c.parameters.periodic[a])
       throw std::invalid_argument(
@@ -898,6 +899,12 @@ std::vector<CudaGaugeReading> CudaSimulation::readings() const {
   return r;
 }
 
+void CudaSimulation::reset_mooring_peaks() {
+  Impl& m = *impl_;
+  WT_CUDA(cudaStreamSynchronize(m.stream));  // no host node in flight
+  m.moor.reset_peaks();
+}
+
 void CudaSimulation::reset_peaks() {
   Impl& m = *impl_;
   std::vector<double> peak;
@@ -962,14 +969,16 @@ std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) co
 // is on the device (t, dt, counters), u64 n, then x, y, z (double), vx, vy, vz, rho (float),
 // id (u32), kind (u8) of the current buffer in its current order; version 2 adds u64 bodies,
 // their device records (BodyDev: state, step-start state, last loads) and, with bodies, the
-// mDBC normals by id (rotated with the bodies). Version 1 files (no bodies) still load. The
-// same format idea as the CPU's io/checkpoint.cpp; the arrays differ (float velocities,
-// excluded particles kept).
+// mDBC normals by id (rotated with the bodies); version 3 adds u64 k and k doubles of the
+// mooring lines (k = 0 without lines; MooringHost::checkpoint: the loads on the bodies and
+// MooringSystem::state(), nodes, tensions and peaks). Older versions are refused (they hold
+// no line state to continue from). The same format idea as the CPU's io/checkpoint.cpp; the
+// arrays differ (float velocities, excluded particles kept).
 namespace wavetank::solver {
 
 namespace {
 constexpr char kGpuMagic[8] = {'W', 'T', 'G', 'P', 'U', 'C', 'K', '1'};
-constexpr std::uint32_t kGpuVersion = 2;
+constexpr std::uint32_t kGpuVersion = 3;
 
 std::uint64_t fnv1a64(const std::string& s) {  // FNV-1a, 64 bit (Fowler, Noll, Vo)
   std::uint64_t h = 1469598103934665603ull;
@@ -1022,6 +1031,9 @@ void CudaSimulation::save(std::ostream& out) const {
       put(v.data(), np * sizeof(double));
     }
   }
+  const std::vector<double> lines = m.moor.checkpoint();
+  put64(lines.size());
+  if (!lines.empty()) put(lines.data(), lines.size() * sizeof(double));
   out.write(kGpuMagic, sizeof kGpuMagic);
   out.write(reinterpret_cast<const char*>(&kGpuVersion), sizeof kGpuVersion);
   const std::uint64_t bytes = buf.size(), sum = fnv1a64(buf);
@@ -1041,9 +1053,12 @@ void CudaSimulation::load(std::istream& in) {
         "with --device cpu)");
   std::uint32_t ver = 0;
   in.read(reinterpret_cast<char*>(&ver), sizeof ver);
-  if (!in || (ver != kGpuVersion && ver != 1))
+  if (!in || ver != kGpuVersion)
     throw std::runtime_error("checkpoint: version " + std::to_string(ver) +
-                             " not supported (expected " + std::to_string(kGpuVersion) + ")");
+                             " of the CUDA backend's format; this build reads version " +
+                             std::to_string(kGpuVersion) +
+                             " only (version 3 added the mooring lines' state): resume with the "
+                             "build that wrote it, or run the case again from its start");
   std::uint64_t bytes = 0;
   in.read(reinterpret_cast<char*>(&bytes), sizeof bytes);
   if (!in || bytes > (std::uint64_t(1) << 40)) throw std::runtime_error("checkpoint: bad size");
@@ -1092,7 +1107,7 @@ void CudaSimulation::load(std::istream& in) {
   arr(f.id);
   arr(f.kind);
   std::uint64_t nb = 0;
-  if (ver >= 2) get(&nb, sizeof nb);
+  get(&nb, sizeof nb);
   if (nb != m.bodies.size())
     throw std::runtime_error("checkpoint: written for " + std::to_string(nb) +
                              " floating bodies, this case has " + std::to_string(m.bodies.size()));
@@ -1106,6 +1121,13 @@ void CudaSimulation::load(std::istream& in) {
       WT_CUDA(cudaMemcpy(d, v.data(), np * sizeof(double), cudaMemcpyHostToDevice));
     }
   }
+  std::uint64_t nl = 0;
+  get(&nl, sizeof nl);
+  if (nl > (buf.size() - pos) / sizeof(double))
+    throw std::runtime_error("checkpoint: payload ends early");
+  std::vector<double> lines(nl);
+  if (nl > 0) get(lines.data(), nl * sizeof(double));
+  m.moor.restore(lines);
   if (pos != buf.size()) throw std::runtime_error("checkpoint: trailing bytes in the payload");
   m.cur = 0;
   *m.h_ctl = ctl;

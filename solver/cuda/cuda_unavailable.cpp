@@ -44,6 +44,7 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>&) {}
 void CudaSimulation::measure_gauges() {}
 std::vector<CudaGaugeReading> CudaSimulation::readings() const { return {}; }
 void CudaSimulation::reset_peaks() {}
+void CudaSimulation::reset_mooring_peaks() {}
 std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>&) const { return {}; }
 
 }  // namespace wavetank::solver

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cuda/moorings_data.hpp"
 #include "wavetank/solver/numerical_faults.hpp"
 #include "wavetank/solver/physics/damping.hpp"
 #include "wavetank/solver/physics/rigid_body.hpp"
@@ -179,6 +180,8 @@ struct BodyData {
   std::uint32_t* slot;        ///< by id: index in the sorted arrays (body particles only)
   double gx, gy, gz;          ///< [m/s^2]
   double ft_pause;            ///< bodies held still before this time [s]
+  /// [body] the mooring lines' loads (cuda/moorings.cuh), null without lines.
+  const MooringLoad* moor;
 };
 
 /// Gauges measured on the device every step.

@@ -3,7 +3,8 @@
 // stops after the first step that reaches the output time); the gauges and probes are
 // measured on the device after every step (for the interval peaks) and read at output
 // times; snapshots copy the state back; floating bodies are read at output times into
-// bodies.csv (io/body_series.hpp). The outputs have run.cpp's names and columns.
+// bodies.csv (io/body_series.hpp), their mooring lines' end tensions into mooring.csv. The
+// outputs have run.cpp's names and columns.
 // Checkpoints (CudaSimulation::save, the CUDA backend's own format) are written right after
 // an output row, once `checkpoint_minutes` of wall time have passed and at the end, so that
 // the gauge peaks (not saved) restart as they do after any row; --resume drops the CSV rows
@@ -31,6 +32,7 @@
 #include "wavetank/solver/io/excluded_series.hpp"
 #include "wavetank/solver/io/run_files.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
+#include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/physics/eos.hpp"
 #include "wavetank/solver/stop.hpp"
 
@@ -212,6 +214,22 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
     bout.precision(9);
     if (!o.resume) bout << io::bodies_header(sim.bodies()) << '\n';
   }
+  // Mooring lines: mooring.csv as run.cpp writes it (end tensions and their peaks within each
+  // output interval, from the host's lines, which the device's steps advance).
+  const mooring::MooringSystem* lines = sim.bodies().moorings();
+  std::ofstream mout;
+  if (lines) {
+    const fs::path mfile = o.out / "mooring.csv";
+    if (o.resume) truncate_rows(mfile, sim.time());
+    mout.open(mfile, mode);
+    if (!mout) throw std::runtime_error("run: cannot write " + mfile.string());
+    mout.precision(9);
+    if (!o.resume) mout << io::tensions_header(*lines) << '\n';
+    const auto& rel = sim.bodies().relaxation();
+    if (rel.ran && !rel.converged)
+      res.warnings.push_back(
+          "the mooring lines' dynamic relaxation did not converge within tmaxIC");
+  }
   std::ostringstream gh, ph;  // headers (written only to a new run's files)
   gh << "t [s]";
   for (const Gauge& g : elevation) {
@@ -251,6 +269,11 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
     }
     pout << '\n';
     if (with_bodies) io::write_bodies_row(bout, t, sim.bodies());
+    if (lines) {
+      io::write_tensions_row(mout, t, *sim.bodies().moorings());
+      mout.flush();
+      sim.reset_mooring_peaks();
+    }
     sim.reset_peaks();
     if (o.snapshots) write_snapshot(o.out, sim, snapshot);
     ++snapshot;
@@ -356,6 +379,8 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   res.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   res.particles = std::size_t(c.particles.size() - d.excluded());
   res.diagnostics = d;
+  if (lines)
+    for (const std::string& w : lines->warnings()) res.warnings.push_back(w);
   if (d.dt_min_hits > 0)
     res.warnings.push_back(std::to_string(d.dt_min_hits) + " steps had their dt raised to DtMin");
   if (d.excluded() > 0)

@@ -2,6 +2,7 @@
 # cudaGetDeviceCount reports no device (or the build has no CUDA backend).
 wavetank_test(test_solver_gpu gpu test_backend_bodies.cpp test_cpu_vs_gpu.cpp
               test_gpu_checkpoint.cpp test_gpu_bodies.cpp test_gpu_faults.cpp
+              test_gpu_moorings.cpp
               LIBS wavetank::solver)
 
 # The trimmed candidate ranges of the CUDA pass are plain C++ (cuda/range_trim.hpp): checked

@@ -17,8 +17,8 @@
 //  - run_case_cuda writes bodies.csv with the CPU run's header and rows (times within 1e-6
 //    relative: dt comes from float reductions), its heave within 1e-5 m (1e-3 dp) of the CPU
 //    run's over 0.03 s;
-//  - a case with <moorings> is refused naming the element, and one with <floatings> while
-//    CudaOptions::floating_bodies is off.
+//  - a case with <floatings> is refused while CudaOptions::floating_bodies is off. (Cases
+//    with <moorings> run: test_gpu_moorings.cpp.)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,7 +32,6 @@
 #include "../bodies/floating_box.hpp"
 #include "backend.hpp"
 #include "wavetank/solver/io/body_series.hpp"
-#include "wavetank/solver/mooring/mooring_config.hpp"
 
 using namespace wavetank::solver;
 using namespace wavetank::solver::testing;
@@ -243,23 +242,6 @@ TEST(GpuBodies, RunWritesTheCpuRunsBodiesCsv) {
     EXPECT_NEAR(column(lg[r], 3), column(lc[r], 3), 1e-5) << "row " << r;
   }
   std::filesystem::remove_all(base);
-}
-
-TEST(GpuBodies, MooringLinesAreRefusedNamingTheElement) {
-  // Refused before any device is looked for: runs wherever the backend is built.
-  if (!cuda_backend_built()) GTEST_SKIP() << "this build has no CUDA backend";
-  Case c = floating_box_case();
-  c.source = "moored.xml";
-  c.moorings = std::make_shared<const mooring::MooringConfig>();
-  try {
-    CudaSimulation sim(c, with_bodies());
-    FAIL() << "a case with <moorings> ran on the CUDA backend";
-  } catch (const std::exception& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("<moorings>"), std::string::npos) << m;
-    EXPECT_NE(m.find("moored.xml"), std::string::npos) << m;
-    EXPECT_NE(m.find("--device cpu"), std::string::npos) << m;
-  }
 }
 
 TEST(GpuBodies, FloatingsAreRefusedWithTheOptionOff) {

@@ -57,9 +57,11 @@ struct CudaOptions {
   /// (the same neighbours, the same sums; on random particles 43 % fewer candidates in 3D,
   /// 24 % in 2D, with no neighbour missed: a host emulation against brute force).
   bool trim_ranges = true;
-  /// Floating bodies (<floatings>) on the device (cuda/bodies.cu). false: a case with
-  /// <floatings> is refused, naming this option; the device path is switched on by default
-  /// once its GPU tests (GpuBodies.*) have passed on a device.
+  /// Floating bodies (<floatings>) on the device (cuda/bodies.cu), with their mooring lines
+  /// (<moorings>: the CPU's line model on the host, stepped by a host node of the step's
+  /// graph, cuda/moorings.cuh). false: a case with <floatings> is refused, naming this
+  /// option; the device path is switched on by default once its GPU tests (GpuBodies.*,
+  /// GpuMoorings.*) have passed on a device.
   bool floating_bodies = false;
   /// Exclusion records the device holds between two host reads (0: the initial fluid
   /// particles, at most 65,536; 64 bytes each). A batch of steps that excludes more ends
@@ -116,14 +118,16 @@ class CudaSimulation {
   const Case& case_def() const;
   /// The floating bodies (definitions, and their state and fluid loads after the last
   /// stage, copied from the device; FloatingBodies's accessors, for io/body_series.hpp).
-  /// Cases with <floatings> run on the device; cases with <moorings> are refused.
+  /// Cases with <floatings> run on the device; their mooring lines (moorings()) are the
+  /// host's, stepped once per step from the device's body states as on the CPU.
   const FloatingBodies& bodies() const;
 
   /// Checkpoint of the device state: time, next dt, counters and the particle arrays in
   /// their current order, so that a restored run continues bitwise (the same step sequence
   /// on the same device and build). Its own format ("WTGPUCK1", version, payload, FNV-1a
-  /// 64 checksum): not interchangeable with the CPU backend's. Gauge peaks are not saved
-  /// (run_case_cuda checkpoints right after an output row, where they start again).
+  /// 64 checksum): not interchangeable with the CPU backend's; the mooring lines' state
+  /// (nodes, tensions and their peaks) is in it. Gauge peaks are not saved (run_case_cuda
+  /// checkpoints right after an output row, where they start again).
   /// load() throws std::runtime_error for another case, another build layout, a truncated
   /// or corrupt file.
   void save(std::ostream& out) const;
@@ -137,6 +141,9 @@ class CudaSimulation {
   void measure_gauges();
   std::vector<CudaGaugeReading> readings() const;
   void reset_peaks();
+  /// A new peak interval of the mooring lines' end tensions (run.cpp starts one at each
+  /// output row; unlike the gauge peaks they are in the checkpoint). No-op without lines.
+  void reset_mooring_peaks();
   /// Shepard velocity [m/s] at points, from the current state (gauges.hpp's definition).
   std::vector<Vec3> velocities(const std::vector<Vec3>& points) const;
 
