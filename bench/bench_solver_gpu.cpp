@@ -213,10 +213,11 @@ int main(int argc, char** argv) {
       std::printf(
           "json: {\"run\": \"%s\", \"t_end\": %.6f, \"steps\": %llu, \"wall_seconds\": %.3f, "
           "\"wall_with_setup_s\": %.3f, \"particles\": %zu, \"ns_per_particle_step\": %.3f, "
-          "\"excluded\": %llu, \"outputs\": %zu}\n",
+          "\"excluded\": %llu, \"outputs\": %zu, \"wall_per_step_ms\": %.4f}\n",
           run_xml.c_str(), r.t_end, static_cast<unsigned long long>(r.steps), r.wall_seconds,
           process, r.particles, r.wall_seconds * 1e9 / (double(r.steps) * double(r.particles)),
-          static_cast<unsigned long long>(r.diagnostics.excluded()), r.outputs);
+          static_cast<unsigned long long>(r.diagnostics.excluded()), r.outputs,
+          r.steps > 0 ? r.wall_seconds * 1e3 / double(r.steps) : 0.0);
       return 0;
     }
     // The first defaults (a36daa6: lanes 1, exact, whole cell block) first and last (the

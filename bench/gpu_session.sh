@@ -17,6 +17,10 @@
 #   decay   the data/decay cases in DECAY_CASES (default decay_ci) through bench_solver_gpu --run
 #           to DECAY_TMAX (0.8 s); each bodies.csv comes back as $OUT/NAME_bodies.csv (analyse
 #           with `wavetank decay`)
+#   moored  the seed's moored buoy (its unchanged copy in tests/solver/mooring/data, or
+#           MOORED_CASE) through bench_solver_gpu --run --floating-bodies to MOORED_TMAX
+#           (0.05 s; without YPeriodicIncZ if the GPU refuses periodic y); its mooring.csv and
+#           bodies.csv come back as $OUT/moored_*.csv
 # Set CLI=0 to skip the CLI build.
 # Usage, from the repository root on the device machine, with .devdeps and .devsnap carried
 # (.devsnap/head.tar: `git archive HEAD`, so that other people's uncommitted edits stay out):
@@ -170,6 +174,31 @@ EOF
       tail -c 300 $d.err | tee -a "$S"
       cp $d/bodies.csv "$OUT/${name}_bodies.csv" 2>/dev/null
     done
+    ;;
+  moored)
+    # The seed's moored buoy: the unchanged copy in the repository (tests/solver/mooring/data,
+    # cmp-equal to ../shared/cases/) or MOORED_CASE. If the GPU refuses it for its periodic y
+    # (YPeriodicIncZ; periodic boundaries are CPU-only), the same case without that key
+    # (open lateral faces held by the damping zones, as bench/cases/flume3d_seed_nofloat_*:
+    # fine for a short run) runs instead, so that the lines are exercised either way.
+    mc=${MOORED_CASE:-tests/solver/mooring/data/nanociem_moored_waveC.xml}
+    d=$RUNS/moored
+    timeout "$(limit 450)" $B/bench/bench_solver_gpu --run "$mc" --floating-bodies --out $d \
+      --tmax ${MOORED_TMAX:-0.05} >$d.json 2>$d.err
+    echo "rc=$?" >>$d.json
+    if grep -q "periodic" $d.err; then
+      echo "moored: $(grep -m1 periodic $d.err | head -c 300)" | tee -a "$S"
+      np=$RUNS/moored_noperiodic.xml
+      grep -v 'key="YPeriodicIncZ"' "$mc" >$np
+      d=$RUNS/moored_noperiodic
+      timeout "$(limit 450)" $B/bench/bench_solver_gpu --run $np --floating-bodies --out $d \
+        --tmax ${MOORED_TMAX:-0.05} >$d.json 2>$d.err
+      echo "rc=$? (without YPeriodicIncZ)" >>$d.json
+    fi
+    tee -a "$S" <$d.json
+    tail -c 600 $d.err | tee -a "$S"
+    cp $d/mooring.csv "$OUT/moored_mooring.csv" 2>/dev/null
+    cp $d/bodies.csv "$OUT/moored_bodies.csv" 2>/dev/null
     ;;
   killresume)
     # The CLI's kill-and-resume test on the GPU (needs the CLI: CLI=1).
