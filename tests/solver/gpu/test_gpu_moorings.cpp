@@ -1,11 +1,11 @@
-// Mooring lines on the CUDA backend (label gpu), against the CPU backend. The case: the 2D
-// floating box of the GpuBodies tests (released with a heave velocity and a pitch rate), held
-// by one taut line from the tank floor to its lower face, off its centre (so that the line
-// also pitches it): EA = 500 N, 4 segments of l_s = 0.0275 m, stretched 9 % (T ~ 45 N, a
-// quarter of the box's weight). The lines run on the host in both backends (the same
-// MooringSystem code); the GPU steps them from the device's body states in a host node of the
-// captured step, so every difference comes from the body states, which differ as in the
-// GpuBodies tests (float pair sums in another order):
+// Mooring lines on the CUDA backend (label gpu), against the CPU backend. The case
+// (moored_box.hpp): the 2D floating box of the GpuBodies tests (released with a heave velocity
+// and a pitch rate), held by one taut line from the tank floor to its lower face, off its
+// centre (so that the line also pitches it): EA = 500 N, 4 segments of l_s = 0.0275 m,
+// stretched 9 % (T ~ 45 N, a quarter of the box's weight). The lines run on the host in both
+// backends (the same MooringSystem code); the GPU steps them from the device's body states in a
+// host node of the captured step, so every difference comes from the body states, which differ as
+// in the GpuBodies tests (float pair sums in another order):
 //  - one step and 20 steps: the body state and loads within the GpuBodies tolerances (tol =
 //    1e-4 after one step, 1e-3 after 20, of the weight, the initial heave velocity and pitch
 //    rate; the centre within 0.1 tol dp). The fairlead tension within tol T: a fairlead
@@ -34,9 +34,9 @@
 #include <string>
 #include <vector>
 
-#include "../bodies/floating_box.hpp"
 #include "../split_run.hpp"
 #include "backend.hpp"
+#include "moored_box.hpp"
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/mooring/mooring_config.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
@@ -46,44 +46,6 @@ using namespace wavetank::solver::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kHeave = -0.05;  // [m/s]
-constexpr double kPitch = 0.5;    // [rad/s]
-constexpr double kEA = 500.0;     // [N]
-constexpr double kLength = 0.11;  // unstretched [m] (span 0.12 m)
-constexpr int kSegments = 4;
-constexpr double kArm = 0.05;  // fairlead x offset from the centre [m]
-constexpr double kSegmentStiffness = kEA / (kLength / kSegments);  // [N/m]
-
-Case moored_box() {
-  Case c = floating_box_case(kHeave, kPitch);
-  // The same float inputs on both backends (the GPU stores velocity and density in float).
-  for (auto& r : c.particles.density) r = double(float(r));
-  const FloatingDef& f = c.floatings[0];
-  const double bottom = f.centre[2] - 0.5 * kBoxNz * kBoxDp;  // the box's lower face [m]
-  auto m = std::make_shared<mooring::MooringConfig>();
-  m->source = "moored box (test)";
-  m->env.gravity = 9.81;
-  m->env.rho_w = 1000.0;
-  m->env.water_depth = kBoxDepth;  // seabed at z = 0, the tank floor
-  m->env.free_surface = kBoxDepth;
-  m->env.dt_m = 1e-4;
-  m->env.dt_m_auto = true;
-  m->bodies.push_back({f.mkbound, f.centre, -1.0});
-  mooring::LineConfig l;
-  l.name = "line 0";
-  l.props.ea = kEA;
-  l.props.diameter = 0.002;
-  l.props.mass_per_length = 0.005;
-  l.props.length = kLength;
-  l.props.segments = kSegments;
-  l.anchor = {f.centre[0] + kArm, 0.0, 0.0};
-  l.fairlead = {f.centre[0] + kArm, 0.0, bottom};
-  l.body_ref = f.mkbound;
-  m->lines.push_back(l);
-  c.moorings = m;
-  return c;
-}
 
 CudaOptions with_bodies() {
   CudaOptions o;
