@@ -20,7 +20,8 @@
 #   moored  the seed's moored buoy (its unchanged copy in tests/solver/mooring/data, or
 #           MOORED_CASE) through bench_solver_gpu --run --floating-bodies to MOORED_TMAX
 #           (0.05 s; without YPeriodicIncZ if the GPU refuses periodic y); its mooring.csv and
-#           bodies.csv come back as $OUT/moored_*.csv
+#           bodies.csv come back as $OUT/moored_*.csv; MOORED_BASELINE=1 also runs it without
+#           <moorings> (the per-step wall difference: the lines' host node)
 # Set CLI=0 to skip the CLI build.
 # Usage, from the repository root on the device machine, with .devdeps and .devsnap carried
 # (.devsnap/head.tar: `git archive HEAD`, so that other people's uncommitted edits stay out):
@@ -194,11 +195,24 @@ EOF
       timeout "$(limit 450)" $B/bench/bench_solver_gpu --run $np --floating-bodies --out $d \
         --tmax ${MOORED_TMAX:-0.05} >$d.json 2>$d.err
       echo "rc=$? (without YPeriodicIncZ)" >>$d.json
+      mc=$np
     fi
     tee -a "$S" <$d.json
     tail -c 600 $d.err | tee -a "$S"
     cp $d/mooring.csv "$OUT/moored_mooring.csv" 2>/dev/null
     cp $d/bodies.csv "$OUT/moored_bodies.csv" 2>/dev/null
+    # MOORED_BASELINE=1: the same case without its <moorings> block, to the same time: the
+    # difference of wall_per_step_ms is what the lines' host node adds to a step.
+    if [ "${MOORED_BASELINE:-0}" = 1 ]; then
+      nm=$RUNS/moored_nolines.xml
+      python3 -c 'import re,sys; t=open(sys.argv[1]).read(); open(sys.argv[2],"w").write(re.sub(r"<moorings>.*?</moorings>", "", t, flags=re.S))' "$mc" $nm
+      timeout "$(limit 450)" $B/bench/bench_solver_gpu --run $nm --floating-bodies \
+        --out $RUNS/moored_nolines --tmax ${MOORED_TMAX:-0.05} >$RUNS/moored_nolines.json \
+        2>$RUNS/moored_nolines.err
+      echo "rc=$? (without <moorings>)" >>$RUNS/moored_nolines.json
+      tee -a "$S" <$RUNS/moored_nolines.json
+      tail -c 300 $RUNS/moored_nolines.err | tee -a "$S"
+    fi
     ;;
   killresume)
     # The CLI's kill-and-resume test on the GPU (needs the CLI: CLI=1).
