@@ -138,6 +138,7 @@ struct CudaSimulation::Impl {
     launch_pack(p, g, to, w, d_ctl, false, s);
     interact(to, 1, false, s);                              // 4. corrector pass
     launch_corrector(p, to, w, d_ctl, s);                   // 7b.
+    launch_wrap_periodic(p, g, to, d_ctl, s);               //     periodic y: into the period
     moor.join(s);                                           //    their loads
     launch_bodies(p, bd, to, w, d_ctl, 1, s);               // 5. bodies at t + dt
     launch_damping(p, to, d_ctl, s);                        // 6.
@@ -496,11 +497,6 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
         c.source +
         ": <floatings>: floating bodies on the CUDA backend are not yet verified on a GPU "
         "(CudaOptions::floating_bodies is off); run this case with --device cpu");
-  for (std::size_t a = 0; a < 3; ++a)
-    if (c.parameters.periodic[a])
-      throw std::invalid_argument(
-          "CUDA backend: periodic boundaries (*PeriodicInc* parameters) are not implemented on "
-          "the GPU yet; run this case with --device cpu");
   std::string why;
   const int ndev = cuda_device_count(&why);
   if (ndev == 0) throw std::runtime_error("CUDA backend: no usable CUDA device (" + why + ")");
@@ -566,7 +562,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
       p.excl.hi[a] = hi;
     }
   }
-  p.excl.check_y = !c.two_d;  // no periodic y on the device (refused above)
+  p.excl.check_y = !c.two_d && !(cg.period_y > 0.0);  // a periodic y leaves no particle
   p.excl.rho_min = pr.rho_out_min;
   p.excl.rho_max = pr.rho_out_max;
   const float hf = float(k.h);
@@ -602,12 +598,25 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
       gg.n[std::size_t(a)] =
           std::max(1, int(std::ceil(double(cg.n[std::size_t(a)]) * cg.size / gg.size - 1e-9)));
     if (c.two_d) gg.n[1] = 1;
+    if (cg.period_y > 0.0) {
+      // The y cells tile the period exactly (CellGrid::make): as many as fit at this side.
+      gg.n[1] = int(std::floor(cg.period_y / gg.size));
+      if (gg.n[1] < 2 * reach + 1)
+        throw std::invalid_argument("CUDA backend: cell_reach " + std::to_string(reach) +
+                                    ": the y period holds fewer than " +
+                                    std::to_string(2 * reach + 1) + " cells");
+      gg.size_y = cg.period_y / double(gg.n[1]);
+    } else {
+      gg.size_y = gg.size;
+    }
   }
   Grid& g = m.g;
   g.ox = gg.origin[0];
   g.oy = gg.origin[1];
   g.oz = gg.origin[2];
   g.size = gg.size;
+  g.size_y = gg.size_y;
+  g.period_y = gg.period_y;
   g.nx = gg.n[0];
   g.ny = gg.n[1];
   g.nz = gg.n[2];

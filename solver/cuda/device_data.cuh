@@ -65,7 +65,9 @@ struct Static {
 
 struct Grid {
   double ox, oy, oz;  ///< origin [m]
-  double size;        ///< cell side [m]
+  double size;        ///< cell side in x and z [m]
+  double size_y;      ///< cell side in y [m] (= size unless periodic in y)
+  double period_y;    ///< periodic y (YPeriodicInc*): the period [m], from oy; 0: not periodic
   int nx, ny, nz;
   std::uint32_t ncells;  ///< nx ny nz; key ncells marks excluded particles
   int reach;             ///< cells searched on each side: 1 (cells >= 2h) or 2 (cells >= h)
@@ -224,6 +226,10 @@ void launch_interact_fast(const Params& p, const Grid& g, Fields f, Work w, Cont
 void launch_predictor(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
 void launch_corrector(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
 void launch_damping(const Params& p, Fields f, const Control* ctl, cudaStream_t s);
+/// Periodic y (periodic.cu): fluid particles that left the period back into it (no-op
+/// without a period).
+void launch_wrap_periodic(const Params& p, const Grid& g, Fields f, const Control* ctl,
+                          cudaStream_t s);
 void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s);
 /// Marks the fluid particles that leave the run (exclusion_check) and records them.
 void launch_exclude(const Params& p, Fields f, Control* ctl, const Bounds* b, const Faults& fl,

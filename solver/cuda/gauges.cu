@@ -56,11 +56,11 @@ __global__ void gauge_sums_kernel(GaugeArgs a) {
   const double m = a.p.massfluid;
   double sw = 0.0, su = 0.0, sv = 0.0, sz = 0.0;
   const CellCoords cc = cell_coords(a.g, a.p.two_d, px, py, pz);
-  for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e) {
+  for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
     for (std::uint32_t j = b; j < e; ++j) {
       if (a.f.kind[j] != kFluid) continue;
       const double dx = px - a.f.x[j], dz = pz - a.f.z[j];
-      const double dy = D == 2 ? 0.0 : py - a.f.y[j];
+      const double dy = D == 2 ? 0.0 : py - (a.f.y[j] + double(sy));
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= a.p.support2) continue;
       const double wv = kernel.w(sqrt(r2)) * m / double(a.f.rho[j]);

@@ -1,7 +1,9 @@
 // Private to the CUDA backend: cell coordinates on the device, the same rule as
 // CellGrid::coords (cell_list.cpp): floor((p - origin) / size) clamped into the grid, NaN to
 // cell 0, y = 0 in 2D; and the candidate ranges of CellList::for_each_range_cell (the 3 or 9
-// x-rows of the 3x3(x3) block around a cell, each one contiguous in the sorted order).
+// x-rows of the 3x3(x3) block around a cell, each one contiguous in the sorted order). With a
+// periodic y the rows past either end wrap to the other and carry the shift [m] that brings
+// their particles to the nearest image (dy = y_i - (y_j + shift)), as on the CPU.
 #pragma once
 
 #include "cuda/device_data.cuh"
@@ -23,7 +25,7 @@ struct CellCoords {
 };
 
 __device__ inline CellCoords cell_coords(const Grid& g, bool two_d, double x, double y, double z) {
-  return {axis_cell(x, g.ox, g.size, g.nx), two_d ? 0 : axis_cell(y, g.oy, g.size, g.ny),
+  return {axis_cell(x, g.ox, g.size, g.nx), two_d ? 0 : axis_cell(y, g.oy, g.size_y, g.ny),
           axis_cell(z, g.oz, g.size, g.nz)};
 }
 
@@ -38,25 +40,43 @@ __device__ inline CellCoords cell_of_index(const Grid& g, std::uint32_t c) {
   return {int(c % nx), int((c / nx) % ny), int(c / (nx * ny))};
 }
 
-/// Calls fn(begin, end) for each non-empty candidate range around cell c: the x-rows of the
-/// (2 reach + 1)^D block (reach 1: CellList::for_each_range_cell's 3x3(x3) block).
+/// Row jy of a candidate block's row iy (wrapped with a periodic y) and its shift [m].
+__device__ inline int wrap_row(const Grid& g, int iy, float& shift) {
+  shift = 0.f;
+  if (iy < 0) {
+    shift = -float(g.period_y);
+    return iy + g.ny;
+  }
+  if (iy >= g.ny) {
+    shift = float(g.period_y);
+    return iy - g.ny;
+  }
+  return iy;
+}
+
+/// Calls fn(begin, end, shift_y) for each non-empty candidate range around cell c: the
+/// x-rows of the (2 reach + 1)^D block (reach 1: CellList::for_each_range_cell's 3x3(x3)
+/// block); shift_y [m] is 0 or +-period_y for a row wrapped across a periodic y.
 template <typename Fn>
 __device__ inline void for_each_range(const Grid& g, const std::uint32_t* start, CellCoords c,
                                       Fn&& fn) {
   const int r = g.reach;
+  const bool wrap = g.period_y > 0.0;
   const int x0 = c.x - r > 0 ? c.x - r : 0;
   const int x1 = c.x + r < g.nx ? c.x + r : g.nx - 1;
-  const int y0 = c.y - r > 0 ? c.y - r : 0;
-  const int y1 = c.y + r < g.ny ? c.y + r : g.ny - 1;
+  const int y0 = wrap ? c.y - r : (c.y - r > 0 ? c.y - r : 0);
+  const int y1 = wrap ? c.y + r : (c.y + r < g.ny ? c.y + r : g.ny - 1);
   const int z0 = c.z - r > 0 ? c.z - r : 0;
   const int z1 = c.z + r < g.nz ? c.z + r : g.nz - 1;
   for (int iz = z0; iz <= z1; ++iz)
     for (int iy = y0; iy <= y1; ++iy) {
+      float shift;
+      const int jy = wrap_row(g, iy, shift);
       const std::uint32_t row =
-          std::uint32_t(g.nx) * (std::uint32_t(iy) + std::uint32_t(g.ny) * std::uint32_t(iz));
+          std::uint32_t(g.nx) * (std::uint32_t(jy) + std::uint32_t(g.ny) * std::uint32_t(iz));
       const std::uint32_t begin = start[row + std::uint32_t(x0)];
       const std::uint32_t end = start[row + std::uint32_t(x1) + 1u];
-      if (begin < end) fn(begin, end);
+      if (begin < end) fn(begin, end, shift);
     }
 }
 

@@ -90,10 +90,11 @@ __global__ void interact_kernel(InteractArgs a) {
     const float irhoi = 1.f / rhoi;
     const CellCoords cc = cell_of_index(a.g, a.w.cell[i]);
     const float mf = float(p.massfluid), mb = float(p.massbound);
-    auto view = [&](std::uint32_t j, physics::PairView& q) {
+    // sy: the periodic image's shift of j's range [m] (0 unless periodic in y).
+    auto view = [&](std::uint32_t j, float sy, physics::PairView& q) {
       const float4 pj4 = __ldg(&a.w.pos[j]);
       q.dx = pi4.x - pj4.x;
-      q.dy = D == 3 ? pi4.y - pj4.y : 0.f;
+      q.dy = D == 3 ? pi4.y - (pj4.y + sy) : 0.f;
       q.dz = pi4.z - pj4.z;
       q.r2 = q.dx * q.dx + q.dy * q.dy + q.dz * q.dz;
       if (q.r2 >= support2 || q.r2 < 1e-18f) return false;
@@ -126,21 +127,21 @@ __global__ void interact_kernel(InteractArgs a) {
       // As cpu/interaction.cpp: DBC continuity from fluid neighbours, and for a floating-body
       // particle the fluid's force on it (its body sums them, bodies.cu).
       if (!p.mdbc || fi) {
-        ranges([&](std::uint32_t b, std::uint32_t e) {
+        ranges([&](std::uint32_t b, std::uint32_t e, float sy) {
           for (std::uint32_t j = b + lane; j < e; j += step) {
             if (__ldg(&a.w.vel[j]).w < 0.f) continue;  // fluid neighbours only
             physics::PairView q;
-            if (!view(j, q)) continue;
+            if (!view(j, sy, q)) continue;
             if (!p.mdbc) physics::add_boundary_pair(p.pair, q, s);
             if (fi) physics::add_body_pair(p.pair, q, s);
           }
         });
       }
     } else {
-      ranges([&](std::uint32_t b, std::uint32_t e) {
+      ranges([&](std::uint32_t b, std::uint32_t e, float sy) {
         for (std::uint32_t j = b + lane; j < e; j += step) {
           physics::PairView q;
-          if (view(j, q)) physics::add_fluid_pair(p.pair, q, s);
+          if (view(j, sy, q)) physics::add_fluid_pair(p.pair, q, s);
         }
       });
     }
@@ -210,11 +211,11 @@ __global__ void mdbc_kernel(MdbcArgs a) {
   const double mf = a.p.massfluid;
   physics::MdbcSums<D> sums;
   const CellCoords cc = cell_coords(a.g, a.p.two_d, gx, gy, gz);
-  for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e) {
+  for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
     for (std::uint32_t j = b; j < e; ++j) {
       if (a.f.kind[j] != kFluid) continue;
       const double rx = gx - a.f.x[j], rz = gz - a.f.z[j];
-      const double ry = D == 3 ? gy - a.f.y[j] : 0.0;
+      const double ry = D == 3 ? gy - (a.f.y[j] + double(sy)) : 0.0;
       const double r2 = rx * rx + ry * ry + rz * rz;
       if (r2 >= support2) continue;
       const double r = sqrt(r2);

@@ -29,16 +29,22 @@ WAVETANK_HD inline float slab_distance(float p, int k, int n, float size) {
 /// the sums are the same, in the same order; with cells of 1.1 h searched two deep the 3D
 /// block of 125 cells shrinks to about 68 on average (43-45 % fewer candidates), 2D 25 to 19.
 /// The caller passes radius with a margin over float rounding (interaction.cu).
-/// G: a grid with nx, ny, nz, size [m] and reach (cuda::Grid); C: cell coordinates x, y, z.
+/// With a periodic y (g.period_y > 0) the rows past either end are the other end's rows
+/// shifted by -+period: the distance to such an image is the real row's from p - shift, and
+/// fn gets the shift.
+/// G: a grid with nx, ny, nz, size, size_y, period_y [m] and reach (cuda::Grid); C: cell
+/// coordinates x, y, z. fn(begin, end, shift_y [m]).
 template <typename G, typename C, typename Fn>
 WAVETANK_HD inline void for_each_range_near(const G& g, const std::uint32_t* start, C c, float px,
                                             float py, float pz, float radius, bool two_d, Fn&& fn) {
   const int r = g.reach;
-  const float size = float(g.size), inv = 1.f / size, r2 = radius * radius;
+  const bool wrap = g.period_y > 0.0;
+  const float size = float(g.size), size_y = float(g.size_y), inv = 1.f / size,
+              r2 = radius * radius;
   const int x0 = c.x - r > 0 ? c.x - r : 0;
   const int x1 = c.x + r < g.nx ? c.x + r : g.nx - 1;
-  const int y0 = c.y - r > 0 ? c.y - r : 0;
-  const int y1 = c.y + r < g.ny ? c.y + r : g.ny - 1;
+  const int y0 = wrap ? c.y - r : (c.y - r > 0 ? c.y - r : 0);
+  const int y1 = wrap ? c.y + r : (c.y + r < g.ny ? c.y + r : g.ny - 1);
   const int z0 = c.z - r > 0 ? c.z - r : 0;
   const int z1 = c.z + r < g.nz ? c.z + r : g.nz - 1;
   for (int iz = z0; iz <= z1; ++iz) {
@@ -46,7 +52,13 @@ WAVETANK_HD inline void for_each_range_near(const G& g, const std::uint32_t* sta
     const float rz = r2 - dz * dz;
     if (rz <= 0.f) continue;
     for (int iy = y0; iy <= y1; ++iy) {
-      const float dy = two_d ? 0.f : slab_distance(py, iy, g.ny, size);
+      // A wrapped row is the real row jy shifted: the distance from p to its image is that
+      // from p - shift to the real row, whose end rows reach to infinity (clamped particles).
+      int jy = iy;
+      float shift = 0.f;
+      if (iy < 0) jy += g.ny, shift = -float(g.period_y);
+      if (iy >= g.ny) jy -= g.ny, shift = float(g.period_y);
+      const float dy = two_d ? 0.f : slab_distance(py - shift, jy, g.ny, size_y);
       const float rem = rz - dy * dy;
       if (rem <= 0.f) continue;
       const float dx = sqrtf(rem);
@@ -55,10 +67,10 @@ WAVETANK_HD inline void for_each_range_near(const G& g, const std::uint32_t* sta
       xb = xb > x1 ? x1 : (xb < x0 ? x0 : xb);
       if (xa > xb) continue;
       const std::uint32_t row =
-          std::uint32_t(g.nx) * (std::uint32_t(iy) + std::uint32_t(g.ny) * std::uint32_t(iz));
+          std::uint32_t(g.nx) * (std::uint32_t(jy) + std::uint32_t(g.ny) * std::uint32_t(iz));
       const std::uint32_t begin = start[row + std::uint32_t(xa)];
       const std::uint32_t end = start[row + std::uint32_t(xb) + 1u];
-      if (begin < end) fn(begin, end);
+      if (begin < end) fn(begin, end, shift);
     }
   }
 }

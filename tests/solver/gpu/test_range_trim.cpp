@@ -5,7 +5,9 @@
 // support found by brute force over all pairs must lie in the ranges; and the ranges must
 // hold fewer candidates than the whole cell block (the point of trimming; on a uniform
 // density the expected shares are about 0.57 in 3D and 0.75 in 2D, from the volume of the
-// trimmed rows).
+// trimmed rows). Periodic y: every neighbour's nearest image within the support must be in a
+// range carrying that image's shift, particles up to 0.1 cell outside the period included (a
+// version that measured a wrapped row's distance from its unshifted slab missed 9 pairs).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +22,7 @@ namespace {
 
 struct TestGrid {
   int nx, ny, nz;
-  double size;
+  double size, size_y, period_y;
   int reach;
 };
 struct Cell {
@@ -31,16 +33,20 @@ struct Outcome {
   long long neighbours = 0, missed = 0, trimmed = 0, whole = 0;
 };
 
-Outcome run(bool two_d, unsigned seed) {
+Outcome run(bool two_d, unsigned seed, bool periodic = false) {
   const float h = 0.0052f;  // the 3D flume's h at dp = 0.002 [m]
-  const TestGrid g{24, two_d ? 1 : 10, 12, 2.2 * double(h) / 2.0, 2};
+  // Periodic y: 10 cells of 1.07 times the x and z side tile the period exactly.
+  const double cs = 2.2 * double(h) / 2.0, cy = periodic ? 1.07 * cs : cs;
+  const TestGrid g{24, two_d ? 1 : 10, 12, cs, cy, periodic ? 10 * cy : 0.0, 2};
   const int n = two_d ? 6000 : 9000;
   std::mt19937 rng(seed);
   const float s = float(g.size);
   std::uniform_real_distribution<float> ux(-0.4f * s, float(g.nx) * s * 1.02f),
-      uy(-0.4f * s, float(g.ny) * s * 1.02f), uz(-0.4f * s, float(g.nz) * s * 1.02f);
-  auto axis = [&](float p, int cells) {
-    return std::clamp(int(std::floor(double(p) / g.size)), 0, cells - 1);
+      uy(periodic ? -0.1f * float(cy) : -0.4f * s,
+         periodic ? float(g.period_y) + 0.1f * float(cy) : float(g.ny) * s * 1.02f),
+      uz(-0.4f * s, float(g.nz) * s * 1.02f);
+  auto axis = [&](float p, int cells, double side) {
+    return std::clamp(int(std::floor(double(p) / side)), 0, cells - 1);
   };
   struct P {
     float x, y, z;
@@ -51,8 +57,8 @@ Outcome run(bool two_d, unsigned seed) {
     q.x = ux(rng);
     q.y = two_d ? 0.f : uy(rng);
     q.z = uz(rng);
-    q.cell = std::uint32_t(axis(q.x, g.nx) +
-                           g.nx * ((two_d ? 0 : axis(q.y, g.ny)) + g.ny * axis(q.z, g.nz)));
+    q.cell = std::uint32_t(axis(q.x, g.nx, cs) +
+                           g.nx * ((two_d ? 0 : axis(q.y, g.ny, cy)) + g.ny * axis(q.z, g.nz, cs)));
   }
   std::stable_sort(p.begin(), p.end(), [](const P& a, const P& b) { return a.cell < b.cell; });
   const std::uint32_t cells = std::uint32_t(g.nx * g.ny * g.nz);
@@ -66,29 +72,40 @@ Outcome run(bool two_d, unsigned seed) {
   const float radius = 2.f * h * (1.f + 1e-4f) + 1e-3f * s;  // interaction.cu's margin
   Outcome o;
   std::vector<char> in(p.size());
+  std::vector<float> shift(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Cell c{int(p[i].cell % std::uint32_t(g.nx)),
                  int((p[i].cell / std::uint32_t(g.nx)) % std::uint32_t(g.ny)),
                  int(p[i].cell / std::uint32_t(g.nx * g.ny))};
     std::fill(in.begin(), in.end(), 0);
     wavetank::solver::cuda::for_each_range_near(g, start.data(), c, p[i].x, p[i].y, p[i].z, radius,
-                                                two_d, [&](std::uint32_t b, std::uint32_t e) {
-                                                  for (std::uint32_t j = b; j < e; ++j) in[j] = 1;
+                                                two_d,
+                                                [&](std::uint32_t b, std::uint32_t e, float sy) {
+                                                  for (std::uint32_t j = b; j < e; ++j) {
+                                                    in[j] = 1;
+                                                    shift[j] = sy;
+                                                  }
                                                   o.trimmed += e - b;
                                                 });
     // The whole block of (2 reach + 1)^D cells, counted directly.
     for (int z = std::max(0, c.z - 2); z <= std::min(g.nz - 1, c.z + 2); ++z)
-      for (int y = std::max(0, c.y - 2); y <= std::min(g.ny - 1, c.y + 2); ++y) {
-        const std::uint32_t row = std::uint32_t(g.nx * (y + g.ny * z));
+      for (int y = periodic ? c.y - 2 : std::max(0, c.y - 2);
+           y <= (periodic ? c.y + 2 : std::min(g.ny - 1, c.y + 2)); ++y) {
+        const int yw = (y + g.ny) % g.ny;
+        const std::uint32_t row = std::uint32_t(g.nx * (yw + g.ny * z));
         o.whole += start[row + std::uint32_t(std::min(g.nx - 1, c.x + 2)) + 1] -
                    start[row + std::uint32_t(std::max(0, c.x - 2))];
       }
     for (std::size_t j = 0; j < p.size(); ++j) {
-      const float dx = p[i].x - p[j].x, dy = p[i].y - p[j].y, dz = p[i].z - p[j].z;
+      // Brute force; periodic y: the minimum image (Allen & Tildesley 2017, sec. 1.6).
+      const float dx = p[i].x - p[j].x, dz = p[i].z - p[j].z;
+      float dy = p[i].y - p[j].y;
+      if (periodic) dy -= float(g.period_y * std::round(double(dy) / g.period_y));
       const float r2 = dx * dx + dy * dy + dz * dz;
       if (j == i || r2 >= support2) continue;
       ++o.neighbours;
-      if (!in[j]) ++o.missed;
+      // Found, and with the shift of that image.
+      if (!in[j] || std::abs(p[i].y - (p[j].y + shift[j]) - dy) > 1e-5f) ++o.missed;
     }
   }
   return o;
@@ -112,4 +129,11 @@ TEST(RangeTrim, EveryNeighbourInTheTrimmedRanges2D) {
   const double share = double(o.trimmed) / double(o.whole);
   RecordProperty("candidate_share", std::to_string(share));
   EXPECT_LT(share, 0.82);  // about 0.75 expected
+}
+
+TEST(RangeTrim, EveryNeighbourInTheTrimmedRangesPeriodicY) {
+  const Outcome o = run(false, 9, true);
+  EXPECT_GT(o.neighbours, 10000);
+  EXPECT_EQ(o.missed, 0);
+  EXPECT_LT(double(o.trimmed) / double(o.whole), 0.65);
 }
