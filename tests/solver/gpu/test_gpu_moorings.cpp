@@ -22,7 +22,10 @@
 //    within 1e-6 relative, as bodies.csv), the heave within 1e-5 m as GpuBodies' run test and
 //    the tensions and their interval peaks within EA / l_s x 2e-5 m = 0.36 N (the heave's
 //    1e-5 m, doubled for the pitch arm); a run stopped at 0.02 s and resumed to 0.04 s writes
-//    the same mooring.csv and bodies.csv as the run to 0.04 s.
+//    the same mooring.csv and bodies.csv as the run to 0.04 s;
+//  - the graph's host node and side stream against direct launches: bitwise;
+//  - a failure of the lines (dtM too small for a step) stops the device after that step and
+//    advance() rethrows it, as the CPU's step throws it.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -248,4 +251,47 @@ TEST(GpuMoorings, ResumedRunWritesTheSameMooringCsv) {
   EXPECT_EQ(test::slurp(o.out / "mooring.csv"), whole);
   EXPECT_EQ(test::slurp(o.out / "bodies.csv"), test::slurp(u.out / "bodies.csv"));
   fs::remove_all(base);
+}
+
+TEST(GpuMoorings, GraphAndDirectLaunchesAgreeBitwise) {
+  // The host node and the side stream captured in the step's graph against the same
+  // sequence launched directly (real events, the host function called by the runtime).
+  WT_REQUIRE_CUDA();
+  const Case c = moored_box();
+  CudaOptions direct = with_bodies();
+  direct.use_graph = false;
+  CudaSimulation a(c, with_bodies()), b(c, direct);
+  a.advance(20);
+  b.advance(20);
+  EXPECT_EQ(a.diagnostics().steps, 20u);
+  EXPECT_EQ(b.diagnostics().steps, 20u);
+  const BodyState sa = a.bodies().state(0), sb = b.bodies().state(0);
+  EXPECT_NEAR(dist(sa.centre, sb.centre), 0.0, 0.0);
+  EXPECT_NEAR(dist(sa.velocity, sb.velocity), 0.0, 0.0);
+  EXPECT_NEAR(dist(a.bodies().loads(0).mooring_force, b.bodies().loads(0).mooring_force), 0.0, 0.0);
+  EXPECT_NEAR(tension(a.bodies()).fairlead, tension(b.bodies()).fairlead, 0.0);
+  EXPECT_GT(std::abs(a.bodies().loads(0).mooring_force.z), 0.0);  // the lines pulled
+}
+
+TEST(GpuMoorings, AFailureOfTheLinesStopsTheRunAfterThatStep) {
+  // dtM = 1e-13 s: MooringSystem::step refuses the first step (more than 1e9 sub-steps), on
+  // the CPU from Simulation::step, on the GPU from the host node: the device completes that
+  // step (with the step-start load), starts no other, and advance() rethrows the lines' own
+  // exception.
+  WT_REQUIRE_CUDA();
+  Case c = moored_box();
+  auto m = std::make_shared<mooring::MooringConfig>(*c.moorings);
+  m->env.dt_m = 1e-13;
+  m->env.dt_m_auto = false;
+  c.moorings = m;
+  Simulation cpu(c, SimulationOptions{1});
+  EXPECT_THROW(cpu.step(), std::invalid_argument);
+  CudaSimulation gpu(c, with_bodies());
+  try {
+    gpu.advance(10);
+    FAIL() << "the lines' failure was not reported";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sub-steps"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(gpu.diagnostics().steps, 1u);
 }
