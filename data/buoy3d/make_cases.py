@@ -5,7 +5,9 @@ wave C, ../shared/cases/nanociem_moored_waveC.xml in the project's workspace):
                                  (the issue's "same case for waves A and B");
   nanociem_free_wave{A,B,C}.xml  the free buoy (seed sec. 6.4): the <moorings> block removed and
                                  the buoy placed one wavelength from the paddle (1.5 L for wave A),
-                                 L from linear dispersion at d = 0.13 m.
+                                 L from linear dispersion at d = 0.13 m;
+  nanociem_moored_waveC_dp0.005.xml  the seed case at dp = 0.005 m (12 particles across the buoy,
+                                 about 0.5 million particles): the coarse recorded GPU run.
 Waves (seed Table 6.2): A H = 0.0422 m T = 0.7 s; B H = 0.0311 m T = 0.9 s; C H = 0.0267 m T = 0.9 s.
 Usage: python3 make_cases.py SEED.xml   (writes into this folder)
 """
@@ -59,6 +61,11 @@ def main(seed):
         text = text.replace("<case>", note.format(what=what) + "<case>", 1)
         with open(os.path.join(HERE, f"nanociem_free_wave{w}.xml"), "w") as f:
             f.write(text)
+    coarse = src.replace('<definition dp="0.002">', '<definition dp="0.005">', 1)
+    assert coarse != src, "the seed's <definition dp=...> was not found"
+    coarse = coarse.replace("<case>", note.format(what="dp = 0.005 m (the seed: 0.002 m), otherwise unchanged") + "<case>", 1)
+    with open(os.path.join(HERE, "nanociem_moored_waveC_dp0.005.xml"), "w") as f:
+        f.write(coarse)
 
 
 if __name__ == "__main__":
