@@ -19,7 +19,7 @@
 #           with `wavetank decay`)
 #   moored  the seed's moored buoy (its unchanged copy in tests/solver/mooring/data, or
 #           MOORED_CASE) through bench_solver_gpu --run --floating-bodies to MOORED_TMAX
-#           (0.05 s; without YPeriodicIncZ if the GPU refuses periodic y); its mooring.csv and
+#           (0.05 s; without YPeriodicIncZ if the build refuses periodic y); its mooring.csv and
 #           bodies.csv come back as $OUT/moored_*.csv; MOORED_BASELINE=1 also runs it without
 #           <moorings> (the per-step wall difference: the lines' host node)
 # Set CLI=0 to skip the CLI build.
@@ -178,16 +178,17 @@ EOF
     ;;
   moored)
     # The seed's moored buoy: the unchanged copy in the repository (tests/solver/mooring/data,
-    # cmp-equal to ../shared/cases/) or MOORED_CASE. If the GPU refuses it for its periodic y
-    # (YPeriodicIncZ; periodic boundaries are CPU-only), the same case without that key
-    # (open lateral faces held by the damping zones, as bench/cases/flume3d_seed_nofloat_*:
-    # fine for a short run) runs instead, so that the lines are exercised either way.
+    # cmp-equal to ../shared/cases/) or MOORED_CASE. If a build refuses it for its periodic y
+    # (YPeriodicIncZ; before 75e2e44 periodic boundaries were CPU-only), the same case without
+    # that key (open lateral faces held by the damping zones, as
+    # bench/cases/flume3d_seed_nofloat_*: fine for a short run) runs instead.
     mc=${MOORED_CASE:-tests/solver/mooring/data/nanociem_moored_waveC.xml}
     d=$RUNS/moored
     timeout "$(limit 450)" $B/bench/bench_solver_gpu --run "$mc" --floating-bodies --out $d \
       --tmax ${MOORED_TMAX:-0.05} >$d.json 2>$d.err
-    echo "rc=$?" >>$d.json
-    if grep -q "periodic" $d.err; then
+    rc=$?
+    echo "rc=$rc" >>$d.json
+    if [ $rc != 0 ] && grep -q "periodic boundaries" $d.err; then
       echo "moored: $(grep -m1 periodic $d.err | head -c 300)" | tee -a "$S"
       np=$RUNS/moored_noperiodic.xml
       grep -v 'key="YPeriodicIncZ"' "$mc" >$np
