@@ -7,8 +7,8 @@
 //    coefh 1.5) with three boundary layers on each side wall (the seed's 3D case is
 //    y-periodic, which this solver does not implement); and a 5 cm extrusion for the block
 //    size sweep and the CPU figure.
-//  - a full run (--run FILE.xml --out DIR [--tmax S] [--resume] [--floating-bodies]:
-//    CudaOptions::floating_bodies): run_case_cuda with the
+//  - a full run (--run FILE.xml --out DIR [--tmax S] [--resume] [--no-floating-bodies]:
+//    CudaOptions::floating_bodies false): run_case_cuda with the
 //    options `wavetank run FILE.xml -o DIR --device cuda --tmax S --no-snapshots` passes it
 //    (the same library call, without building the CLI), its JSON summary on stdout;
 //  - any case file (--case FILE.xml, e.g. bench/cases/flume3d_seed_nofloat_dp0.002.xml, the
@@ -207,7 +207,8 @@ int main(int argc, char** argv) {
       ro.snapshots = false;
       const auto a = clk::now();
       CudaOptions co;
-      co.floating_bodies = has(argc, argv, "--floating-bodies");
+      // On by default (CudaOptions); --floating-bodies is accepted for the older scripts.
+      if (has(argc, argv, "--no-floating-bodies")) co.floating_bodies = false;
       const RunResult r = run_case_cuda(c, ro, co);
       const double process = seconds(a);
       std::printf(

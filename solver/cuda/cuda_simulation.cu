@@ -495,8 +495,8 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   if (!c.floatings.empty() && !options.floating_bodies)
     throw std::invalid_argument(
         c.source +
-        ": <floatings>: floating bodies on the CUDA backend are not yet verified on a GPU "
-        "(CudaOptions::floating_bodies is off); run this case with --device cpu");
+        ": <floatings>: floating bodies are switched off on the CUDA backend "
+        "(CudaOptions::floating_bodies false); run this case with --device cpu");
   std::string why;
   const int ndev = cuda_device_count(&why);
   if (ndev == 0) throw std::runtime_error("CUDA backend: no usable CUDA device (" + why + ")");

@@ -17,7 +17,7 @@
 //  - run_case_cuda writes bodies.csv with the CPU run's header and rows (times within 1e-6
 //    relative: dt comes from float reductions), its heave within 1e-5 m (1e-3 dp) of the CPU
 //    run's over 0.03 s;
-//  - a case with <floatings> is refused while CudaOptions::floating_bodies is off. (Cases
+//  - a case with <floatings> is refused when CudaOptions::floating_bodies is off. (Cases
 //    with <moorings> run: test_gpu_moorings.cpp.)
 #include <algorithm>
 #include <cmath>
