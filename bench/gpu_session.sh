@@ -11,7 +11,8 @@
 #   run5    wave C at dp 0.005 for 12 s through bench_solver_gpu --run (run_case_cuda, as
 #           `wavetank run ... --device cuda --no-snapshots`, without building the CLI)
 #   run2    the same at dp 0.002
-#   gtests  the fast gpu tests only (one-step CPU-vs-GPU, trimmed ranges, checkpoints)
+#   gtests  the fast gpu tests only (one-step CPU-vs-GPU, trimmed ranges, checkpoints), or
+#           the gtest filter GTESTS_FILTER
 #   killresume  the CLI's SIGINT-then-resume test, CPU and GPU (needs CLI=1)
 #   bodies  the floating-body gpu tests (GpuBodies.*, GpuCheckpoint.*)
 #   decay   the data/decay cases in DECAY_CASES (default decay_ci) through bench_solver_gpu --run
@@ -22,6 +23,13 @@
 #           (0.05 s; without YPeriodicIncZ if the build refuses periodic y); its mooring.csv and
 #           bodies.csv come back as $OUT/moored_*.csv; MOORED_BASELINE=1 also runs it without
 #           <moorings> (the per-step wall difference: the lines' host node)
+#   run3d   RUN3D_CASE (default data/buoy3d/nanociem_moored_waveC_dp0.005.xml) through
+#           bench_solver_gpu --run to RUN3D_TMAX (1 s) within RUN3D_LIMIT s (450); its
+#           bodies.csv, mooring.csv, gauges.csv and run_status.json come back in csv.tgz
+#   profile nsys (if the machine has it) over bench_solver_gpu --case-only on the 2D flume at
+#           dp 0.002 (PROFILE_STEPS steps, 300): the kernel time table in $OUT/profile.txt
+# CSV files copied to $OUT are packed into $OUT/csv.tgz at the end (the call brings back at
+# most 8 files).
 # Set CLI=0 to skip the CLI build.
 # Usage, from the repository root on the device machine, with .devdeps and .devsnap carried
 # (.devsnap/head.tar: `git archive HEAD`, so that other people's uncommitted edits stay out):
@@ -143,7 +151,7 @@ EOF
     ;;
   gtests)
     timeout "$(limit 90)" $B/tests/solver/gpu/test_solver_gpu \
-      --gtest_filter='CpuVsGpu.OneStep*:CpuVsGpu.Trimmed*:GpuCheckpoint.*:CpuVsGpu.Graph*' \
+      --gtest_filter="${GTESTS_FILTER:-CpuVsGpu.OneStep*:CpuVsGpu.Trimmed*:GpuCheckpoint.*:CpuVsGpu.Graph*}" \
       >"$OUT/tests.log" 2>&1
     echo "tests rc=$?" >>"$OUT/tests.log"
     grep -E "^\[  (FAILED|PASSED|SKIPPED) |^\[       OK|cpu-vs-gpu|Failure|Expected|Which is|tests rc" \
@@ -215,6 +223,33 @@ EOF
       tail -c 300 $RUNS/moored_nolines.err | tee -a "$S"
     fi
     ;;
+  run3d)
+    rc3=${RUN3D_CASE:-data/buoy3d/nanociem_moored_waveC_dp0.005.xml}
+    d=$RUNS/run3d
+    timeout "$(limit ${RUN3D_LIMIT:-450})" $B/bench/bench_solver_gpu --run "$rc3" --out $d \
+      --tmax ${RUN3D_TMAX:-1} >$d.json 2>$d.err
+    echo "rc=$? (timeout 124: cut at the limit; the outputs so far are kept)" >>$d.json
+    tee -a "$S" <$d.json
+    tail -c 600 $d.err | tee -a "$S"
+    for f in bodies mooring gauges probes; do cp $d/$f.csv "$OUT/run3d_$f.csv" 2>/dev/null; done
+    cp $d/run_status.json "$OUT/run3d_run_status.csv" 2>/dev/null
+    ;;
+  profile)
+    NSYS=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys \
+      2>/dev/null | head -1)
+    if [ -z "$NSYS" ]; then
+      echo "profile: no nsys on this machine ($(ls /usr/local/cuda/bin | tr '\n' ' ' | head -c 300))" |
+        tee -a "$S"
+    else
+      timeout "$(limit 150)" "$NSYS" profile -o /tmp/wt_prof --force-overwrite true \
+        --cuda-graph-trace=node -t cuda $B/bench/bench_solver_gpu --case-only \
+        --case data/flume2d/flume2d_waveC_dp0.002.xml --steps ${PROFILE_STEPS:-300} --warmup 50 \
+        >"$OUT/profile_run.log" 2>&1
+      timeout "$(limit 60)" "$NSYS" stats --report cuda_gpu_kern_sum --format csv \
+        /tmp/wt_prof.nsys-rep >"$OUT/profile.txt" 2>&1
+      head -40 "$OUT/profile.txt" | cut -c1-220 | tee -a "$S"
+    fi
+    ;;
   killresume)
     # The CLI's kill-and-resume test on the GPU (needs the CLI: CLI=1).
     wait $CLI_PID 2>/dev/null
@@ -228,4 +263,8 @@ EOF
   esac
 done
 tar -czf "$OUT/runs.tgz" -C $RUNS . 2>/dev/null
+# Small CSVs in one archive (the call brings back at most 8 files); runs.tgz holds the rest.
+if ls "$OUT"/*.csv >/dev/null 2>&1; then
+  (cd "$OUT" && tar -czf csv.tgz ./*.csv && rm -f ./*.csv)
+fi
 echo "end at ${SECONDS} s" | tee -a "$S"
