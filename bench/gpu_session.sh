@@ -150,7 +150,7 @@ EOF
     tail -c 300 $d.err | tee -a "$S"
     ;;
   gtests)
-    timeout "$(limit 90)" $B/tests/solver/gpu/test_solver_gpu \
+    timeout "$(limit ${GTESTS_LIMIT:-90})" $B/tests/solver/gpu/test_solver_gpu \
       --gtest_filter="${GTESTS_FILTER:-CpuVsGpu.OneStep*:CpuVsGpu.Trimmed*:GpuCheckpoint.*:CpuVsGpu.Graph*}" \
       >"$OUT/tests.log" 2>&1
     echo "tests rc=$?" >>"$OUT/tests.log"
