@@ -10,6 +10,7 @@
 #include "output.hpp"
 #include "wavetank/pipeline/campaign.hpp"
 #include "wavetank/pipeline/pipeline.hpp"
+#include "wavetank/solver/cuda_backend.hpp"
 
 namespace wavetank::cli {
 
@@ -20,17 +21,24 @@ struct PipelineCmd {
   std::string profile = "quick";
   bool force = false;
   int threads = 2;
+  std::string device = "cpu";
   bool json = false;
 };
 
 void run_pipeline_cmd(const PipelineCmd& o) {
   namespace pl = wavetank::pipeline;
+  if (o.device == "cuda") {
+    std::string why;
+    if (wavetank::solver::cuda_device_count(&why) == 0)
+      throw UsageError("pipeline: --device cuda: " + why);
+  }
   const pl::Campaign c = pl::read_campaign(o.campaign);
   pl::PipelineOptions po;
   po.out = o.out;
   po.profile = o.profile;
   po.force = o.force;
   po.threads = o.threads;
+  po.device = o.device;
   po.tool_version = WAVETANK_VERSION;
   po.on_progress = [](const pl::Progress& p) {
     if (p.finished)
@@ -66,10 +74,14 @@ void add_pipeline(CLI::App& app) {
   sub->add_flag("--force", o->force, "Rerun every stage, even those whose inputs are unchanged");
   sub->add_option("--threads", o->threads, "OpenMP threads of the SPH runs")
       ->check(CLI::Range(1, 1024));
+  sub->add_option("--device", o->device,
+                  "SPH backend: cpu or cuda (a CUDA build and a GPU; default cpu)")
+      ->check(CLI::IsMember({"cpu", "cuda"}));
   sub->add_flag("--json", o->json, "Print summary.json (metrics, offsets, stages) on stdout");
   sub->footer(
       "Examples:\n  wavetank pipeline data/nanociem/campaign.toml -o out/nanociem\n"
-      "  wavetank pipeline data/nanociem/campaign.toml -o out/fine --profile fine --threads 8");
+      "  wavetank pipeline data/nanociem/campaign.toml -o out/fine --profile fine --threads 8\n"
+      "  wavetank pipeline data/nanociem/campaign.toml -o out/fine --profile fine --device cuda");
   sub->callback([o] { run_pipeline_cmd(*o); });
 }
 

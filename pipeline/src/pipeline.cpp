@@ -60,7 +60,10 @@ void add_provenance(Context& ctx, const std::vector<StageResult>& stages) {
   if (c.buoy.radius > 0)
     p.rows.push_back({"buoy", "R = " + num(c.buoy.radius) + " m, M = " + num(c.buoy.mass) +
                                   " kg, x = " + num(c.buoy.x) + " m"});
-  p.rows.push_back({"SPH threads", std::to_string(ctx.options->threads)});
+  p.rows.push_back(
+      {"SPH backend", ctx.options->device == "cuda"
+                          ? std::string("cuda (GPU)")
+                          : "cpu, " + std::to_string(ctx.options->threads) + " threads"});
   r.add_table(p);
 
   analysis::Table sph;

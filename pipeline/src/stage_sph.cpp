@@ -9,6 +9,7 @@
 #include "wavetank/analysis/readers.hpp"
 #include "wavetank/pipeline/stamp.hpp"
 #include "wavetank/solver/case/read_case.hpp"
+#include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/run.hpp"
 
 namespace wavetank::pipeline {
@@ -161,9 +162,9 @@ std::string stage_sph(Context& ctx, WaveState& w,
   if (!src.case_file.empty()) {
     const auto dir = ctx.out / "sph" / ("wave_" + w.wave->name);
     const double tmax = src.tmax.value_or(ctx.profile ? ctx.profile->tmax : -1.0);
-    const std::string inputs =
-        hex(fnv1a(ctx.hash_input("SPH case, wave " + w.wave->name, src.case_file) +
-                  "|tmax=" + num(tmax, 12) + "|" + ctx.options->tool_version));
+    const std::string inputs = hex(fnv1a(
+        ctx.hash_input("SPH case, wave " + w.wave->name, src.case_file) + "|tmax=" + num(tmax, 12) +
+        "|device=" + ctx.options->device + "|" + ctx.options->tool_version));
     const auto stamp_file = ctx.out / "stamps" / ("sph_" + w.wave->name + ".stamp");
     const auto stamp = read_stamp(stamp_file);
     if (!ctx.options->force && stamp && stamp->inputs == inputs &&
@@ -187,7 +188,10 @@ std::string stage_sph(Context& ctx, WaveState& w,
         progress(fmt::format("t = {:.2f} / {:.2f} s, {:.0f} steps/s, ETA {}:{:02d}, {} particles",
                              p.t, p.t_end, p.steps_per_second, eta / 60, eta % 60, p.particles));
       };
-      const solver::RunResult r = solver::run_case(c, ro);
+      // The GPU backend takes the same options (threads aside); a case it refuses fails this
+      // stage with its message, as any run error does.
+      const solver::RunResult r =
+          ctx.options->device == "cuda" ? solver::run_case_cuda(c, ro) : solver::run_case(c, ro);
       s.particles = r.particles;
       s.wall_seconds = r.wall_seconds;
       s.t_end = r.t_end;
