@@ -40,20 +40,6 @@ __device__ inline CellCoords cell_of_index(const Grid& g, std::uint32_t c) {
   return {int(c % nx), int((c / nx) % ny), int(c / (nx * ny))};
 }
 
-/// Row jy of a candidate block's row iy (wrapped with a periodic y) and its shift [m].
-__device__ inline int wrap_row(const Grid& g, int iy, float& shift) {
-  shift = 0.f;
-  if (iy < 0) {
-    shift = -float(g.period_y);
-    return iy + g.ny;
-  }
-  if (iy >= g.ny) {
-    shift = float(g.period_y);
-    return iy - g.ny;
-  }
-  return iy;
-}
-
 /// Calls fn(begin, end, shift_y) for each non-empty candidate range around cell c: the
 /// x-rows of the (2 reach + 1)^D block (reach 1: CellList::for_each_range_cell's 3x3(x3)
 /// block); shift_y [m] is 0 or +-period_y for a row wrapped across a periodic y.
@@ -71,7 +57,7 @@ __device__ inline void for_each_range(const Grid& g, const std::uint32_t* start,
   for (int iz = z0; iz <= z1; ++iz)
     for (int iy = y0; iy <= y1; ++iy) {
       float shift;
-      const int jy = wrap_row(g, iy, shift);
+      const int jy = wrap_row(iy, g.ny, g.period_y, shift);
       const std::uint32_t row =
           std::uint32_t(g.nx) * (std::uint32_t(jy) + std::uint32_t(g.ny) * std::uint32_t(iz));
       const std::uint32_t begin = start[row + std::uint32_t(x0)];

@@ -22,6 +22,21 @@ WAVETANK_HD inline float slab_distance(float p, int k, int n, float size) {
   return 0.f;
 }
 
+/// Row jy of a candidate block's row iy across a periodic y of ny rows and period [m], and
+/// the shift [m] that brings row jy's particles to the image next to row iy (0 inside).
+WAVETANK_HD inline int wrap_row(int iy, int ny, double period, float& shift) {
+  shift = 0.f;
+  if (iy < 0) {
+    shift = -float(period);
+    return iy + ny;
+  }
+  if (iy >= ny) {
+    shift = float(period);
+    return iy - ny;
+  }
+  return iy;
+}
+
 /// for_each_range for a particle at (px, py, pz) (relative to the grid origin [m]) with a
 /// support `radius` [m]: skips the x-rows that lie entirely farther than radius and trims
 /// each row to the cells that reach into [px - dx, px + dx], dx^2 = radius^2 - dy^2 - dz^2
@@ -54,10 +69,8 @@ WAVETANK_HD inline void for_each_range_near(const G& g, const std::uint32_t* sta
     for (int iy = y0; iy <= y1; ++iy) {
       // A wrapped row is the real row jy shifted: the distance from p to its image is that
       // from p - shift to the real row, whose end rows reach to infinity (clamped particles).
-      int jy = iy;
-      float shift = 0.f;
-      if (iy < 0) jy += g.ny, shift = -float(g.period_y);
-      if (iy >= g.ny) jy -= g.ny, shift = float(g.period_y);
+      float shift;
+      const int jy = wrap_row(iy, g.ny, g.period_y, shift);
       const float dy = two_d ? 0.f : slab_distance(py - shift, jy, g.ny, size_y);
       const float rem = rz - dy * dy;
       if (rem <= 0.f) continue;
