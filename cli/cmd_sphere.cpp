@@ -139,13 +139,16 @@ void add_sphere(CLI::App& app) {
   sub->add_option("--mass", opts->mass, "Sphere mass M [kg]")->required();
   sub->add_option("--rho", opts->rho, "Water density [kg/m^3] (default 1000)");
   sub->add_option("--gravity", opts->gravity, "Gravity g [m/s^2] (default 9.81)");
-  sub->add_option("--release", opts->release,
-                  "Release height above equilibrium [m]: integrate the large-amplitude model "
-                  "(the spherical cap's hydrostatic force) and analyse it as a decay record");
-  sub->add_option("--tmax", opts->t_max, "With --release: duration [s] (default 1)");
+  auto* rel =
+      sub->add_option("--release", opts->release,
+                      "Release height above equilibrium [m]: integrate the large-amplitude model "
+                      "(the spherical cap's hydrostatic force) and analyse it as a decay record");
+  sub->add_option("--tmax", opts->t_max, "With --release: duration [s] (default 1)")->needs(rel);
   sub->add_option("--sample", opts->sample,
-                  "With --release: sampling interval of the analysed series [s] (default 0.005)");
-  sub->add_option("--csv", opts->csv, "With --release: write the series (t [s], z [m]) here");
+                  "With --release: sampling interval of the analysed series [s] (default 0.005)")
+      ->needs(rel);
+  sub->add_option("--csv", opts->csv, "With --release: write the series (t [s], z [m]) here")
+      ->needs(rel);
   sub->add_flag("--json", opts->json, "Print one JSON object (SI units)");
   sub->footer(
       "Example:\n"
