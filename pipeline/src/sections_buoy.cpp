@@ -244,6 +244,9 @@ void section_decay(Context& ctx) {
   t.rows.push_back({"theory (Hulme 1982 added mass, radiation damping)",
                     num(sphere.damped_period, 4), "", num(sphere.damping_ratio, 3),
                     num(sphere.natural_period, 4), dev(sphere.damped_period)});
+  if (d.release > 0.0 && !first)
+    notes.push_back("[decay] release = " + num(d.release) +
+                    " m: no record (sph_bodies, experiment) to take the model's window from");
   if (d.release > 0.0 && first) {
     // Released d.release above equilibrium: the cap's hydrostatic force softens as the buoy
     // leaves its equator, which lengthens the period over the first cycles; sampled at the
