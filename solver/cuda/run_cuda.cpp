@@ -82,23 +82,6 @@ void write_snapshot(const fs::path& out, const CudaSimulation& sim, std::uint64_
                 {{"velocity", vel}});
 }
 
-/// Keeps the header and the rows whose time is <= t_keep (the rule of run.cpp's
-/// truncate_csv: times are written to 9 significant digits).
-void truncate_rows(const fs::path& file, double t_keep) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("--resume: no " + file.string() + " to continue");
-  std::vector<std::string> keep;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (keep.empty() || std::strtod(line.c_str(), nullptr) <= t_keep * (1.0 + 1e-8) + 1e-12)
-      keep.push_back(line);
-  }
-  in.close();
-  std::ofstream out(file, std::ios::trunc);
-  for (const auto& l : keep) out << l << '\n';
-}
-
 constexpr char kRunMagic[8] = {'W', 'T', 'G', 'R', 'U', 'N', 'C', '1'};
 
 void write_checkpoint(const fs::path& out, const CudaSimulation& sim, std::uint64_t snapshot) {
@@ -181,19 +164,11 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   if (o.resume) {
     snapshot = read_checkpoint(o.out, sim);
     const double t_ck = sim.time();
-    truncate_rows(o.out / "gauges.csv", t_ck);
-    truncate_rows(o.out / "probes.csv", t_ck);
-    if (with_bodies) truncate_rows(o.out / "bodies.csv", t_ck);
-    // Rows up to the checkpoint are the particles it no longer holds: keep them (run.cpp).
-    if (fs::exists(xfile))
-      truncate_rows(xfile, t_ck);
-    else
-      std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
-  } else {
-    std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
+    io::truncate_rows_after(o.out / "gauges.csv", t_ck);
+    io::truncate_rows_after(o.out / "probes.csv", t_ck);
+    if (with_bodies) io::truncate_rows_after(o.out / "bodies.csv", t_ck);
   }
-  std::ofstream xout(xfile, std::ios::app);
-  if (!xout) throw std::runtime_error("run: cannot write " + xfile.string());
+  std::ofstream xout = io::open_excluded_log(o.out, o.resume, sim.time());
   // After every batch (CudaSimulation::advance), flushed at once: they are few, and a run
   // that stops or is killed keeps every one it excluded.
   auto record_excluded = [&] {
@@ -220,7 +195,7 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   std::ofstream mout;
   if (lines) {
     const fs::path mfile = o.out / "mooring.csv";
-    if (o.resume) truncate_rows(mfile, sim.time());
+    if (o.resume) io::truncate_rows_after(mfile, sim.time());
     mout.open(mfile, mode);
     if (!mout) throw std::runtime_error("run: cannot write " + mfile.string());
     mout.precision(9);

@@ -2,14 +2,47 @@
 #include "wavetank/solver/io/run_files.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 #include <system_error>
+#include <vector>
+
+#include "wavetank/solver/io/excluded_series.hpp"
 
 namespace wavetank::solver::io {
 
 namespace fs = std::filesystem;
+
+void truncate_rows_after(const fs::path& file, double t_keep) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("--resume: no " + file.string() + " to continue");
+  std::vector<std::string> keep;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    // The header first; times are written to 9 significant digits: compare with that margin.
+    if (keep.empty() || std::strtod(line.c_str(), nullptr) <= t_keep * (1.0 + 1e-8) + 1e-12)
+      keep.push_back(line);
+  }
+  in.close();
+  std::ofstream out(file, std::ios::trunc);
+  for (const auto& l : keep) out << l << '\n';
+  if (!out) throw std::runtime_error("--resume: cannot rewrite " + file.string());
+}
+
+std::ofstream open_excluded_log(const fs::path& out, bool resume, double t_checkpoint) {
+  const fs::path file = out / "excluded.csv";
+  if (resume && fs::exists(file))
+    truncate_rows_after(file, t_checkpoint);
+  else
+    std::ofstream(file, std::ios::trunc) << excluded_header() << '\n';
+  std::ofstream log(file, std::ios::app);
+  if (!log) throw std::runtime_error("run: cannot write " + file.string());
+  return log;
+}
 
 void check_output_folder(const fs::path& out) {
   std::error_code ec;

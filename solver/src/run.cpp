@@ -74,28 +74,6 @@ double elevation(const Simulation& sim, const Gauge& g) {
   return g.type == Gauge::Type::maxz ? measure_maxz(sim, g) : measure_swl(sim, g)[2];
 }
 
-/// Keeps the header and the rows whose time is <= t_keep (resume after a checkpoint).
-void truncate_csv(const fs::path& file, double t_keep) {
-  std::ifstream in(file);
-  if (!in) return;
-  std::vector<std::string> keep;
-  std::string line;
-  bool first = true;
-  while (std::getline(in, line)) {
-    if (first) {
-      keep.push_back(line);
-      first = false;
-      continue;
-    }
-    if (line.empty()) continue;
-    // Times are written to 9 significant digits: compare with that tolerance.
-    if (std::strtod(line.c_str(), nullptr) <= t_keep * (1.0 + 1e-8) + 1e-12) keep.push_back(line);
-  }
-  in.close();
-  std::ofstream out(file, std::ios::trunc);
-  for (const auto& l : keep) out << l << '\n';
-}
-
 constexpr char kRunMagic[8] = {'W', 'T', 'R', 'U', 'N', 'C', 'K', '1'};
 
 struct Schedule {
@@ -230,17 +208,11 @@ RunResult run_case(const Case& c, const RunOptions& o) {
   Schedule sch;
   if (o.resume) {
     read_checkpoint(o.out, sim, sch, se);
-    truncate_csv(gfile, sim.time());
-    truncate_csv(pfile, sim.time());
-    if (with_bodies) truncate_csv(bfile, sim.time());
-    if (with_lines) truncate_csv(mfile, sim.time());
-    // Rows up to the checkpoint are the particles it no longer holds: keep them, as gauges.csv.
-    if (fs::exists(xfile))
-      truncate_csv(xfile, sim.time());
-    else
-      std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
+    io::truncate_rows_after(gfile, sim.time());
+    io::truncate_rows_after(pfile, sim.time());
+    if (with_bodies) io::truncate_rows_after(bfile, sim.time());
+    if (with_lines) io::truncate_rows_after(mfile, sim.time());
   } else {
-    std::ofstream(xfile, std::ios::trunc) << io::excluded_header() << '\n';
     std::ofstream(gfile, std::ios::trunc) << gauge_header(se, two_d) << '\n';
     std::ofstream(pfile, std::ios::trunc) << probe_header(se, two_d) << '\n';
     if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(bodies) << '\n';
@@ -254,8 +226,8 @@ RunResult run_case(const Case& c, const RunOptions& o) {
   if (with_lines) mout.open(mfile, std::ios::app);
   if ((with_bodies && !bout) || (with_lines && !mout))
     throw std::runtime_error("run: cannot write " + bfile.string());
-  std::ofstream xout(xfile, std::ios::app);
-  if (!xout) throw std::runtime_error("run: cannot write " + xfile.string());
+  // Rows up to the checkpoint are the particles it no longer holds: kept, as gauges.csv's.
+  std::ofstream xout = io::open_excluded_log(o.out, o.resume, sim.time());
   // Excluded particles after every step, flushed at once: they are few, and a run that stops
   // or is killed then keeps every one it excluded.
   auto record_excluded = [&] {

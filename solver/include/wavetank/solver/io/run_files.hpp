@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace wavetank::solver::io {
@@ -20,5 +21,15 @@ void check_output_folder(const std::filesystem::path& out);
 /// a write that fails (full disk) is left to the series writes to report.
 void write_run_status(const std::filesystem::path& out, const char* status, double t, double t_end,
                       std::uint64_t steps, const std::string& reason);
+
+/// --resume: keeps the header and the rows of a series CSV whose time (first field) is
+/// <= t_keep [s], within the 9 significant digits the runs write. Throws std::runtime_error
+/// naming the file when it is missing (a resumed run continues its own outputs).
+void truncate_rows_after(const std::filesystem::path& file, double t_keep);
+
+/// OUT/excluded.csv opened for appending: a new run (or a resumed one from before the file
+/// existed) gets the header; a resumed run keeps the rows up to t_checkpoint [s], the
+/// particles its checkpoint no longer holds. Throws std::runtime_error naming the file.
+std::ofstream open_excluded_log(const std::filesystem::path& out, bool resume, double t_checkpoint);
 
 }  // namespace wavetank::solver::io
