@@ -49,6 +49,12 @@ limit() {  # limit WANTED: the smaller of WANTED and the time left minus a margi
   ((l < 1)) && l=1
   echo $l
 }
+# Did the floating-body gpu tests pass earlier in this call (bodies step, or gtests with them)?
+bodies_passed() {
+  grep -q "tests rc=0" "$OUT/bodies.log" 2>/dev/null && return 0
+  grep -q "^\[       OK \] GpuBodies" "$OUT/tests.log" 2>/dev/null &&
+    ! grep -q "^\[  FAILED  \] GpuBodies" "$OUT/tests.log"
+}
 S=$OUT/summary.txt
 {
   date -u +"date %Y-%m-%dT%H:%M:%SZ"
@@ -166,11 +172,12 @@ EOF
     ;;
   decay)
     # DECAY_CASES: the data/decay cases to run in turn (default decay_ci); after the first, only
-    # when the floating-body tests passed in this call (a bodies step before), since a wrong
-    # body force would waste the budget on a long run.
+    # when the floating-body tests passed in this call (a bodies step, or a gtests step whose
+    # filter ran GpuBodies.* without a failure, before), since a wrong body force would waste
+    # the budget on a long run.
     first=1
     for name in ${DECAY_CASES:-decay_ci}; do
-      if [ $first = 0 ] && ! grep -q "tests rc=0" "$OUT/bodies.log" 2>/dev/null; then
+      if [ $first = 0 ] && ! bodies_passed; then
         echo "skip $name: the GpuBodies tests did not pass in this call" | tee -a "$S"
         break
       fi

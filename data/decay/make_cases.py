@@ -143,7 +143,7 @@ TEMPLATE = """<?xml version="1.0" encoding="UTF-8" ?>
       <parameter key="StepAlgorithm" value="2" />
       <parameter key="Kernel" value="2" />
       <parameter key="ViscoTreatment" value="1" />
-      <parameter key="Visco" value="0.01" />
+      <parameter key="Visco" value="{visco}" />
       <parameter key="ViscoBoundFactor" value="1" />
       <parameter key="DensityDT" value="3" />
       <parameter key="DensityDTvalue" value="0.1" />
@@ -178,7 +178,7 @@ ZONE = """        <dampingzone>
         </dampingzone>"""
 
 
-def write(name, dp, L, depth, zone, tmax, coefh, what):
+def write(name, dp, L, depth, zone, tmax, coefh, what, visco=0.01):
     d = draft()
     zeq = R - d
     z0 = zeq + LIFT
@@ -201,7 +201,7 @@ def write(name, dp, L, depth, zone, tmax, coefh, what):
     text = TEMPLATE.format(what=what, dp=dp, across=2 * R / dp, L=L, depth=depth, zone=zone, R=R,
                            mass=MASS, z0=z0, lift=LIFT, zeq=zeq, draft=d, coefh=coefh, a=a, b=b,
                            wall=round(depth + 0.05, 6), normals=normals, damping=damping, gy=round(inner - 0.02, 6),
-                           tmax=tmax)
+                           tmax=tmax, visco=visco)
     with open(os.path.join(HERE, name), "w") as f:
         f.write(text)
 
@@ -210,6 +210,12 @@ if __name__ == "__main__":
     # The seed's tank at 8 and 15 particles across the buoy (the issue's two recorded runs).
     write("decay_dp0.0077.xml", 0.0077, 0.64, 0.15, 0.07, 2.0, 1.0, "the seed's tank")
     write("decay_dp0.004.xml", 0.004, 0.64, 0.15, 0.07, 2.0, 1.0, "the seed's tank")
+    # The artificial viscosity's share of the damping (data/decay/recorded/README.md): the same
+    # tanks with alpha = 0.002 instead of the seed's 0.01.
+    write("decay_dp0.0077_visco0.002.xml", 0.0077, 0.64, 0.15, 0.07, 2.0, 1.0,
+          "the seed's tank, artificial viscosity 0.002", visco=0.002)
+    write("decay_dp0.004_visco0.002.xml", 0.004, 0.64, 0.15, 0.07, 2.0, 1.0,
+          "the seed's tank, artificial viscosity 0.002", visco=0.002)
     # CI: half the tank, shallower water, 5.9 particles across: dp = 0.0105 m, where the
     # lattice cells inside R hold 98 % of the sphere's volume (0.0103 m would hold 114 %).
     write("decay_ci.xml", 0.0105, 0.32, 0.10, 0.05, 1.2, 1.0, "reduced tank for CI")
