@@ -12,13 +12,17 @@
 //    options `wavetank run FILE.xml -o DIR --device cuda --tmax S --no-snapshots` passes it
 //    (the same library call, without building the CLI), its JSON summary on stdout;
 //  - any case file (--case FILE.xml, e.g. bench/cases/flume3d_seed_nofloat_dp0.002.xml, the
-//    seed's 3D 20 cm flume without its floating sphere), for --steps steps.
+//    seed's 3D 20 cm flume without its floating sphere), for --steps steps; with --phases N,
+//    instead, the GPU time per step of each operator group over N ungraphed steps
+//    (CudaSimulation::profile_phases) against the graphed step time.
 // Each variant is a CudaOptions set (lanes per particle, exact or fast-math pair loop, cell
 // reach, block size, CUDA Graph); the default options are timed twice (first and last) so
 // that the run's own spread is in the output.
 // Usage: bench_solver_gpu [--quick] [--cpu-threads N] [--skip-3d-full] [--skip-3d]
 //          [--flume2d FILE.xml] [--case FILE.xml] [--steps N] [--warmup N] [--case-only]
+//          [--phases N]
 // Prints one line per measurement and a JSON line per case ("json: {...}").
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -294,6 +298,35 @@ int main(int argc, char** argv) {
       const Variant vc[] = {{"default (auto fast trim)", 0, true, 0, 128, true},
                             {"baseline (l1 exact whole)", 1, false, 0, 128, true, false},
                             {"lanes4 fast trim", 4, true, 0, 128, true}};
+      const int phase_steps = std::atoi(arg_after(argc, argv, "--phases", "0").c_str());
+      if (phase_steps > 0) {
+        // Where a step's time goes: the default options, ungraphed, an event per operator
+        // group; then the graphed step time of the same simulation for comparison.
+        CudaSimulation sim(c, CudaOptions{});
+        if (!c.gauges.empty()) sim.set_gauges(c.gauges);
+        sim.advance(std::uint64_t(std::max(case_warmup, 1)));
+        const auto phases = sim.profile_phases(phase_steps);
+        double sum = 0.0;
+        for (const auto& ph : phases) sum += ph.ms_per_step;
+        const auto a = clk::now();
+        const std::uint64_t done = sim.advance(std::uint64_t(phase_steps));
+        const double graphed = done > 0 ? seconds(a) * 1e3 / double(done) : 0.0;
+        std::printf("phases of %s over %d ungraphed steps (default options), ms per step:\n",
+                    case_xml.c_str(), phase_steps);
+        std::string js;
+        for (const auto& ph : phases) {
+          std::printf("  %-34s %9.4f ms  %5.1f %%\n", ph.name.c_str(), ph.ms_per_step,
+                      sum > 0.0 ? 100.0 * ph.ms_per_step / sum : 0.0);
+          js +=
+              (js.empty() ? "" : ", ") + ("\"" + ph.name + "\": " + std::to_string(ph.ms_per_step));
+        }
+        std::printf("  %-34s %9.4f ms\n  %-34s %9.4f ms\n", "sum (ungraphed)", sum,
+                    "graphed step (advance)", graphed);
+        std::printf("json: {\"phases_ms\": {%s}, \"ungraphed_ms\": %.4f, \"graphed_ms\": %.4f}\n",
+                    js.c_str(), sum, graphed);
+        std::fflush(stdout);
+        return 0;
+      }
       sweep("case", c, case_warmup, case_steps, vc, quick ? 1 : sizeof vc / sizeof vc[0]);
     }
   } catch (const std::exception& e) {

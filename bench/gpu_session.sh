@@ -26,8 +26,9 @@
 #   run3d   RUN3D_CASE (default data/buoy3d/nanociem_moored_waveC_dp0.005.xml) through
 #           bench_solver_gpu --run to RUN3D_TMAX (1 s) within RUN3D_LIMIT s (450); its
 #           bodies.csv, mooring.csv, gauges.csv and run_status.json come back in csv.tgz
-#   profile nsys (if the machine has it) over bench_solver_gpu --case-only on the 2D flume at
-#           dp 0.002 (PROFILE_STEPS steps, 300): the kernel time table in $OUT/profile.txt
+#   profile the 2D flume at dp 0.002: bench_solver_gpu --phases (GPU time per operator group,
+#           $OUT/phases.log), then nsys (if the machine has it) over bench_solver_gpu
+#           --case-only (PROFILE_STEPS steps, 300): the kernel time table in $OUT/profile.txt
 # CSV files copied to $OUT are packed into $OUT/csv.tgz at the end (the call brings back at
 # most 8 files).
 # Set CLI=0 to skip the CLI build.
@@ -242,6 +243,12 @@ EOF
     cp $d/run_status.json "$OUT/run3d_run_status.csv" 2>/dev/null
     ;;
   profile)
+    # The phase table (CUDA events per operator group, no profiler needed) first, then the
+    # kernel table of nsys where the machine has it.
+    timeout "$(limit 60)" $B/bench/bench_solver_gpu --case-only \
+      --case data/flume2d/flume2d_waveC_dp0.002.xml --phases ${PROFILE_STEPS:-300} --warmup 50 \
+      >"$OUT/phases.log" 2>&1
+    tee -a "$S" <"$OUT/phases.log"
     NSYS=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys \
       2>/dev/null | head -1)
     if [ -z "$NSYS" ]; then
@@ -269,7 +276,12 @@ EOF
   *) echo "unknown step $step" | tee -a "$S" ;;
   esac
 done
-tar -czf "$OUT/runs.tgz" -C $RUNS . 2>/dev/null
+# Checkpoints stay behind (tens of MB for the 3D runs; a file over 16 MiB does not come back).
+tar -czf "$OUT/runs.tgz" --exclude=checkpoint.bin --exclude='*.vtk' -C $RUNS . 2>/dev/null
+# The logs in one archive too (summary.txt holds their digest).
+if ls "$OUT"/*.log >/dev/null 2>&1; then
+  (cd "$OUT" && tar -czf logs.tgz ./*.log $(ls profile.txt 2>/dev/null) && rm -f ./*.log)
+fi
 # Small CSVs in one archive (the call brings back at most 8 files); runs.tgz holds the rest.
 if ls "$OUT"/*.csv >/dev/null 2>&1; then
   (cd "$OUT" && tar -czf csv.tgz ./*.csv && rm -f ./*.csv)

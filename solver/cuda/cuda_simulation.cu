@@ -121,31 +121,107 @@ struct CudaSimulation::Impl {
       launch_interact(p, g, to, w, d_ctl, pass, o.block_size, lanes, o.trim_ranges, force, s);
   }
 
+  /// Phase timing (CudaSimulation::profile_phases): an event recorded after each operator
+  /// group of an ungraphed step; null otherwise (then mark() does nothing).
+  struct PhaseMarks {
+    std::vector<const char*> names;
+    std::vector<cudaEvent_t> events;  // events[0]: the step's start
+    std::size_t k = 0;
+  };
+  PhaseMarks* marks = nullptr;
+  void mark(const char* what, cudaStream_t s) {
+    if (!marks) return;
+    PhaseMarks& pm = *marks;
+    if (pm.k == pm.names.size()) {
+      pm.names.push_back(what);
+      cudaEvent_t e = nullptr;
+      WT_CUDA(cudaEventCreate(&e));
+      pm.events.push_back(e);
+    }
+    WT_CUDA(cudaEventRecord(pm.events[pm.k + 1], s));
+    ++pm.k;
+  }
+
   void enqueue_step(int par, cudaStream_t s) {
     Fields from = f[par], to = f[1 - par];
     launch_begin_step(d_ctl, d_bounds, has_motion, faults, s);
-    launch_move(p, from, st, mt, d_ctl, 0.0, s);                         // 1. boundaries at t
+    launch_move(p, from, st, mt, d_ctl, 0.0, s);  // 1. boundaries at t
+    mark("begin, move", s);
     launch_sort(p, g, from, to, w, sort_temp, sort_bytes, key_bits, s);  // 2. cells
+    mark("sort", s);
     launch_body_slots(p, bd, to, d_ctl, false, s);
     launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3. mDBC
+    mark("mdbc (1)", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
-    interact(to, 0, false, s);                      // 4. predictor pass
-    launch_predictor(p, to, w, d_ctl, s);           // 7a.
-    launch_bodies(p, bd, to, w, d_ctl, 0, s);       // 5. bodies at t + dt/2
-    moor.fork(bd, d_ctl, d_bounds, s);              //    lines t -> t + dt on the host
-    launch_move(p, to, st, mt, d_ctl, 0.5, s);      // 1. at t + dt/2
+    mark("pack (1)", s);
+    interact(to, 0, false, s);  // 4. predictor pass
+    mark("interaction (1)", s);
+    launch_predictor(p, to, w, d_ctl, s);       // 7a.
+    launch_bodies(p, bd, to, w, d_ctl, 0, s);   // 5. bodies at t + dt/2
+    moor.fork(bd, d_ctl, d_bounds, s);          //    lines t -> t + dt on the host
+    launch_move(p, to, st, mt, d_ctl, 0.5, s);  // 1. at t + dt/2
+    mark("predictor, bodies, move", s);
     launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3.
+    mark("mdbc (2)", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
-    interact(to, 1, false, s);                              // 4. corrector pass
-    launch_corrector(p, to, w, d_ctl, s);                   // 7b.
-    launch_wrap_periodic(p, g, to, d_ctl, s);               //     periodic y: into the period
-    moor.join(s);                                           //    their loads
-    launch_bodies(p, bd, to, w, d_ctl, 1, s);               // 5. bodies at t + dt
-    launch_damping(p, to, d_ctl, s);                        // 6.
-    launch_move(p, to, st, mt, d_ctl, 1.0, s);              // 1. at t + dt
-    launch_finish_step(p, d_ctl, s);                        // 7c. dt, t
-    launch_exclude(p, to, d_ctl, d_bounds, faults, s);      // exclusion, its records
+    mark("pack (2)", s);
+    interact(to, 1, false, s);  // 4. corrector pass
+    mark("interaction (2)", s);
+    launch_corrector(p, to, w, d_ctl, s);       // 7b.
+    launch_wrap_periodic(p, g, to, d_ctl, s);   //     periodic y: into the period
+    moor.join(s);                               //    their loads
+    launch_bodies(p, bd, to, w, d_ctl, 1, s);   // 5. bodies at t + dt
+    launch_damping(p, to, d_ctl, s);            // 6.
+    launch_move(p, to, st, mt, d_ctl, 1.0, s);  // 1. at t + dt
+    mark("corrector, bodies, damping, move", s);
+    launch_finish_step(p, d_ctl, s);                    // 7c. dt, t
+    launch_exclude(p, to, d_ctl, d_bounds, faults, s);  // exclusion, its records
+    mark("finish, exclusion", s);
     launch_gauges(p, g, to, w, gs, d_ctl, false, true, s);  // gauges, peaks
+    mark("gauges", s);
+  }
+
+  /// `steps` ungraphed steps with the phase events; GPU milliseconds per step of each phase.
+  std::vector<CudaPhaseTime> profile(int steps) {
+    PhaseMarks pm;
+    cudaEvent_t start = nullptr;
+    WT_CUDA(cudaEventCreate(&start));
+    pm.events.push_back(start);
+    std::vector<double> ms;
+    int done = 0;
+    read_control();
+    marks = &pm;
+    try {
+      for (; done < steps; ++done) {
+        check_stop();
+        const std::uint64_t steps0 = h_ctl->steps;
+        write_bounds(1e300, steps0 + 1, h_ctl->t, 4.0 * h_ctl->dt);
+        pm.k = 0;
+        WT_CUDA(cudaEventRecord(pm.events[0], stream));
+        enqueue_step(cur, stream);
+        cur = 1 - cur;
+        WT_CUDA(cudaStreamSynchronize(stream));
+        ms.resize(pm.k, 0.0);
+        for (std::size_t k = 0; k < pm.k; ++k) {
+          float e = 0.0f;
+          WT_CUDA(cudaEventElapsedTime(&e, pm.events[k], pm.events[k + 1]));
+          ms[k] += double(e);
+        }
+        read_control();
+        drain_records();
+        if (h_ctl->steps == steps0) break;  // the device ran no step (a stop)
+      }
+    } catch (...) {
+      marks = nullptr;
+      for (cudaEvent_t e : pm.events) cudaEventDestroy(e);
+      throw;
+    }
+    marks = nullptr;
+    for (cudaEvent_t e : pm.events) cudaEventDestroy(e);
+    std::vector<CudaPhaseTime> out;
+    for (std::size_t k = 0; k < ms.size(); ++k)
+      out.push_back({pm.names[k], done > 0 ? ms[k] / done : 0.0});
+    return out;
   }
 
   void launch_step() {
@@ -749,6 +825,11 @@ double CudaSimulation::step() {
 
 std::uint64_t CudaSimulation::advance(std::uint64_t n, double t_stop) {
   return impl_->advance(n, t_stop);
+}
+
+std::vector<CudaPhaseTime> CudaSimulation::profile_phases(int steps) {
+  if (steps < 1) throw std::invalid_argument("profile_phases: steps must be at least 1");
+  return impl_->profile(steps);
 }
 
 PassExtrema CudaSimulation::interact() {

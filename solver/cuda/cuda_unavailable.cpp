@@ -25,6 +25,7 @@ CudaSimulation::~CudaSimulation() = default;
 double CudaSimulation::step() { return 0.0; }
 std::uint64_t CudaSimulation::advance(std::uint64_t, double) { return 0; }
 PassExtrema CudaSimulation::interact() { return {}; }
+std::vector<CudaPhaseTime> CudaSimulation::profile_phases(int) { return {}; }
 double CudaSimulation::time() const { return 0.0; }
 double CudaSimulation::next_dt() const { return 0.0; }
 ParticleState CudaSimulation::state() const { return {}; }

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "backend.hpp"
@@ -288,4 +289,44 @@ TEST(CpuVsGpu, ParticleLeavingTheDomainIsExcluded) {
   EXPECT_EQ(cpu.diagnostics().excluded_position, 1u);
   EXPECT_EQ(gpu.diagnostics().excluded_position, 1u);
   EXPECT_EQ(gpu.state().size(), c.particles.size() - 1);
+}
+
+// The phase timer (CudaSimulation::profile_phases) only adds events to the plain launch
+// sequence: the same steps as advance() to the last bit, every operator group reported once
+// with a non-negative time.
+TEST(CpuVsGpu, PhaseProfileRunsThePlainSteps) {
+  WT_REQUIRE_CUDA();
+  FlumeSpec f;
+  f.dp = 0.02;
+  const Case c = make_flume_case(f);
+  CudaSimulation a(c), b(c);
+  a.advance(5);
+  b.advance(5);
+  const auto phases = a.profile_phases(30);
+  b.advance(30);
+  EXPECT_NEAR(a.time(), b.time(), 0.0);
+  const std::vector<std::string> expected = {
+      "begin, move",       "sort",
+      "mdbc (1)",          "pack (1)",
+      "interaction (1)",   "predictor, bodies, move",
+      "mdbc (2)",          "pack (2)",
+      "interaction (2)",   "corrector, bodies, damping, move",
+      "finish, exclusion", "gauges"};
+  ASSERT_EQ(phases.size(), expected.size());
+  double sum = 0.0;
+  for (std::size_t k = 0; k < phases.size(); ++k) {
+    EXPECT_EQ(phases[k].name, expected[k]);
+    EXPECT_GE(phases[k].ms_per_step, 0.0) << phases[k].name;
+    sum += phases[k].ms_per_step;
+  }
+  EXPECT_GT(sum, 0.0);
+  const ParticleState sa = a.state(), sb = b.state();
+  ASSERT_EQ(sa.size(), sb.size());
+  double dmax = 0.0;
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    EXPECT_EQ(sa.id[i], sb.id[i]);
+    dmax = std::max({dmax, std::abs(sa.x[i] - sb.x[i]), std::abs(sa.z[i] - sb.z[i]),
+                     std::abs(sa.vx[i] - sb.vx[i]), std::abs(sa.rho[i] - sb.rho[i])});
+  }
+  EXPECT_NEAR(dmax, 0.0, 0.0);
 }

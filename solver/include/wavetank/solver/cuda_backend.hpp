@@ -78,6 +78,12 @@ struct CudaGaugeReading {
   double peak = 0.0;
 };
 
+/// One operator group of a step and its GPU time (CudaSimulation::profile_phases).
+struct CudaPhaseTime {
+  std::string name;
+  double ms_per_step = 0.0;  ///< [ms] mean over the profiled steps
+};
+
 class CudaSimulation {
  public:
   /// The same checks as Simulation (throws std::invalid_argument naming the parameter), and
@@ -95,6 +101,13 @@ class CudaSimulation {
   /// that went non-finite, excluded more than PartsOutMax allows or collapsed dt: the
   /// device runs no step after it.
   std::uint64_t advance(std::uint64_t n, double t_stop = 1e300);
+
+  /// Runs `steps` steps without the CUDA Graph, with a CUDA event after each operator group
+  /// (sort, mDBC, packing, each interaction pass, integration, gauges), and returns each
+  /// group's GPU time per step in recipe order [ms]. The times include the launch gaps of an
+  /// ungraphed step: compare their sum with advance()'s step time. Advances the run (fewer
+  /// steps if a stop ends it); throws SimulationError as advance().
+  std::vector<CudaPhaseTime> profile_phases(int steps);
 
   /// The operators before the first pass of a step at the current time (move boundaries,
   /// sort, mDBC, interaction): rates land in state().ax..ar; returns the pass's reductions.
