@@ -29,6 +29,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "wavetank/solver/case/read_case.hpp"
 #include "wavetank/solver/case_builder.hpp"
@@ -126,6 +127,34 @@ void report(const std::string& label_s, const GpuFigure& f, const std::string& e
       "\"projected_12s_wall_s\": %.1f%s}\n",
       label, f.particles, static_cast<unsigned long long>(f.steps), f.wall, f.ns(), sps, mean_dt,
       12.0 / mean_dt / sps, extra.c_str());
+  std::fflush(stdout);
+}
+
+// The phase table of CudaSimulation::profile_phases, and the graphed step time after it.
+void phase_table(const Case& c, const char* label, const CudaOptions& o, int warmup, int steps) {
+  CudaSimulation sim(c, o);
+  if (!c.gauges.empty()) sim.set_gauges(c.gauges);
+  sim.advance(std::uint64_t(std::max(warmup, 1)));
+  const auto phases = sim.profile_phases(steps);
+  double sum = 0.0;
+  for (const auto& ph : phases) sum += ph.ms_per_step;
+  const auto a = clk::now();
+  const std::uint64_t done = sim.advance(std::uint64_t(steps));
+  const double graphed = done > 0 ? seconds(a) * 1e3 / double(done) : 0.0;
+  std::printf("phases (%s) over %d ungraphed steps, %zu particles, ms per step:\n", label, steps,
+              c.particles.size());
+  std::string js;
+  for (const auto& ph : phases) {
+    std::printf("  %-34s %9.4f ms  %5.1f %%\n", ph.name.c_str(), ph.ms_per_step,
+                sum > 0.0 ? 100.0 * ph.ms_per_step / sum : 0.0);
+    js += (js.empty() ? "\"" : ", \"") + ph.name + "\": " + std::to_string(ph.ms_per_step);
+  }
+  std::printf("  %-34s %9.4f ms\n  %-34s %9.4f ms\n", "sum (ungraphed)", sum,
+              "graphed step (advance)", graphed);
+  std::printf(
+      "json: {\"phases\": \"%s\", \"phases_ms\": {%s}, \"ungraphed_ms\": %.4f, "
+      "\"graphed_ms\": %.4f}\n",
+      label, js.c_str(), sum, graphed);
   std::fflush(stdout);
 }
 
@@ -300,31 +329,15 @@ int main(int argc, char** argv) {
                             {"lanes4 fast trim", 4, true, 0, 128, true}};
       const int phase_steps = std::atoi(arg_after(argc, argv, "--phases", "0").c_str());
       if (phase_steps > 0) {
-        // Where a step's time goes: the default options, ungraphed, an event per operator
-        // group; then the graphed step time of the same simulation for comparison.
-        CudaSimulation sim(c, CudaOptions{});
-        if (!c.gauges.empty()) sim.set_gauges(c.gauges);
-        sim.advance(std::uint64_t(std::max(case_warmup, 1)));
-        const auto phases = sim.profile_phases(phase_steps);
-        double sum = 0.0;
-        for (const auto& ph : phases) sum += ph.ms_per_step;
-        const auto a = clk::now();
-        const std::uint64_t done = sim.advance(std::uint64_t(phase_steps));
-        const double graphed = done > 0 ? seconds(a) * 1e3 / double(done) : 0.0;
-        std::printf("phases of %s over %d ungraphed steps (default options), ms per step:\n",
-                    case_xml.c_str(), phase_steps);
-        std::string js;
-        for (const auto& ph : phases) {
-          std::printf("  %-34s %9.4f ms  %5.1f %%\n", ph.name.c_str(), ph.ms_per_step,
-                      sum > 0.0 ? 100.0 * ph.ms_per_step / sum : 0.0);
-          js +=
-              (js.empty() ? "" : ", ") + ("\"" + ph.name + "\": " + std::to_string(ph.ms_per_step));
-        }
-        std::printf("  %-34s %9.4f ms\n  %-34s %9.4f ms\n", "sum (ungraphed)", sum,
-                    "graphed step (advance)", graphed);
-        std::printf("json: {\"phases_ms\": {%s}, \"ungraphed_ms\": %.4f, \"graphed_ms\": %.4f}\n",
-                    js.c_str(), sum, graphed);
-        std::fflush(stdout);
+        // Where a step's time goes: ungraphed, an event per operator group; then the graphed
+        // step time of the same simulation. The default options, then one thread per
+        // boundary particle in mDBC (mdbc_lanes 1, before 2026-12-13's fourth session).
+        CudaOptions one_lane;
+        one_lane.mdbc_lanes = 1;
+        for (const auto& [label, opts] :
+             {std::pair<const char*, CudaOptions>{"default", CudaOptions{}},
+              std::pair<const char*, CudaOptions>{"mdbc_lanes 1", one_lane}})
+          phase_table(c, label, opts, case_warmup, phase_steps);
         return 0;
       }
       sweep("case", c, case_warmup, case_steps, vc, quick ? 1 : sizeof vc / sizeof vc[0]);

@@ -71,6 +71,7 @@ struct CudaSimulation::Impl {
   mutable FloatingBodies bodies;           ///< their host mirror (definitions, last read state)
   MooringLink moor;                        ///< its mooring lines, stepped by a host node
   int lanes = 1;                           ///< threads per particle in the interaction pass
+  int mdbc_lanes = 1;                      ///< threads per boundary particle in the mDBC pass
   Faults faults{};                         ///< the fault rules' constants and the record buffer
   unsigned long long records_base = 0;     ///< Control::records at the batch start
   std::vector<std::uint8_t> recorded;      ///< by id: excluded and recorded (or NaN)
@@ -150,7 +151,7 @@ struct CudaSimulation::Impl {
     launch_sort(p, g, from, to, w, sort_temp, sort_bytes, key_bits, s);  // 2. cells
     mark("sort", s);
     launch_body_slots(p, bd, to, d_ctl, false, s);
-    launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3. mDBC
+    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3. mDBC
     mark("mdbc (1)", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (1)", s);
@@ -161,7 +162,7 @@ struct CudaSimulation::Impl {
     moor.fork(bd, d_ctl, d_bounds, s);          //    lines t -> t + dt on the host
     launch_move(p, to, st, mt, d_ctl, 0.5, s);  // 1. at t + dt/2
     mark("predictor, bodies, move", s);
-    launch_mdbc(p, g, to, w, st, d_ctl, false, s);  // 3.
+    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3.
     mark("mdbc (2)", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (2)", s);
@@ -583,6 +584,10 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
       (options.lanes < 1 || options.lanes > 32 || (options.lanes & (options.lanes - 1)) != 0))
     throw std::invalid_argument(
         "CUDA backend: lanes must be 0 (automatic) or a power of two up to 32");
+  if (options.mdbc_lanes != 0 && (options.mdbc_lanes < 1 || options.mdbc_lanes > 32 ||
+                                  (options.mdbc_lanes & (options.mdbc_lanes - 1)) != 0))
+    throw std::invalid_argument(
+        "CUDA backend: mdbc_lanes must be 0 (automatic) or a power of two up to 32");
   if (options.block_size < 32 || options.block_size > 1024 || options.block_size % 32 != 0)
     throw std::invalid_argument("CUDA backend: block_size must be a multiple of 32 in [32, 1024]");
   WT_CUDA(cudaSetDevice(options.device));
@@ -604,6 +609,15 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   if (m.lanes == 0) {
     m.lanes = 1;
     while (m.lanes < 8 && std::int64_t(n) * m.lanes < (std::int64_t(1) << 18)) m.lanes *= 2;
+  }
+  // mDBC: the same rule over the boundary particles alone (one thread each would leave the
+  // device idle on the 2D flume's ~10,000), at most 16.
+  m.mdbc_lanes = options.mdbc_lanes;
+  if (m.mdbc_lanes == 0) {
+    std::int64_t nb = 0;
+    for (int i = 0; i < n; ++i) nb += s.kind[std::size_t(i)] != ParticleKind::fluid ? 1 : 0;
+    m.mdbc_lanes = 1;
+    while (m.mdbc_lanes < 16 && nb * m.mdbc_lanes < (std::int64_t(1) << 18)) m.mdbc_lanes *= 2;
   }
   p.two_d = c.two_d;
   p.mdbc = pr.boundary == BoundaryMethod::mdbc;
@@ -845,7 +859,7 @@ PassExtrema CudaSimulation::interact() {
   launch_move(m.p, from, m.st, m.mt, m.d_ctl, 0.0, s);
   launch_sort(m.p, m.g, from, to, m.w, m.sort_temp, m.sort_bytes, m.key_bits, s);
   launch_body_slots(m.p, m.bd, to, m.d_ctl, true, s);
-  launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, true, s);
+  launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, m.mdbc_lanes, true, s);
   launch_pack(m.p, m.g, to, m.w, m.d_ctl, true, s);
   m.interact(to, 0, true, s);
   m.cur = 1 - m.cur;

@@ -213,8 +213,9 @@ void launch_move(const Params& p, Fields f, Static st, MotionTables mt, const Co
 void launch_sort(const Params& p, const Grid& g, Fields from, Fields to, Work w, void* temp,
                  std::size_t temp_bytes, int key_bits, cudaStream_t s);
 std::size_t sort_temp_bytes(int n, int key_bits);
+/// mDBC's ghost-node densities of the boundary particles, `lanes` threads each.
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,
-                 bool force, cudaStream_t s);
+                 int lanes, bool force, cudaStream_t s);
 void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control* ctl, bool force,
                  cudaStream_t s);
 /// trim: search grid.cuh's for_each_range_near (rows and cells beyond the support skipped).

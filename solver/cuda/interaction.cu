@@ -192,38 +192,59 @@ struct MdbcArgs {
   Work w;
   Static st;
   const Control* ctl;
+  int lanes;  ///< threads per boundary particle: 1, 2, 4, 8, 16 or 32
   bool force;
 };
 
-// mDBC ghost nodes (physics/mdbc.hpp; CPU: cpu/mdbc.cpp): one thread per boundary particle.
+// mDBC ghost nodes (physics/mdbc.hpp; CPU: cpu/mdbc.cpp): `lanes` threads per boundary
+// particle (a power of two dividing 32), each summing every lanes-th candidate of each range,
+// the group's sums added by warp shuffles (all threads of a warp take part, so no thread
+// returns before them). The boundary particles are a small share of the 2D flume's (about
+// 1 in 8): one thread each would leave most of the device idle.
 template <int D, class Kernel>
 __global__ void mdbc_kernel(MdbcArgs a) {
-  if (!a.force && !a.ctl->active) return;
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= a.p.n) return;
-  const std::uint8_t kind = a.f.kind[i];
-  if (kind == kFluid || kind == kExcluded) return;
-  const std::uint32_t id = a.f.id[i];
-  const double nx = a.st.nx[id], ny = a.st.ny[id], nz = a.st.nz[id];
-  const double gx = a.f.x[i] + nx, gy = a.f.y[i] + ny, gz = a.f.z[i] + nz;
+  if (!a.force && !a.ctl->active) return;  // uniform over the grid
+  const int lanes = a.lanes;
+  const std::int64_t t = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x;
+  const int i = int(t / lanes);
+  const std::uint32_t lane = std::uint32_t(t % lanes);
+  std::uint8_t kind = kFluid;
+  if (i < a.p.n) kind = a.f.kind[i];
+  const bool on = kind != kFluid && kind != kExcluded;
   const Kernel kernel(float(a.p.h));
-  const double support2 = 4.0 * double(kernel.h) * double(kernel.h);
-  const double mf = a.p.massfluid;
   physics::MdbcSums<D> sums;
-  const CellCoords cc = cell_coords(a.g, a.p.two_d, gx, gy, gz);
-  for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
-    for (std::uint32_t j = b; j < e; ++j) {
-      if (a.f.kind[j] != kFluid) continue;
-      const double rx = gx - a.f.x[j], rz = gz - a.f.z[j];
-      const double ry = D == 3 ? gy - (a.f.y[j] + double(sy)) : 0.0;
-      const double r2 = rx * rx + ry * ry + rz * rz;
-      if (r2 >= support2) continue;
-      const double r = sqrt(r2);
-      const double w = double(kernel.w(float(r)));
-      const double fk = double(kernel.f(float(r)));
-      sums.add(rx, ry, rz, w, fk, mf / double(a.f.rho[j]), mf);
+  double nx = 0.0, ny = 0.0, nz = 0.0;
+  if (on) {
+    const std::uint32_t id = a.f.id[i];
+    nx = a.st.nx[id];
+    ny = a.st.ny[id];
+    nz = a.st.nz[id];
+    const double gx = a.f.x[i] + nx, gy = a.f.y[i] + ny, gz = a.f.z[i] + nz;
+    const double support2 = 4.0 * double(kernel.h) * double(kernel.h);
+    const double mf = a.p.massfluid;
+    const CellCoords cc = cell_coords(a.g, a.p.two_d, gx, gy, gz);
+    for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
+      for (std::uint32_t j = b + lane; j < e; j += std::uint32_t(lanes)) {
+        if (a.f.kind[j] != kFluid) continue;
+        const double rx = gx - a.f.x[j], rz = gz - a.f.z[j];
+        const double ry = D == 3 ? gy - (a.f.y[j] + double(sy)) : 0.0;
+        const double r2 = rx * rx + ry * ry + rz * rz;
+        if (r2 >= support2) continue;
+        const double r = sqrt(r2);
+        const double w = double(kernel.w(float(r)));
+        const double fk = double(kernel.f(float(r)));
+        sums.add(rx, ry, rz, w, fk, mf / double(a.f.rho[j]), mf);
+      }
+    });
+  }
+  constexpr int N = physics::MdbcSums<D>::N;
+  for (int o = lanes / 2; o > 0; o >>= 1) {
+    for (int r = 0; r < N; ++r) {
+      sums.b[r] += __shfl_xor_sync(0xffffffffu, sums.b[r], o);
+      for (int c = 0; c < N; ++c) sums.a[r][c] += __shfl_xor_sync(0xffffffffu, sums.a[r][c], o);
     }
-  });
+  }
+  if (!on || lane != 0) return;
   double rho = 0.0;
   if (sums.density(nx, ny, nz, a.p.rho0, rho)) a.f.rho[i] = float(rho);
 }
@@ -267,10 +288,10 @@ void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* 
 
 #ifndef WT_FAST_PAIRS
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,
-                 bool force, cudaStream_t s) {
+                 int lanes, bool force, cudaStream_t s) {
   if (!p.mdbc || p.n == 0) return;
-  const MdbcArgs args{p, g, f, w, st, ctl, force};
-  const int grid = blocks(p.n, 128);
+  const MdbcArgs args{p, g, f, w, st, ctl, lanes, force};
+  const int grid = int((std::int64_t(p.n) * lanes + 127) / 128);
   if (p.two_d) {
     if (p.wendland)
       mdbc_kernel<2, physics::WendlandC2<2, float>><<<grid, 128, 0, s>>>(args);

@@ -330,3 +330,33 @@ TEST(CpuVsGpu, PhaseProfileRunsThePlainSteps) {
   }
   EXPECT_NEAR(dmax, 0.0, 0.0);
 }
+
+// mDBC with several threads per boundary particle (CudaOptions::mdbc_lanes) sums the same
+// ghost-node terms in another order (double sums): after the first pass the boundary
+// densities agree with one thread per particle to within float rounding of ~1000 kg/m^3.
+TEST(CpuVsGpu, MdbcLanesSumTheSameGhostNodes) {
+  WT_REQUIRE_CUDA();
+  FlumeSpec f;
+  f.dp = 0.01;
+  f.boundary = BoundaryMethod::mdbc;
+  const Case c = make_flume_case(f);
+  CudaOptions one, many;
+  one.mdbc_lanes = 1;
+  many.mdbc_lanes = 16;
+  CudaSimulation a(c, one), b(c, many);
+  a.advance(3);
+  b.advance(3);
+  const ParticleState sa = a.state(), sb = b.state();
+  ASSERT_EQ(sa.size(), sb.size());
+  int bound = 0;
+  double dmax = 0.0;
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    ASSERT_EQ(sa.id[i], sb.id[i]);
+    if (sa.kind[i] == ParticleKind::fluid) continue;
+    ++bound;
+    dmax = std::max(dmax, double(std::abs(sa.rho[i] - sb.rho[i])));
+  }
+  EXPECT_GT(bound, 100);
+  // A few float ulps at 1000 kg/m^3 (6.1e-5 each), grown over three steps.
+  EXPECT_LT(dmax, 1e-3);
+}

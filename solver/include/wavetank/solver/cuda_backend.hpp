@@ -49,6 +49,10 @@ struct CudaOptions {
   /// lanes for small cases, up to 8, so that about 2^18 threads run: 4 for the 80k-particle
   /// 2D flume, 1 from 262k particles on).
   int lanes = 0;
+  /// Threads per boundary particle in the mDBC ghost-node pass (power of two <= 32); 0:
+  /// automatic (the lanes rule over the boundary particles alone: about 2^18 threads, at
+  /// most 16: 16 for the 2D flume's ~10,000, 1 for the 3D flume's 750,000).
+  int mdbc_lanes = 0;
   /// The interaction pass compiled with --use_fast_math (approximate division and square
   /// root in the pair loop, as DualSPHysics builds its GPU code); false: IEEE float division
   /// and square root.
