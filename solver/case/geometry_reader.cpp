@@ -96,6 +96,11 @@ class Interpreter {
     if (state_.draw_points) ops.push_back({std::move(s), code(), src_.where(n)});
   }
 
+  /// A shape for the normals' geometry only (its particles are emitted separately).
+  void emit_shape(const Shape& s) {
+    if (state_.draw_shapes) pending_shapes_.push_back(s);
+  }
+
   std::vector<Vec3> points(pugi::xml_node n, const char* name = "point") {
     std::vector<Vec3> pts;
     for (pugi::xml_node p : n.children(name))
@@ -309,7 +314,16 @@ class Interpreter {
       if (norm(n) <= 0) src_.fail(c, "a segment is parallel to the extrusion vector");
       nrm[i] = mul(n, 1.0 / norm(n));
     }
-    for (double v : layers(c)) {
+    // Layers one dp apart (sorted) make one wall: each face is drawn as a TriangleStack, which
+    // leaves no hole between the layers' lattice nodes (lattice.hpp).
+    std::vector<double> vdp = layers(c);
+    std::vector<double> sorted = vdp;
+    std::sort(sorted.begin(), sorted.end());
+    bool wall = sorted.size() > 1;
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+      wall = wall && std::abs(sorted[i] - sorted[i - 1] - 1.0) < 1e-9;
+    std::vector<TriangleStack> stacks(wall ? 2 * nseg : 0);
+    for (double v : vdp) {
       const double off = v * g_.dp;
       // Offset polyline with mitred joins: the corner moves along the bisector so that both
       // adjacent segments are offset by `off`.
@@ -332,10 +346,19 @@ class Interpreter {
       for (std::size_t i = 0; i < nseg; ++i) {
         const Vec3& a = q[i];
         const Vec3& b = q[(i + 1) % q.size()];
-        emit(c, Triangle{a, b, add(b, e)});
-        emit(c, Triangle{a, add(b, e), add(a, e)});
+        const Triangle t1{a, b, add(b, e)}, t2{a, add(b, e), add(a, e)};
+        if (wall) {
+          emit_shape(t1);  // the normals' geometry keeps each layer's faces
+          emit_shape(t2);
+          stacks[2 * i].layers.push_back(t1);
+          stacks[2 * i + 1].layers.push_back(t2);
+        } else {
+          emit(c, t1);
+          emit(c, t2);
+        }
       }
     }
+    for (TriangleStack& st : stacks) emit(c, std::move(st), false);
   }
 
   void draw_polygon(pugi::xml_node c) {
@@ -403,7 +426,7 @@ Geometry read_geometry(const XmlSource& src, pugi::xml_node geometry, Expression
   }
   // The box is half-open at pointmax: a node on pointmax itself is not generated. Inferred from
   // the seed's 3D flume (y from -0.1 to 0.1 m at dp 0.002 m): GenCase made 6,833,500 particles;
-  // with the node row at y = 0.1 m there would be 6,899,112, without it 6,830,876.
+  // with the node row at y = 0.1 m there would be about 6,899,000, without it 6,832,576.
   IVec count{};
   for (std::size_t i = 0; i < 3; ++i)
     count[i] = std::max<std::int64_t>(

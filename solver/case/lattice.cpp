@@ -78,6 +78,11 @@ IBox Lattice::bounds(const Shape& shape) const {
                  [&](const Triangle& s) {
                    b = points_box({s.a, s.b, s.c}, 0.0);
                  },
+                 [&](const TriangleStack& s) {
+                   std::vector<Vec3> pts;
+                   for (const Triangle& t : s.layers) pts.insert(pts.end(), {t.a, t.b, t.c});
+                   b = points_box(pts, 0.0);
+                 },
                  [&](const Segment& s) {
                    b = points_box({s.a, s.b}, 0.0);
                  },
@@ -146,6 +151,7 @@ std::int64_t Lattice::draw(const Shape& shape, std::uint8_t code) {
                  [&](const SolidBox& s) { draw_solid_box(s, code); },
                  [&](const BoxFaces& s) { draw_faces(s, code); },
                  [&](const Triangle& s) { draw_triangle(s, code); },
+                 [&](const TriangleStack& s) { draw_triangle_stack(s, code); },
                  [&](const Segment& s) { draw_segment(s, code); },
                  [&](const FilledPolygonXZ& s) { draw_polygon(s, code); },
                  [&](const Sphere& s) { draw_sphere(s, code); },
@@ -193,7 +199,19 @@ void Lattice::draw_faces(const BoxFaces& b, std::uint8_t code) {
   }
 }
 
-void Lattice::draw_triangle(const Triangle& t, std::uint8_t code) {
+void Lattice::draw_triangle_stack(const TriangleStack& t, std::uint8_t code) {
+  ColumnSpans spans;
+  for (const Triangle& layer : t.layers) draw_triangle(layer, code, &spans);
+  const std::size_t w = spans.w, u = (w + 1) % 3, v = (w + 2) % 3;
+  for (const auto& [uv, range] : spans.span) {
+    IVec n{};
+    n[u] = uv.first;
+    n[v] = uv.second;
+    for (n[w] = range.first + 1; n[w] < range.second; ++n[w]) set(n, code);
+  }
+}
+
+void Lattice::draw_triangle(const Triangle& t, std::uint8_t code, ColumnSpans* spans) {
   Vec3 p[3];
   for (int i = 0; i < 3; ++i) {
     const Vec3& src = i == 0 ? t.a : (i == 1 ? t.b : t.c);
@@ -257,6 +275,14 @@ void Lattice::draw_triangle(const Triangle& t, std::uint8_t code) {
       n[v] = qv;
       n[w] = nearest(ww);
       set(n, code);
+      if (spans) {
+        spans->w = w;
+        const auto [it, fresh] = spans->span.try_emplace({pu, qv}, n[w], n[w]);
+        if (!fresh) {
+          it->second.first = std::min(it->second.first, n[w]);
+          it->second.second = std::max(it->second.second, n[w]);
+        }
+      }
     }
   }
 }

@@ -12,8 +12,10 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -44,6 +46,16 @@ struct BoxFaces {
 struct Triangle {
   Vec3 a, b, c;
 };
+/// One face of a wall drawn in consecutive layers one dp apart (<drawextrude> with <layers>
+/// "0,-1,-2,..."): the same triangle offset along its normal per layer. Each layer marks its
+/// nodes as a Triangle does; then, in each column along the triangle's dominant axis, the
+/// nodes between the layers' nodes are marked too. A layer offset by one dp normal to a slope
+/// moves by dp / cos(angle) along the column, so rounding each layer to the lattice alone
+/// leaves a hole inside the wall now and then (every 0.4 m on the seed's 1:9.9 beach, where
+/// the 3D flume at dp = 0.005 m lost fluid through the bottom).
+struct TriangleStack {
+  std::vector<Triangle> layers;
+};
 struct Segment {
   Vec3 a, b;
 };
@@ -65,8 +77,8 @@ struct FillBox {
   Vec3 seed;
   Vec3 lo, hi;
 };
-using Shape =
-    std::variant<SolidBox, BoxFaces, Triangle, Segment, FilledPolygonXZ, Sphere, Cylinder, FillBox>;
+using Shape = std::variant<SolidBox, BoxFaces, Triangle, TriangleStack, Segment, FilledPolygonXZ,
+                           Sphere, Cylinder, FillBox>;
 
 class Lattice {
  public:
@@ -114,7 +126,14 @@ class Lattice {
 
   void draw_solid_box(const SolidBox& b, std::uint8_t code);
   void draw_faces(const BoxFaces& b, std::uint8_t code);
-  void draw_triangle(const Triangle& t, std::uint8_t code);
+  /// The nodes of one column of a triangle stack: (u, v) of the column -> lowest and highest
+  /// node marked along the dominant axis w.
+  struct ColumnSpans {
+    std::size_t w = 0;
+    std::map<std::pair<std::int64_t, std::int64_t>, std::pair<std::int64_t, std::int64_t>> span;
+  };
+  void draw_triangle(const Triangle& t, std::uint8_t code, ColumnSpans* spans = nullptr);
+  void draw_triangle_stack(const TriangleStack& t, std::uint8_t code);
   void draw_segment(const Segment& s, std::uint8_t code);
   void draw_polygon(const FilledPolygonXZ& p, std::uint8_t code);
   void draw_sphere(const Sphere& s, std::uint8_t code);

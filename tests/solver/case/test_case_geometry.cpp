@@ -1,7 +1,10 @@
 // GenCase particle placement: counts against GenCase's own outputs (two cases shipped with
 // DualSPHysics, rebuilt in tests/data/solver/case) and against hand-computed lattice counts.
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -113,8 +116,42 @@ TEST(CaseGeometry, ExtrudeMakesTheLineInEveryYSlice) {
       <layers vdp="0,-1" /></drawextrude>)";
   const Case c = t.read();
   // Per y slice (4 of them: y = 0..0.3, the definition is half-open at pointmax y = 0.4): two
-  // 11-node lines.
-  EXPECT_EQ(c.particles.size(), 4u * 2u * 11u);
+  // 11-node lines, z = round(x / 2) and round(x / 2 - 1.118) in lattice units (the layer one
+  // dp below the 1:2 slope normally is 1 / cos(26.6 deg) = 1.118 dp lower), and in the five
+  // odd columns (z = 1, 2, 3, 4, 5 over -1, 0, 1, 2, 3: halves round up) the node between
+  // them, which belongs to the two-layer wall (TriangleStack).
+  EXPECT_EQ(c.particles.size(), 4u * (2u * 11u + 5u));
+}
+
+// The seed's 1:9.9 beach drawn in five layers one dp apart (<layers vdp="0,-1,-2,-3,-4" />,
+// dp = 0.005 m): every lattice column under the slope holds a wall of at least five nodes
+// without a hole. A layer offset by dp normal to the slope moves 1.005 dp along z, so
+// rounding each layer alone misses one node in a column every 0.4 m (x = 1.245, 1.64,
+// 2.035 m here), where the 3D flume leaked fluid through its bottom.
+TEST(CaseGeometry, LayeredWallOnASlopeHasNoHoles) {
+  CaseText t;
+  t.definition = R"(<definition dp="0.005"><pointmin x="-0.3" y="0" z="-0.2" />
+      <pointmax x="3" y="0" z="0.2" /></definition>)";
+  t.commands = R"(<setmkbound mk="0" /><drawextrude closed="false">
+      <extrude x="0" y="2" z="0" /><point x="-0.2" y="-1" z="-0.132" />
+      <point x="1.2" y="-1" z="-0.132" /><point x="2.8" y="-1" z="0.03" />
+      <layers vdp="0,-1,-2,-3,-4" /></drawextrude>)";
+  const Case c = t.read();
+  std::map<long, std::vector<long>> column;  // x node -> z nodes
+  for (std::size_t i = 0; i < c.particles.size(); ++i)
+    column[std::lround(c.particles.position[i][0] / 0.005)].push_back(
+        std::lround(c.particles.position[i][2] / 0.005));
+  int checked = 0;
+  for (auto& [ix, zs] : column) {
+    const double x = double(ix) * 0.005;
+    if (x < -0.15 || x > 2.75) continue;  // the open ends
+    std::sort(zs.begin(), zs.end());
+    ++checked;
+    EXPECT_GE(zs.size(), 5u) << "x = " << x;
+    for (std::size_t k = 1; k < zs.size(); ++k)
+      EXPECT_EQ(zs[k] - zs[k - 1], 1) << "hole in the wall at x = " << x << " m";
+  }
+  EXPECT_GT(checked, 500);
 }
 
 TEST(CaseGeometry, SphereCylinderAndPolygonCountLatticePoints) {
