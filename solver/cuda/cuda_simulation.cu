@@ -19,6 +19,7 @@
 #include "wavetank/solver/bodies/damping_zones.hpp"
 #include "wavetank/solver/bodies/motion.hpp"
 #include "wavetank/solver/cuda_backend.hpp"
+#include "wavetank/solver/gauges.hpp"
 
 namespace wavetank::solver {
 
@@ -924,7 +925,6 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
   m.gauge_allocs.clear();
   m.drop_graphs();
   m.gauge_defs = gauges;
-  const double mf = m.c.constants.massfluid, h = m.c.constants.h;
   std::vector<int> type, first{0};
   std::vector<double> points, limit, line, peak;
   int n_maxz = 0;
@@ -946,14 +946,15 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
         for (int a = 0; a < 3; ++a) pt[a] += dir[a];
       }
       type.push_back(0);
-      limit.push_back((m.c.two_d ? 0.4 : 0.5) * mf);
+      limit.push_back(swl_mass_limit(m.c, g));
       line.insert(line.end(), {dir[2], g.point0[2], g.point2[2]});
       peak.push_back(-1e300);
     } else {
       points.insert(points.end(), g.point0.begin(), g.point0.end());
       const bool vel = g.type == Gauge::Type::velocity;
       type.push_back(vel ? 1 : 2);
-      limit.push_back(4.0 * h * h);
+      const double r = maxz_radius(m.c, g);
+      limit.push_back(r * r);  // maxz: the squared radius (velocity: not used)
       line.insert(line.end(), {0.0, g.point0[2], g.point0[2]});
       peak.push_back(vel ? 0.0 : -1e300);
       if (!vel) ++n_maxz;

@@ -46,30 +46,45 @@ __global__ void gauge_reset_kernel(GaugeArgs a) {
   a.gs.zmax[k] = ordered(a.gs.line[3 * k + 1]);
 }
 
+// kSumLanes threads per point, each summing every kSumLanes-th candidate of each range; the
+// group's sums added by warp shuffles. One thread per point (a few hundred on the 2D flume)
+// left the pass latency-bound: it took a quarter of the 2D flume's step on an H100.
+constexpr int kSumLanes = 8;
+
 template <int D, class Kernel>
 __global__ void gauge_sums_kernel(GaugeArgs a) {
-  if (!a.force && !a.ctl->active) return;
-  const int q = blockIdx.x * blockDim.x + threadIdx.x;
-  if (q >= a.gs.n_points) return;
-  const Kernel kernel(a.p.h);
-  const double px = a.gs.points[3 * q], py = a.gs.points[3 * q + 1], pz = a.gs.points[3 * q + 2];
-  const double m = a.p.massfluid;
+  if (!a.force && !a.ctl->active) return;  // uniform over the grid
+  const int t = blockIdx.x * blockDim.x + threadIdx.x;
+  const int q = t / kSumLanes;
+  const std::uint32_t lane = std::uint32_t(t % kSumLanes);
   double sw = 0.0, su = 0.0, sv = 0.0, sz = 0.0;
-  const CellCoords cc = cell_coords(a.g, a.p.two_d, px, py, pz);
-  for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
-    for (std::uint32_t j = b; j < e; ++j) {
-      if (a.f.kind[j] != kFluid) continue;
-      const double dx = px - a.f.x[j], dz = pz - a.f.z[j];
-      const double dy = D == 2 ? 0.0 : py - (a.f.y[j] + double(sy));
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= a.p.support2) continue;
-      const double wv = kernel.w(sqrt(r2)) * m / double(a.f.rho[j]);
-      sw += wv;
-      su += wv * double(a.f.vx[j]);
-      sv += wv * double(a.f.vy[j]);
-      sz += wv * double(a.f.vz[j]);
-    }
-  });
+  if (q < a.gs.n_points) {
+    const Kernel kernel(a.p.h);
+    const double px = a.gs.points[3 * q], py = a.gs.points[3 * q + 1], pz = a.gs.points[3 * q + 2];
+    const double m = a.p.massfluid;
+    const CellCoords cc = cell_coords(a.g, a.p.two_d, px, py, pz);
+    for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
+      for (std::uint32_t j = b + lane; j < e; j += kSumLanes) {
+        if (a.f.kind[j] != kFluid) continue;
+        const double dx = px - a.f.x[j], dz = pz - a.f.z[j];
+        const double dy = D == 2 ? 0.0 : py - (a.f.y[j] + double(sy));
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= a.p.support2) continue;
+        const double wv = kernel.w(sqrt(r2)) * m / double(a.f.rho[j]);
+        sw += wv;
+        su += wv * double(a.f.vx[j]);
+        sv += wv * double(a.f.vy[j]);
+        sz += wv * double(a.f.vz[j]);
+      }
+    });
+  }
+  for (int o = kSumLanes / 2; o > 0; o >>= 1) {
+    sw += __shfl_xor_sync(0xffffffffu, sw, o);
+    su += __shfl_xor_sync(0xffffffffu, su, o);
+    sv += __shfl_xor_sync(0xffffffffu, sv, o);
+    sz += __shfl_xor_sync(0xffffffffu, sz, o);
+  }
+  if (q >= a.gs.n_points || lane != 0) return;
   double* s = a.gs.sums + 4 * q;
   s[0] = sw;
   s[1] = su;
@@ -84,36 +99,54 @@ __global__ void gauge_maxz_kernel(GaugeArgs a) {
   for (int k = 0; k < a.gs.n; ++k) {
     if (a.gs.type[k] != 2) continue;
     const double* p0 = a.gs.points + 3 * a.gs.first[k];
-    const double dx = a.f.x[i] - p0[0], dy = a.p.two_d ? 0.0 : a.f.y[i] - p0[1];
+    const double dx = a.f.x[i] - p0[0];
+    double dy = a.p.two_d ? 0.0 : a.f.y[i] - p0[1];
+    if (a.g.period_y > 0.0) dy -= a.g.period_y * round(dy / a.g.period_y);  // nearest image
     if (dx * dx + dy * dy <= a.gs.limit[k]) atomicMax(&a.gs.zmax[k], ordered(a.f.z[i]));
   }
 }
 
+// One warp per gauge. A swl gauge's surface is, walking its points upwards, the first point
+// whose mass is below the threshold after one above it (gauges.cpp's loop), interpolated from
+// the last point above: the warp takes 32 points at a time and finds that point by ballots,
+// instead of one thread walking a hundred points in turn.
 __global__ void gauge_finish_kernel(GaugeArgs a) {
   if (!a.force && !a.ctl->active) return;
-  const int k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k >= a.gs.n) return;
-  double* v = a.gs.value + 3 * k;
+  const int k = blockIdx.x;
+  const int lane = int(threadIdx.x);
+  if (k >= a.gs.n) return;        // uniform over the block (one warp)
+  double v[3] = {0.0, 0.0, 0.0};  // written by lane 0
   const int b = a.gs.first[k], e = a.gs.first[k + 1];
   double peak_candidate = 0.0;
   if (a.gs.type[k] == 0) {
     const double m = a.p.massfluid, limit = a.gs.limit[k];
     const double dirz = a.gs.line[3 * k], z0 = a.gs.line[3 * k + 1], z2 = a.gs.line[3 * k + 2];
-    double mpre = 0.0;
+    bool seen_above = false;  // a point above the threshold in an earlier chunk
+    double mpre = 0.0;        // the mass of the last such point [kg]
     double eta = 0.0;
     bool found = false;
-    for (int q = b; q < e && !found; ++q) {
-      const double mass = a.gs.sums[4 * q] * m;
-      if (mass > limit) mpre = mass;
-      if (mass < limit && mpre > 0.0) {
-        const double f = (limit - mpre) / (mass - mpre) - 1.0;
-        eta = a.gs.points[3 * q + 2] + dirz * f;
+    for (int base = b; base < e && !found; base += 32) {
+      const int q = base + lane;
+      const double mass = q < e ? a.gs.sums[4 * q] * m : 0.0;
+      const unsigned above = __ballot_sync(0xffffffffu, q < e && mass > limit);
+      const unsigned below = __ballot_sync(0xffffffffu, q < e && mass < limit);
+      unsigned cand = below;  // below and after a point above
+      if (!seen_above) cand = above ? below & (0xfffffffeu << (__ffs(int(above)) - 1)) : 0u;
+      if (cand) {
+        const int qs = __ffs(int(cand)) - 1;
+        const unsigned before = above & ((1u << qs) - 1u);
+        const double m_last = __shfl_sync(0xffffffffu, mass, before ? 31 - __clz(int(before)) : 0);
+        const double m_here = __shfl_sync(0xffffffffu, mass, qs);
+        if (before) mpre = m_last;
+        const double f = (limit - mpre) / (m_here - mpre) - 1.0;
+        eta = a.gs.points[3 * (base + qs) + 2] + dirz * f;
         found = true;
+      } else if (above) {
+        mpre = __shfl_sync(0xffffffffu, mass, 31 - __clz(int(above)));
+        seen_above = true;
       }
     }
     if (!found) eta = mpre > 0.0 ? z2 : z0;
-    v[0] = 0.0;
-    v[1] = 0.0;
     v[2] = eta;
     peak_candidate = eta;
   } else if (a.gs.type[k] == 1) {
@@ -122,16 +155,14 @@ __global__ void gauge_finish_kernel(GaugeArgs a) {
       v[0] = s[1] / s[0];
       v[1] = s[2] / s[0];
       v[2] = s[3] / s[0];
-    } else {
-      v[0] = v[1] = v[2] = 0.0;
     }
     peak_candidate = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   } else {
-    v[0] = 0.0;
-    v[1] = 0.0;
     v[2] = unordered(a.gs.zmax[k]);
     peak_candidate = v[2];
   }
+  if (lane != 0) return;
+  for (int c = 0; c < 3; ++c) a.gs.value[3 * k + c] = v[c];
   if (a.update_peak && peak_candidate > a.gs.peak[k]) a.gs.peak[k] = peak_candidate;
 }
 
@@ -144,7 +175,7 @@ void launch_gauges(const Params& p, const Grid& g, Fields f, Work w, Gauges gs, 
   gauge_reset_kernel<<<blocks(gs.n, 64), 64, 0, s>>>(a);
   WT_CUDA_LAUNCH("gauge_reset_kernel");
   if (gs.n_points > 0) {
-    const int gr = blocks(gs.n_points, 64);
+    const int gr = blocks(gs.n_points * kSumLanes, 64);
     if (p.two_d) {
       if (p.wendland)
         gauge_sums_kernel<2, physics::WendlandC2<2, double>><<<gr, 64, 0, s>>>(a);
@@ -162,7 +193,7 @@ void launch_gauges(const Params& p, const Grid& g, Fields f, Work w, Gauges gs, 
     gauge_maxz_kernel<<<blocks(p.n, 256), 256, 0, s>>>(a);
     WT_CUDA_LAUNCH("gauge_maxz_kernel");
   }
-  gauge_finish_kernel<<<blocks(gs.n, 64), 64, 0, s>>>(a);
+  gauge_finish_kernel<<<gs.n, 32, 0, s>>>(a);
   WT_CUDA_LAUNCH("gauge_finish_kernel");
 }
 

@@ -50,9 +50,17 @@ auto with_kernel(const Simulation& sim, F&& f) {
 }
 }  // namespace
 
+double swl_mass_limit(const Case& c, const Gauge& g) {
+  return g.mass_limit > 0.0 ? g.mass_limit : (c.two_d ? 0.4 : 0.5) * c.constants.massfluid;
+}
+
+double maxz_radius(const Case& c, const Gauge& g) {
+  return g.dist_limit > 0.0 ? g.dist_limit : 2.0 * c.constants.h;
+}
+
 Vec3 measure_swl(const Simulation& sim, const Gauge& g) {
   const double m = sim.case_def().constants.massfluid;
-  const double limit = (sim.case_def().two_d ? 0.4 : 0.5) * m;
+  const double limit = swl_mass_limit(sim.case_def(), g);
   const double dist = std::sqrt((g.point2[0] - g.point0[0]) * (g.point2[0] - g.point0[0]) +
                                 (g.point2[1] - g.point0[1]) * (g.point2[1] - g.point0[1]) +
                                 (g.point2[2] - g.point0[2]) * (g.point2[2] - g.point0[2]));
@@ -93,7 +101,7 @@ Vec3 measure_velocity(const Simulation& sim, const Vec3& point) {
 
 double measure_maxz(const Simulation& sim, const Gauge& g) {
   const ParticleState& s = sim.state();
-  const double h = sim.case_def().constants.h;
+  const double r = maxz_radius(sim.case_def(), g), r2 = r * r;
   const bool two_d = sim.case_def().two_d;
   const double period = sim.cells().grid.period_y;
   double zmax = g.point0[2];
@@ -102,7 +110,7 @@ double measure_maxz(const Simulation& sim, const Gauge& g) {
     const double dx = s.x[j] - g.point0[0];
     double dy = two_d ? 0.0 : s.y[j] - g.point0[1];
     if (period > 0.0) dy -= period * std::round(dy / period);  // nearest image
-    if (dx * dx + dy * dy <= 4.0 * h * h) zmax = std::max(zmax, s.z[j]);
+    if (dx * dx + dy * dy <= r2) zmax = std::max(zmax, s.z[j]);
   }
   return zmax;
 }

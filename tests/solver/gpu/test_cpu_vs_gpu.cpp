@@ -293,12 +293,15 @@ TEST(CpuVsGpu, ParticleLeavingTheDomainIsExcluded) {
 
 // The phase timer (CudaSimulation::profile_phases) only adds events to the plain launch
 // sequence: the same steps as advance() to the last bit, every operator group reported once
-// with a non-negative time.
+// with a non-negative time. A tank without moving boundaries (with a piston the host samples
+// the motion over each batch's window, so the batch length moves the piston's interpolated
+// position by ~1e-9 m), with mDBC so that its passes run.
 TEST(CpuVsGpu, PhaseProfileRunsThePlainSteps) {
   WT_REQUIRE_CUDA();
-  FlumeSpec f;
-  f.dp = 0.02;
-  const Case c = make_flume_case(f);
+  TankSpec t;
+  t.dp = 0.02;
+  t.boundary = BoundaryMethod::mdbc;
+  const Case c = make_tank_case(t);
   CudaSimulation a(c), b(c);
   a.advance(5);
   b.advance(5);
@@ -359,4 +362,61 @@ TEST(CpuVsGpu, MdbcLanesSumTheSameGhostNodes) {
   EXPECT_GT(bound, 100);
   // A few float ulps at 1000 kg/m^3 (6.1e-5 each), grown over three steps.
   EXPECT_LT(dmax, 1e-3);
+}
+
+// The device's gauges (a warp per swl gauge finding the surface 32 points at a time, 8 threads
+// per point summing the kernel) against gauges.cpp's on the CPU after one step of the same
+// tank: swl lines of 2 to 400 points (many 32-point chunks), one that starts above the water
+// (no point above the threshold: its lower end, as gauges.cpp), one under water (its upper
+// end), a velocity point and a maxz gauge. One step apart the two states differ by ~1e-8 dp.
+TEST(CpuVsGpu, GaugesMatchTheCpuGauges) {
+  WT_REQUIRE_CUDA();
+  TankSpec t;
+  t.dp = 0.01;
+  t.tank = {0.6, 0.0, 0.5};
+  t.fluid = {0.6, 0.0, 0.3};
+  t.boundary = BoundaryMethod::mdbc;
+  const Case c = make_tank_case(t);
+  std::vector<Gauge> gauges;
+  auto swl = [&](double x, double z0, double z2, double search) {
+    Gauge g;
+    g.type = Gauge::Type::swl;
+    g.point0 = {x, 0.0, z0};
+    g.point2 = {x, 0.0, z2};
+    g.dp_search = search;
+    gauges.push_back(g);
+  };
+  swl(0.30, 0.05, 0.45, 0.001);   // 400 points across the surface at 0.3 m
+  swl(0.155, 0.28, 0.32, 0.02);   // 3 points
+  swl(0.42, 0.20, 0.40, 0.0033);  // 61 points
+  swl(0.25, 0.35, 0.45, 0.005);   // above the water
+  swl(0.35, 0.05, 0.20, 0.005);   // under water
+  Gauge v;
+  v.type = Gauge::Type::velocity;
+  v.point0 = {0.3, 0.0, 0.15};
+  gauges.push_back(v);
+  Gauge mz;
+  mz.type = Gauge::Type::maxz;
+  mz.point0 = {0.2, 0.0, 0.0};
+  mz.point2 = {0.2, 0.0, 0.5};
+  mz.dist_limit = 0.02;
+  gauges.push_back(mz);
+  Simulation cpu(c, SimulationOptions{4});
+  CudaSimulation gpu(c);
+  gpu.set_gauges(gauges);
+  cpu.step();
+  gpu.step();
+  gpu.measure_gauges();
+  const auto r = gpu.readings();
+  ASSERT_EQ(r.size(), gauges.size());
+  for (std::size_t k = 0; k < 5; ++k) {
+    const Vec3 e = measure_swl(cpu, gauges[k]);
+    EXPECT_NEAR(r[k].value[2], e[2], 1e-6) << "swl gauge " << k;
+  }
+  EXPECT_NEAR(r[3].value[2], 0.35, 1e-9);  // above the water: its lower end
+  EXPECT_NEAR(r[4].value[2], 0.20, 1e-9);  // under water: its upper end
+  EXPECT_NEAR(r[0].value[2], 0.30, 0.5 * t.dp);
+  const Vec3 u = measure_velocity(cpu, v.point0);
+  for (std::size_t a = 0; a < 3; ++a) EXPECT_NEAR(r[5].value[a], u[a], 1e-6);
+  EXPECT_NEAR(r[6].value[2], measure_maxz(cpu, mz), 1e-6);
 }

@@ -67,9 +67,12 @@ TEST(GpuPeriodic, ChannelAsTheCpuAcrossTheSeam) {
   const double d20 = rms_position_diff(cpu.state(), gpu.state(), 0.3);
   std::printf("[gpu-periodic] 20 steps: RMS position diff %.3g dp\n", d20 / c.dp);
   EXPECT_LT(d20, 1e-5 * c.dp);
-  while (cpu.time() < 0.05) cpu.step();
-  while (gpu.time() < cpu.time() - 1e-12) gpu.step();
-  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-9);
+  // The same number of steps (dt is variable: a time-based loop can end one step apart when
+  // the two sums of dt differ in their last bits).
+  int steps = 0;
+  for (; cpu.time() < 0.05; ++steps) cpu.step();
+  for (int k = 0; k < steps; ++k) gpu.step();
+  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
   const ParticleState sc = cpu.state(), sg = gpu.state();
   // Some rows have crossed: fluid particles within the first 2.5 cm of the period that started
   // at its end (the lattice's last row is at y = 0.29 m; 0.5 m/s for 0.05 s is 0.025 m).

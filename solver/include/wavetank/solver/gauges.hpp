@@ -3,11 +3,13 @@
 //  - swl: free-surface elevation along a vertical (or any) line from point0 to point2 in
 //    steps of dp_search; at each point the kernel-interpolated fluid mass
 //    M(x) = m sum_j W(x - x_j) m / rho_j; the surface is where M falls below the threshold
-//    coef m (coef = 0.4 in 2D, 0.5 in 3D, DualSPHysics's MassLimit defaults), interpolated
-//    linearly between the last point above and the first below;
+//    (the case's <masslimit>, else coef m with coef = 0.4 in 2D, 0.5 in 3D, DualSPHysics's
+//    MassLimit defaults), interpolated linearly between the last point above and the first
+//    below;
 //  - velocity: the Shepard-corrected interpolation u(x) = sum_j u_j W V_j / sum_j W V_j,
 //    V_j = m / rho_j (zero when no fluid is within 2h);
-//  - maxz: the highest fluid particle within a horizontal distance of 2h of the line.
+//  - maxz: the highest fluid particle within a horizontal distance of the line (the case's
+//    <distlimit>, else 2h).
 // Source: DualSPHysics v5 src/source/JDsGaugeItem.cpp (JGaugeSwl::CalculeCpu,
 // JGaugeVelocity, JGaugeMaxZ); DualSPHysics User Guide v5, sec. "Gauges".
 #pragma once
@@ -20,6 +22,12 @@
 
 namespace wavetank::solver {
 
+/// A swl gauge's mass threshold [kg]: its own (Gauge::mass_limit, the case's <masslimit>)
+/// when set, else 0.4 m (2D) or 0.5 m (3D), m the fluid particle mass.
+double swl_mass_limit(const Case& c, const Gauge& g);
+/// A maxz gauge's horizontal search radius [m]: Gauge::dist_limit when set, else 2h.
+double maxz_radius(const Case& c, const Gauge& g);
+
 /// The z (or the point) of the free surface along a swl gauge's line [m]. When the line
 /// starts above the water it returns point0; when the water covers it all, point2.
 Vec3 measure_swl(const Simulation& sim, const Gauge& g);
@@ -27,7 +35,8 @@ Vec3 measure_swl(const Simulation& sim, const Gauge& g);
 /// Shepard-interpolated fluid velocity at a point [m/s]; zeros when no fluid is near.
 Vec3 measure_velocity(const Simulation& sim, const Vec3& point);
 
-/// The highest fluid particle's z within 2h horizontally of point0 [m] (point0.z if none).
+/// The highest fluid particle's z within maxz_radius horizontally of point0 [m] (point0.z
+/// if none).
 double measure_maxz(const Simulation& sim, const Gauge& g);
 
 }  // namespace wavetank::solver
