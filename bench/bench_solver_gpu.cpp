@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -36,6 +37,7 @@
 #include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/run.hpp"
 #include "wavetank/solver/simulation.hpp"
+#include "wavetank/solver/stop.hpp"
 
 using namespace wavetank::solver;
 using clk = std::chrono::steady_clock;
@@ -196,6 +198,18 @@ void sweep(const std::string& name, const Case& c, int warmup, int steps, const 
            extra_of(v[k]));
 }
 
+extern "C" void on_stop_signal(int sig) { request_stop(sig); }
+
+void install_stop_handlers() {
+  clear_stop();
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
 std::string arg_after(int argc, char** argv, const char* flag, const char* fallback) {
   for (int i = 1; i + 1 < argc; ++i)
     if (!std::strcmp(argv[i], flag)) return argv[i + 1];
@@ -231,7 +245,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (!run_xml.empty()) {
-      // As cli/cmd_run.cpp builds RunOptions for --device cuda --no-snapshots.
+      // As cli/cmd_run.cpp builds RunOptions for --device cuda --no-snapshots, and as it, a
+      // SIGINT/SIGTERM (a `timeout` cutting the run) stops after the step with a checkpoint,
+      // the outputs so far and run_status.json "interrupted" (a second signal kills at once).
+      install_stop_handlers();
       const Case c = read_case(run_xml);
       RunOptions ro;
       ro.out = arg_after(argc, argv, "--out", "run_out");

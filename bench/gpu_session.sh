@@ -236,7 +236,12 @@ EOF
     d=$RUNS/run3d
     timeout "$(limit ${RUN3D_LIMIT:-450})" $B/bench/bench_solver_gpu --run "$rc3" --out $d \
       --tmax ${RUN3D_TMAX:-1} >$d.json 2>$d.err
-    echo "rc=$? (timeout 124: cut at the limit; the outputs so far are kept)" >>$d.json
+    rc=$?
+    if [ $rc = 124 ]; then
+      echo "rc=124 (cut at the limit: checkpoint and outputs so far kept, run_status interrupted)" >>$d.json
+    else
+      echo "rc=$rc" >>$d.json
+    fi
     tee -a "$S" <$d.json
     tail -c 600 $d.err | tee -a "$S"
     for f in bodies mooring gauges probes; do cp $d/$f.csv "$OUT/run3d_$f.csv" 2>/dev/null; done
