@@ -273,13 +273,8 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
       sim.advance(std::numeric_limits<std::uint64_t>::max(), std::min(next_out, t_end));
       record_excluded();
       t = sim.time();
-      if (!xout) {
-        const std::string why = "run: writing " + xfile.string() + " failed at t = " + num(t) +
-                                " s (" + std::strerror(errno) +
-                                "); the rows before it and the last checkpoint are kept";
-        io::write_run_status(o.out, "failed", t, t_end, sim.diagnostics().steps, why);
-        throw std::runtime_error(why);
-      }
+      io::check_series(o.out, {&gout, &pout, &bout, &mout, &xout}, t, t_end,
+                       sim.diagnostics().steps);
       const auto now = clock::now();
       if (t >= next_out - 1e-12) {
         write_row(t);
@@ -346,8 +341,12 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
   gout.flush();
   pout.flush();
   bout.flush();
+  mout.flush();
+  xout.flush();
   write_checkpoint(o.out, sim, snapshot);
   const Diagnostics d = sim.diagnostics();
+  // The last rows reach the files only at the flush: a full disk shows here, not "completed".
+  io::check_series(o.out, {&gout, &pout, &bout, &mout, &xout}, t, t_end, d.steps);
   io::write_run_status(o.out, "completed", t, t_end, d.steps, "");
   res.t_end = t;
   res.steps = d.steps;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -60,6 +61,20 @@ void check_output_folder(const fs::path& out) {
   if (!ok)
     throw std::runtime_error("run: the output folder " + out.string() + " is not writable (" +
                              std::strerror(errno) + "); expected a folder you can write to");
+}
+
+void check_series(const fs::path& out, std::initializer_list<const std::ofstream*> s, double t,
+                  double t_end, std::uint64_t steps) {
+  for (const std::ofstream* f : s) {
+    if (!f->is_open() || *f) continue;
+    std::ostringstream why;
+    why.precision(9);
+    why << "run: writing the series in " << out.string() << " failed at t = " << t << " s ("
+        << (errno ? std::strerror(errno) : "a write failed")
+        << "); the rows before it and the last checkpoint are kept";
+    write_run_status(out, "failed", t, t_end, steps, why.str());
+    throw std::runtime_error(why.str());
+  }
 }
 
 void write_run_status(const fs::path& out, const char* status, double t, double t_end,

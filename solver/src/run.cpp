@@ -309,14 +309,8 @@ RunResult run_case(const Case& c, const RunOptions& o) {
       sim.step();
       record_excluded();
       measure(sim.time() >= sch.next_out - 1e-12);
-      if ((with_bodies && !bout) || (with_lines && !mout) || !gout || !pout || !xout) {
-        const std::string why = "run: writing the series in " + o.out.string() +
-                                " failed at t = " + num(sim.time()) + " s (" +
-                                std::strerror(errno) +
-                                "); the rows before it and the last checkpoint are kept";
-        io::write_run_status(o.out, "failed", sim.time(), t_end, sim.diagnostics().steps, why);
-        throw std::runtime_error(why);
-      }
+      io::check_series(o.out, {&gout, &pout, &bout, &mout, &xout}, sim.time(), t_end,
+                       sim.diagnostics().steps);
       if (const int sig = stop_requested()) {
         checkpoint();
         const std::string why = "stopped by signal " + std::to_string(sig) +
@@ -360,6 +354,10 @@ RunResult run_case(const Case& c, const RunOptions& o) {
     throw SimulationError(why);
   }
   checkpoint();
+  // The last rows reach the files only at this flush: a full disk shows here, not "completed".
+  xout.flush();
+  io::check_series(o.out, {&gout, &pout, &bout, &mout, &xout}, sim.time(), t_end,
+                   sim.diagnostics().steps);
   io::write_run_status(o.out, "completed", sim.time(), t_end, sim.diagnostics().steps, "");
   res.t_end = sim.time();
   res.steps = sim.diagnostics().steps;

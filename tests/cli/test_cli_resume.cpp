@@ -3,7 +3,7 @@
 // run, and its gauges.csv and probes.csv are byte-for-byte those of an uninterrupted run (the
 // checkpoint holds the whole state bitwise, the pair sums do not depend on the schedule:
 // docs/solver.md), on the CPU and (where there is one) on the GPU. An unwritable output folder
-// is refused before the run.
+// is refused before the run; a full disk is reported at the write that failed.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -134,6 +134,40 @@ TEST(RunFaults, UnwritableOutputFolderIsRefusedBeforeTheRun) {
   EXPECT_NE(r.err.find("expected a folder you can write to"), std::string::npos) << r.err;
   fs::permissions(ro, fs::perms::owner_all);
   fs::remove_all(ro);
+}
+
+/// A full disk under one series: gauges.csv is a link to /dev/full (every write fails with
+/// ENOSPC). The rows are buffered, so the failure shows at a flush: the run must report it
+/// (exit 1, the folder and the reason, run_status.json "failed"), never "completed", and keep
+/// the other series and the checkpoint.
+void full_disk(const std::string& device) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
+  const fs::path d = fresh("full-" + device);
+  fs::create_directories(d);
+  fs::create_symlink("/dev/full", d / "gauges.csv");
+  const auto r = run_cli("run " + kCase + " -o " + d.string() + " --device " + device +
+                         " --tmax 0.4 --no-snapshots --threads 1 --gauge 0.5 --probe 0.5,0.1");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("writing the series in " + d.string() + " failed"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  const std::string status = slurp(d / "run_status.json");
+  EXPECT_NE(status.find("\"status\": \"failed\""), std::string::npos) << status;
+  EXPECT_EQ(status.find("\"completed\": true"), std::string::npos) << status;
+  EXPECT_GT(lines_of(d / "probes.csv"), 10u);  // the other series are whole
+  EXPECT_TRUE(fs::exists(d / "checkpoint.bin"));
+  fs::remove_all(d);
+}
+
+TEST(RunFaults, AFullDiskIsReportedNotCompleted) { full_disk("cpu"); }
+
+TEST(RunFaults, AFullDiskIsReportedNotCompletedOnTheGpu) {
+  const fs::path probe = fresh("probe-cuda-full");
+  const auto p = run_cli("run " + kCase + " -o " + probe.string() +
+                         " --device cuda --tmax 0.001 --no-snapshots");
+  fs::remove_all(probe);
+  if (p.exit_code != 0 && p.err.find("--device cuda:") != std::string::npos) GTEST_SKIP() << p.err;
+  full_disk("cuda");
 }
 
 TEST(RunFaults, AFileWhereTheOutputFolderShouldBeIsRefused) {

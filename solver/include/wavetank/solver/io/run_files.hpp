@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
 
 namespace wavetank::solver::io {
@@ -26,6 +27,14 @@ void write_run_status(const std::filesystem::path& out, const char* status, doub
 /// <= t_keep [s], within the 9 significant digits the runs write. Throws std::runtime_error
 /// naming the file when it is missing (a resumed run continues its own outputs).
 void truncate_rows_after(const std::filesystem::path& file, double t_keep);
+
+/// The series streams of a run (gauges, probes, bodies, lines, excluded): when one has failed
+/// (a full disk, a file that cannot take more), writes run_status.json "failed" and throws
+/// std::runtime_error saying where and when, that the rows before it and the last checkpoint
+/// are kept. Call it after each output row and once more after the final flush (a stream that
+/// is buffered fails only when its buffer is written). Streams not opened are skipped.
+void check_series(const std::filesystem::path& out, std::initializer_list<const std::ofstream*> s,
+                  double t, double t_end, std::uint64_t steps);
 
 /// OUT/excluded.csv opened for appending: a new run (or a resumed one from before the file
 /// existed) gets the header; a resumed run keeps the rows up to t_checkpoint [s], the
