@@ -25,7 +25,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -196,18 +195,6 @@ void sweep(const std::string& name, const Case& c, int warmup, int steps, const 
   for (std::size_t k = 0; k < nv; ++k)
     report(name + " " + v[k].label, time_gpu(c, warmup, steps, options_of(v[k]), true),
            extra_of(v[k]));
-}
-
-extern "C" void on_stop_signal(int sig) { request_stop(sig); }
-
-void install_stop_handlers() {
-  clear_stop();
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
 }
 
 std::string arg_after(int argc, char** argv, const char* flag, const char* fallback) {

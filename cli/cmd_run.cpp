@@ -1,7 +1,6 @@
 // `wavetank run`: runs an SPH case (DualSPHysics/GenCase XML) on the CPU and writes gauges,
 // probes, snapshots and checkpoints into the output folder.
 #include <cmath>
-#include <csignal>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -34,20 +33,6 @@ struct RunCliOptions {
   bool no_snapshots = false;
   bool json = false;
 };
-
-// SIGINT/SIGTERM: ask the run to stop after its step (checkpoint and outputs written there);
-// SA_RESETHAND makes a second signal kill at once.
-extern "C" void on_stop_signal(int sig) { sv::request_stop(sig); }
-
-void install_stop_handlers() {
-  sv::clear_stop();
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
 
 std::string clock_text(double s) {
   if (!std::isfinite(s) || s < 0.0) return "--:--";
@@ -95,7 +80,7 @@ void run_run(const RunCliOptions& o) {
                p.excluded);
   };
   sv::RunResult r;
-  install_stop_handlers();
+  sv::install_stop_handlers();
   try {
     r = o.device == "cuda" ? sv::run_case_cuda(c, ro) : sv::run_case(c, ro);
   } catch (const sv::RunInterrupted& e) {

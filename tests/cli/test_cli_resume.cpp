@@ -109,17 +109,28 @@ void sigint_then_resume(const std::string& device, const std::string& tmax) {
   fs::remove_all(split);
 }
 
+/// Whether `wavetank run --device cuda` runs here (a CUDA build and a device); else `why` says
+/// why (its error names --device cuda). A run that fails for another reason fails the test.
+bool cuda_runs(std::string& why) {
+  const fs::path probe = fresh("probe-cuda");
+  const auto p = run_cli("run " + kCase + " -o " + probe.string() +
+                         " --device cuda --tmax 0.001 --no-snapshots");
+  fs::remove_all(probe);
+  if (p.exit_code != 0 && p.err.find("--device cuda:") != std::string::npos) {
+    why = p.err;
+    return false;
+  }
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  return true;
+}
+
 TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRun) { sigint_then_resume("cpu", "0.4"); }
 
 // The same on the GPU (skipped without a CUDA build and device): a longer run, as the GPU
 // covers 0.4 s of this case in a fraction of a second.
 TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRunOnTheGpu) {
-  const fs::path probe = fresh("probe-cuda");
-  const auto p = run_cli("run " + kCase + " -o " + probe.string() +
-                         " --device cuda --tmax 0.001 --no-snapshots");
-  fs::remove_all(probe);
-  if (p.exit_code != 0 && p.err.find("--device cuda:") != std::string::npos) GTEST_SKIP() << p.err;
-  ASSERT_EQ(p.exit_code, 0) << p.err;
+  std::string why;
+  if (!cuda_runs(why)) GTEST_SKIP() << why;
   sigint_then_resume("cuda", "3");
 }
 
@@ -162,11 +173,8 @@ void full_disk(const std::string& device) {
 TEST(RunFaults, AFullDiskIsReportedNotCompleted) { full_disk("cpu"); }
 
 TEST(RunFaults, AFullDiskIsReportedNotCompletedOnTheGpu) {
-  const fs::path probe = fresh("probe-cuda-full");
-  const auto p = run_cli("run " + kCase + " -o " + probe.string() +
-                         " --device cuda --tmax 0.001 --no-snapshots");
-  fs::remove_all(probe);
-  if (p.exit_code != 0 && p.err.find("--device cuda:") != std::string::npos) GTEST_SKIP() << p.err;
+  std::string why;
+  if (!cuda_runs(why)) GTEST_SKIP() << why;
   full_disk("cuda");
 }
 

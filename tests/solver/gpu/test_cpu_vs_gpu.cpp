@@ -242,6 +242,21 @@ TEST(CpuVsGpu, FlumeGaugeSeries) {
   EXPECT_GT(moving, 0u);
 }
 
+namespace {
+// Two device runs of one case hold the same particles, bitwise (x, z, vx, rho; same order).
+void expect_same_state(const CudaSimulation& a, const CudaSimulation& b) {
+  const ParticleState sa = a.state(), sb = b.state();
+  ASSERT_EQ(sa.size(), sb.size());
+  double dmax = 0.0;
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    EXPECT_EQ(sa.id[i], sb.id[i]);
+    dmax = std::max({dmax, std::abs(sa.x[i] - sb.x[i]), std::abs(sa.z[i] - sb.z[i]),
+                     std::abs(sa.vx[i] - sb.vx[i]), std::abs(sa.rho[i] - sb.rho[i])});
+  }
+  EXPECT_NEAR(dmax, 0.0, 0.0);
+}
+}  // namespace
+
 TEST(CpuVsGpu, GraphReplayIsThePlainLaunchSequence) {
   WT_REQUIRE_CUDA();
   FlumeSpec f;
@@ -253,15 +268,7 @@ TEST(CpuVsGpu, GraphReplayIsThePlainLaunchSequence) {
   a.advance(40);
   b.advance(40);
   EXPECT_NEAR(a.time(), b.time(), 0.0);
-  const ParticleState sa = a.state(), sb = b.state();
-  ASSERT_EQ(sa.size(), sb.size());
-  double dmax = 0.0;
-  for (std::size_t i = 0; i < sa.size(); ++i) {
-    EXPECT_EQ(sa.id[i], sb.id[i]);
-    dmax = std::max({dmax, std::abs(sa.x[i] - sb.x[i]), std::abs(sa.z[i] - sb.z[i]),
-                     std::abs(sa.vx[i] - sb.vx[i]), std::abs(sa.rho[i] - sb.rho[i])});
-  }
-  EXPECT_NEAR(dmax, 0.0, 0.0);
+  expect_same_state(a, b);
 }
 
 TEST(CpuVsGpu, ParticleLeavingTheDomainIsExcluded) {
@@ -323,15 +330,7 @@ TEST(CpuVsGpu, PhaseProfileRunsThePlainSteps) {
     sum += phases[k].ms_per_step;
   }
   EXPECT_GT(sum, 0.0);
-  const ParticleState sa = a.state(), sb = b.state();
-  ASSERT_EQ(sa.size(), sb.size());
-  double dmax = 0.0;
-  for (std::size_t i = 0; i < sa.size(); ++i) {
-    EXPECT_EQ(sa.id[i], sb.id[i]);
-    dmax = std::max({dmax, std::abs(sa.x[i] - sb.x[i]), std::abs(sa.z[i] - sb.z[i]),
-                     std::abs(sa.vx[i] - sb.vx[i]), std::abs(sa.rho[i] - sb.rho[i])});
-  }
-  EXPECT_NEAR(dmax, 0.0, 0.0);
+  expect_same_state(a, b);
 }
 
 // mDBC with several threads per boundary particle (CudaOptions::mdbc_lanes) sums the same

@@ -15,6 +15,10 @@ void request_stop(int signal) noexcept;
 int stop_requested() noexcept;
 /// Clears a pending request (before a new run).
 void clear_stop() noexcept;
+/// Clears a pending request and makes SIGINT and SIGTERM call request_stop (the process's
+/// handlers; SA_RESETHAND, so that a second signal kills at once). For the programs that run
+/// a case: the CLI's `run`, the GPU benchmark's `--run`.
+void install_stop_handlers();
 
 /// Thrown by run_case after it stopped on request, with its checkpoint and outputs written.
 struct RunInterrupted : std::runtime_error {
