@@ -283,7 +283,11 @@ RunResult run_case_cuda(const Case& c, const RunOptions& o, const CudaOptions& c
           gout.flush();
           pout.flush();
           bout.flush();
+          mout.flush();
+          xout.flush();
           write_checkpoint(o.out, sim, snapshot);
+          // How far the run got, for whoever looks while it runs or after a hard kill.
+          io::write_run_status(o.out, "running", t, t_end, sim.diagnostics().steps, "");
           last_ck = now;
         }
       }

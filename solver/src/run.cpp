@@ -325,6 +325,8 @@ RunResult run_case(const Case& c, const RunOptions& o) {
       if (o.checkpoint_minutes > 0.0 &&
           std::chrono::duration<double>(now - last_ck).count() >= 60.0 * o.checkpoint_minutes) {
         checkpoint();
+        // How far the run got, for whoever looks while it runs or after a hard kill.
+        io::write_run_status(o.out, "running", sim.time(), t_end, sim.diagnostics().steps, "");
         last_ck = now;
       }
       const double since = std::chrono::duration<double>(now - last_prog).count();

@@ -134,6 +134,44 @@ TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRunOnTheGpu) {
   sigint_then_resume("cuda", "3");
 }
 
+// A run killed outright (SIGKILL: no handler, nothing flushed) leaves run_status.json saying
+// "running" with how far it got at its last periodic checkpoint (here every 30 ms of wall
+// time), not the t = 0 of its start.
+TEST(RunFaults, AHardKillLeavesTheLastCheckpointsTimeInTheStatus) {
+  const fs::path d = fresh("sigkill");
+  std::vector<std::string> argv_s = {
+      WAVETANK_EXE, "run", kCase,     "-o",  d.string(),           "--tmax", "2", "--no-snapshots",
+      "--threads",  "1",   "--gauge", "0.5", "--checkpoint-every", "0.0005"};
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, WAVETANK_EXE, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  // Wait for the first periodic checkpoint, then a little more, and kill.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(d / "checkpoint.bin") &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before the kill";
+  const std::string st = slurp(d / "run_status.json");
+  EXPECT_NE(st.find("\"status\": \"running\""), std::string::npos) << st;
+  const auto at = st.find("\"t\": ");
+  ASSERT_NE(at, std::string::npos) << st;
+  const double t = std::stod(st.substr(at + 5));
+  EXPECT_GT(t, 0.0) << st;
+  EXPECT_LT(t, 2.0) << st;
+  fs::remove_all(d);
+}
+
 TEST(RunFaults, UnwritableOutputFolderIsRefusedBeforeTheRun) {
   if (::geteuid() == 0) GTEST_SKIP() << "root writes anywhere; the permission check cannot fail";
   const fs::path ro = fresh("readonly");
