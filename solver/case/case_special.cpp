@@ -94,12 +94,21 @@ void read_piston(ReaderContext& ctx, pugi::xml_node p) {
 void read_gauges(ReaderContext& ctx, pugi::xml_node gauges) {
   const XmlSource& src = ctx.src;
   Gauge defaults;
+  // Read (and checked) as DualSPHysics's JGaugeSystem defines them, but not applied: the runs
+  // measure every gauge after every step (the peaks of each output interval) and write them
+  // every TimeOut in gauges.csv. Said once per element rather than dropped silently.
   auto timing = [&](pugi::xml_node n, Gauge& g) {
-    if (const pugi::xml_node c = n.child("computedt"))
+    const char* why =
+        ": gauges are measured after every step and written every TimeOut (gauges.csv); "
+        "this timing is not applied (ignored)";
+    if (const pugi::xml_node c = n.child("computedt")) {
       g.time_out = src.number(c, "value", ctx.vars);
+      ctx.out.warnings.push_back(src.where(c) + why);
+    }
     if (const pugi::xml_node c = n.child("computetime")) {
       if (auto s = src.opt_number(c, "start", ctx.vars)) g.time_start = *s;
       if (auto e = src.opt_number(c, "end", ctx.vars)) g.time_end = *e;
+      ctx.out.warnings.push_back(src.where(c) + why);
     }
   };
   for (pugi::xml_node n : gauges.children()) {

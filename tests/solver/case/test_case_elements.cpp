@@ -128,6 +128,11 @@ TEST(CaseElements, DampingAndGauges) {
   EXPECT_NEAR(c.gauges[1].point0[2], 0.3, 1e-15);
   EXPECT_NEAR(c.gauges[1].time_start, 1.0, 1e-15);
   EXPECT_NEAR(c.gauges[1].time_end, 2.0, 1e-15);
+  // Read but not applied (every step, written every TimeOut): said, not dropped silently.
+  int timing_warnings = 0;
+  for (const std::string& w : c.warnings)
+    if (w.find("this timing is not applied") != std::string::npos) ++timing_warnings;
+  EXPECT_EQ(timing_warnings, 2) << "computedt in <default>, computetime in v1";
   EXPECT_EQ(c.gauges[2].type, Gauge::Type::maxz);
   EXPECT_NEAR(c.gauges[2].point2[2], 0.8, 1e-15);
   EXPECT_NEAR(c.gauges[2].dist_limit, 0.2, 1e-15);
