@@ -1,5 +1,7 @@
 // `wavetank bench`: ns per particle-step of the CPU solver on the 2D flume and a 3D block
-// (or on a given case): wall time of N steps / (particles x N), after a warm-up.
+// (or on a given case): wall time of N steps / (particles x N), after a warm-up. With
+// --device cuda --phases, also the GPU time of each operator group of the step
+// (CudaSimulation::profile_phases: where the step's time goes).
 #include <chrono>
 #include <memory>
 #include <string>
@@ -25,12 +27,14 @@ struct BenchOptions {
   int threads = 2;
   std::string device = "cpu";
   std::string boundary = "dbc";
+  bool phases = false;
   bool json = false;
 };
 
 nlohmann::json bench_case(const std::string& label, const sv::Case& c, const BenchOptions& o) {
   std::size_t n = 0;
   double wall = 0.0;
+  nlohmann::json phases = nlohmann::json::object();
   if (o.device == "cuda") {
     // The CUDA backend: steps run in captured batches; advance() returns after the last.
     sv::CudaSimulation sim(c);
@@ -39,6 +43,22 @@ nlohmann::json bench_case(const std::string& label, const sv::Case& c, const Ben
     const auto t0 = std::chrono::steady_clock::now();
     sim.advance(std::uint64_t(o.steps));
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.phases) {
+      // The same number of steps again, ungraphed, an event after each operator group.
+      nlohmann::json table = nlohmann::json::array();
+      double sum = 0.0;
+      for (const auto& ph : sim.profile_phases(o.steps)) {
+        table.push_back({{"phase", ph.name}, {"ms_per_step", ph.ms_per_step}});
+        sum += ph.ms_per_step;
+      }
+      fmt::print(stderr, "bench: {}: GPU time per step of each operator group (ungraphed):\n",
+                 label);
+      for (const auto& r : table)
+        fmt::print(stderr, "  {:<34} {:8.4f} ms {:5.1f} %\n", r["phase"].get<std::string>(),
+                   r["ms_per_step"].get<double>(),
+                   sum > 0.0 ? 100.0 * r["ms_per_step"].get<double>() / sum : 0.0);
+      phases = {{"phases", table}, {"phases_sum_ms", sum}};
+    }
   } else {
     sv::Simulation sim(c, sv::SimulationOptions{o.threads});
     for (int i = 0; i < o.warmup; ++i) sim.step();
@@ -50,15 +70,18 @@ nlohmann::json bench_case(const std::string& label, const sv::Case& c, const Ben
   const double nsps = wall * 1e9 / (double(n) * o.steps);
   fmt::print(stderr, "bench: {}: {} particles, {} steps, {:.3f} s, {:.1f} ns per particle-step\n",
              label, n, o.steps, wall, nsps);
-  return {{"case", label},
-          {"dimensions", c.two_d ? 2 : 3},
-          {"particles", n},
-          {"steps", o.steps},
-          {"threads", o.threads},
-          {"wall_seconds", wall},
-          {"h_over_dp", c.constants.h / c.dp},
-          {"boundary", c.parameters.boundary == sv::BoundaryMethod::mdbc ? "mdbc" : "dbc"},
-          {"ns_per_particle_step", nsps}};
+  nlohmann::json r = {
+      {"case", label},
+      {"dimensions", c.two_d ? 2 : 3},
+      {"particles", n},
+      {"steps", o.steps},
+      {"threads", o.threads},
+      {"wall_seconds", wall},
+      {"h_over_dp", c.constants.h / c.dp},
+      {"boundary", c.parameters.boundary == sv::BoundaryMethod::mdbc ? "mdbc" : "dbc"},
+      {"ns_per_particle_step", nsps}};
+  r.update(phases);
+  return r;
 }
 
 void run_bench(const BenchOptions& o) {
@@ -67,6 +90,9 @@ void run_bench(const BenchOptions& o) {
     if (sv::cuda_device_count(&why) == 0) throw UsageError("bench: --device cuda: " + why);
   }
   if (o.steps < 1 || o.warmup < 0) throw UsageError("bench: --steps >= 1, --warmup >= 0");
+  if (o.phases && o.device != "cuda")
+    throw UsageError(
+        "bench: --phases times the CUDA backend's operator groups: it needs --device cuda");
   const auto bnd = o.boundary == "mdbc" ? sv::BoundaryMethod::mdbc : sv::BoundaryMethod::dbc;
   nlohmann::json results = nlohmann::json::array();
   if (!o.case_file.empty()) {
@@ -110,8 +136,14 @@ void add_bench(CLI::App& app) {
       ->check(CLI::IsMember({"cpu", "cuda"}));
   sub->add_option("--boundary", o->boundary, "Built-in cases: dbc or mdbc")
       ->check(CLI::IsMember({"dbc", "mdbc"}));
+  sub->add_flag("--phases", o->phases,
+                "With --device cuda: also the GPU time per step of each operator group (sort, "
+                "mDBC, interaction, integration, gauges), over --steps ungraphed steps");
   sub->add_flag("--json", o->json, "Print the results as JSON");
-  sub->footer("Example:\n  wavetank bench --steps 200 --json");
+  sub->footer(
+      "Examples:\n  wavetank bench --steps 200 --json\n"
+      "  wavetank bench --device cuda --case data/flume2d/flume2d_waveC_dp0.002.xml "
+      "--steps 300 --phases");
   sub->callback([o] { run_bench(*o); });
 }
 
