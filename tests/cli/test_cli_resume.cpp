@@ -53,6 +53,29 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
+/// Starts `args` (args[0] the program) in the background, stdout and stderr to /dev/null;
+/// returns its pid, or -1 when it could not be started.
+pid_t spawn_quiet(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+/// Waits (at most 60 s) until `file` exists.
+void wait_for_file(const fs::path& file) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(file) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
 /// The kill-and-resume check on one backend: an uninterrupted run of tmax seconds, the same
 /// run interrupted by SIGINT at 40 % of its wall time and resumed, byte-for-byte the same
 /// gauges.csv and probes.csv.
@@ -71,22 +94,11 @@ void sigint_then_resume(const std::string& device, const std::string& tmax) {
                                      "--tmax",     tmax,  "--device", device, "--no-snapshots",
                                      "--threads",  "1",   "--gauge",  "0.5",  "--probe",
                                      "0.5,0.1"};
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, WAVETANK_EXE, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = spawn_quiet(argv_s);
+  ASSERT_GT(pid, 0);
   // The series are buffered, so the signal is timed on the clock: once the run has started
   // stepping (run_status.json appears after the set-up), at 40 % of the uninterrupted run's time.
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(split / "run_status.json") &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  wait_for_file(split / "run_status.json");
   std::this_thread::sleep_for(whole_wall * 2 / 5);
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   int status = 0;
@@ -142,21 +154,10 @@ TEST(RunFaults, AHardKillLeavesTheLastCheckpointsTimeInTheStatus) {
   std::vector<std::string> argv_s = {
       WAVETANK_EXE, "run", kCase,     "-o",  d.string(),           "--tmax", "2", "--no-snapshots",
       "--threads",  "1",   "--gauge", "0.5", "--checkpoint-every", "0.0005"};
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, WAVETANK_EXE, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = spawn_quiet(argv_s);
+  ASSERT_GT(pid, 0);
   // Wait for the first periodic checkpoint, then a little more, and kill.
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(d / "checkpoint.bin") &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  wait_for_file(d / "checkpoint.bin");
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
   int status = 0;
