@@ -335,7 +335,7 @@ int main(int argc, char** argv) {
       if (phase_steps > 0) {
         // Where a step's time goes: ungraphed, an event per operator group; then the graphed
         // step time of the same simulation. The default options, then one thread per
-        // boundary particle in mDBC (mdbc_lanes 1, before 2026-12-13's fourth session).
+        // boundary particle in mDBC (mdbc_lanes 1, before 2026-12-13's fifth session).
         CudaOptions one_lane;
         one_lane.mdbc_lanes = 1;
         for (const auto& [label, opts] :
