@@ -68,13 +68,24 @@ rm -rf $SRC && mkdir -p $SRC && tar -xf .devsnap/head.tar -C $SRC
 cp .devsnap/commit.txt "$OUT/" 2>/dev/null
 cd $SRC
 B=$SRC/build-gpu
-(cmake -S . -B $B -G Ninja -DCMAKE_PREFIX_PATH="$WT_DEPS" -DCMAKE_BUILD_TYPE=Release \
-  -DWAVETANK_WITH_TRACKING=OFF -DWAVETANK_REQUIRE_CUDA=ON &&
-  timeout "$(limit 300)" ninja -C $B -j16 test_solver_gpu bench_solver_gpu) \
-  >"$OUT/build.log" 2>&1 || {
-  grep -B3 -A20 -m5 "error" "$OUT/build.log" | head -80
-  exit 1
-}
+# PREBUILT=DIR (carried): binaries of this commit built off the device (nvcc 13, sm_90, the
+# build tree's layout: DIR/bench/bench_solver_gpu, DIR/cli/wavetank,
+# DIR/tests/solver/gpu/test_solver_gpu): when they start, the device build (about two minutes of
+# the call) is skipped; when they do not, the build runs as usual.
+if [ -n "${PREBUILT:-}" ] && "$ROOT/$PREBUILT/bench/bench_solver_gpu" --help >/dev/null 2>&1; then
+  mkdir -p $B && cp -r "$ROOT/$PREBUILT/." $B/
+  echo "prebuilt binaries from $PREBUILT ($(cat "$ROOT/$PREBUILT/commit.txt" 2>/dev/null))" | tee -a "$S"
+  CLI=0
+else
+  [ -n "${PREBUILT:-}" ] && echo "prebuilt binaries did not start: building" | tee -a "$S"
+  (cmake -S . -B $B -G Ninja -DCMAKE_PREFIX_PATH="$WT_DEPS" -DCMAKE_BUILD_TYPE=Release \
+    -DWAVETANK_WITH_TRACKING=OFF -DWAVETANK_REQUIRE_CUDA=ON &&
+    timeout "$(limit 300)" ninja -C $B -j16 test_solver_gpu bench_solver_gpu) \
+    >"$OUT/build.log" 2>&1 || {
+    grep -B3 -A20 -m5 "error" "$OUT/build.log" | head -80
+    exit 1
+  }
+fi
 echo "build done at ${SECONDS} s" | tee -a "$S"
 # The CLI builds in the background (niced, 12 jobs) while the GPU benchmarks run.
 CLI_PID=
