@@ -24,7 +24,7 @@
 #           bodies.csv come back as $OUT/moored_*.csv; MOORED_BASELINE=1 also runs it without
 #           <moorings> (the per-step wall difference: the lines' host node)
 #   run3d   RUN3D_CASE (default data/buoy3d/nanociem_moored_waveC_dp0.005.xml) through
-#           bench_solver_gpu --run to RUN3D_TMAX (1 s) within RUN3D_LIMIT s (450); its
+#           bench_solver_gpu (or RUN3D_BIN) --run to RUN3D_TMAX (1 s) within RUN3D_LIMIT s (450); its
 #           bodies.csv, mooring.csv, gauges.csv and run_status.json come back in csv.tgz
 #   profile the 2D flume at dp 0.002: bench_solver_gpu --phases (GPU time per operator group,
 #           $OUT/phases.log), then nsys (if the machine has it) over bench_solver_gpu
@@ -75,6 +75,12 @@ B=$SRC/build-gpu
 if [ -n "${PREBUILT:-}" ] && "$ROOT/$PREBUILT/bench/bench_solver_gpu" --help >/dev/null 2>&1; then
   mkdir -p $B && cp -r "$ROOT/$PREBUILT/." $B/
   echo "prebuilt binaries from $PREBUILT ($(cat "$ROOT/$PREBUILT/commit.txt" 2>/dev/null))" | tee -a "$S"
+  # The tests find their data under the source folder compiled into them (WAVETANK_SOURCE_DIR,
+  # DIR/source_dir.txt): a link to this call's copy of the sources stands in for it.
+  sd=$(cat "$ROOT/$PREBUILT/source_dir.txt" 2>/dev/null)
+  if [ -n "$sd" ] && [ ! -e "$sd" ]; then
+    mkdir -p "$(dirname "$sd")" && ln -s $SRC "$sd" || echo "could not link $sd" | tee -a "$S"
+  fi
   CLI=0
 else
   [ -n "${PREBUILT:-}" ] && echo "prebuilt binaries did not start: building" | tee -a "$S"
@@ -245,7 +251,9 @@ EOF
   run3d)
     rc3=${RUN3D_CASE:-data/buoy3d/nanociem_moored_waveC_dp0.005.xml}
     d=$RUNS/run3d
-    timeout "$(limit ${RUN3D_LIMIT:-450})" $B/bench/bench_solver_gpu --run "$rc3" --out $d \
+    # RUN3D_BIN: another carried bench_solver_gpu (e.g. the last commit's whose GPU tests
+    # passed, for a long run, while this call tests a newer one).
+    timeout "$(limit ${RUN3D_LIMIT:-450})" ${RUN3D_BIN:+$ROOT/}${RUN3D_BIN:-$B/bench/bench_solver_gpu} --run "$rc3" --out $d \
       --tmax ${RUN3D_TMAX:-1} >$d.json 2>$d.err
     rc=$?
     if [ $rc = 124 ]; then

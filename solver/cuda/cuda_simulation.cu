@@ -152,29 +152,26 @@ struct CudaSimulation::Impl {
     launch_sort(p, g, from, to, w, sort_temp, sort_bytes, key_bits, s);  // 2. cells
     mark("sort", s);
     launch_body_slots(p, bd, to, d_ctl, false, s);
-    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3. mDBC
-    mark("mdbc (1)", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (1)", s);
+    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3. mDBC
+    mark("mdbc (1)", s);
     interact(to, 0, false, s);  // 4. predictor pass
     mark("interaction (1)", s);
-    launch_predictor(p, to, w, d_ctl, s);       // 7a.
-    launch_bodies(p, bd, to, w, d_ctl, 0, s);   // 5. bodies at t + dt/2
-    moor.fork(bd, d_ctl, d_bounds, s);          //    lines t -> t + dt on the host
-    launch_move(p, to, st, mt, d_ctl, 0.5, s);  // 1. at t + dt/2
+    launch_predictor(p, g, to, w, st, mt, d_ctl, s);  // 7a., 1. boundaries at t + dt/2
+    launch_bodies(p, bd, to, w, d_ctl, 0, s);         // 5. bodies at t + dt/2
+    moor.fork(bd, d_ctl, d_bounds, s);                //    lines t -> t + dt on the host
     mark("predictor, bodies, move", s);
-    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3.
-    mark("mdbc (2)", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (2)", s);
+    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3.
+    mark("mdbc (2)", s);
     interact(to, 1, false, s);  // 4. corrector pass
     mark("interaction (2)", s);
-    launch_corrector(p, to, w, d_ctl, s);       // 7b.
-    launch_wrap_periodic(p, g, to, d_ctl, s);   //     periodic y: into the period
-    moor.join(s);                               //    their loads
-    launch_bodies(p, bd, to, w, d_ctl, 1, s);   // 5. bodies at t + dt
-    launch_damping(p, to, d_ctl, s);            // 6.
-    launch_move(p, to, st, mt, d_ctl, 1.0, s);  // 1. at t + dt
+    // 7b., periodic y into the period, 6. damping, 1. boundaries at t + dt
+    launch_corrector(p, g, to, w, st, mt, d_ctl, s);
+    moor.join(s);                              //    the lines' loads
+    launch_bodies(p, bd, to, w, d_ctl, 1, s);  // 5. bodies at t + dt
     mark("corrector, bodies, damping, move", s);
     launch_finish_step(p, d_ctl, s);                    // 7c. dt, t
     launch_exclude(p, to, d_ctl, d_bounds, faults, s);  // exclusion, its records
@@ -749,6 +746,14 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   for (std::size_t i = 0; i < nn; ++i) iota[i] = std::uint32_t(i);
   w.iota = m.upload(iota);
   w.start = m.alloc<std::uint32_t>(std::size_t(g.ncells) + 2);
+  {
+    // The boundary particles' ranks (id order) and their slots in the sorted arrays.
+    std::vector<std::int32_t> rank(c.particles.size(), -1);
+    for (std::size_t id = 0; id < c.particles.size(); ++id)
+      if (c.particles.kind[id] != ParticleKind::fluid) rank[id] = p.n_bound++;
+    p.bound_rank = m.upload(rank);
+    w.bound_slot = m.alloc<std::uint32_t>(std::size_t(std::max(p.n_bound, 1)));
+  }
   m.sort_bytes = sort_temp_bytes(n, m.key_bits);
   m.sort_temp = m.alloc<unsigned char>(m.sort_bytes);
   WT_CUDA(cudaMemset(w.ax, 0, nn * sizeof(float)));
@@ -860,8 +865,8 @@ PassExtrema CudaSimulation::interact() {
   launch_move(m.p, from, m.st, m.mt, m.d_ctl, 0.0, s);
   launch_sort(m.p, m.g, from, to, m.w, m.sort_temp, m.sort_bytes, m.key_bits, s);
   launch_body_slots(m.p, m.bd, to, m.d_ctl, true, s);
-  launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, m.mdbc_lanes, true, s);
   launch_pack(m.p, m.g, to, m.w, m.d_ctl, true, s);
+  launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, m.mdbc_lanes, true, s);
   m.interact(to, 0, true, s);
   m.cur = 1 - m.cur;
   m.read_control();

@@ -54,6 +54,9 @@ struct Work {
   std::uint32_t* perm;        ///< sorted i <- unsorted perm[i]
   const std::uint32_t* iota;  ///< 0, 1, ..., n-1
   std::uint32_t* start;       ///< CSR: cell c holds [start[c], start[c+1]); ncells+2 entries
+  /// [k] the sorted index of the k-th boundary particle (Params::bound_rank), rewritten by
+  /// every sort: the mDBC pass runs over this list, not over all particles.
+  std::uint32_t* bound_slot;
 };
 
 /// Per-particle data indexed by id (never reordered).
@@ -153,6 +156,9 @@ struct Params {
   /// By particle id: the mass a neighbour sees [kg] (massbound, or a floating body's
   /// masspart); null without floating bodies (boundary neighbours weigh massbound).
   const float* mass_by_id;
+  int n_bound;  ///< boundary particles (fixed, moving, floating): never excluded
+  /// By particle id: its rank among the boundary particles (id order), -1 for fluid.
+  const std::int32_t* bound_rank;
 };
 
 /// One floating body on the device (the state FloatingBodies keeps on the host).
@@ -213,7 +219,8 @@ void launch_move(const Params& p, Fields f, Static st, MotionTables mt, const Co
 void launch_sort(const Params& p, const Grid& g, Fields from, Fields to, Work w, void* temp,
                  std::size_t temp_bytes, int key_bits, cudaStream_t s);
 std::size_t sort_temp_bytes(int n, int key_bits);
-/// mDBC's ghost-node densities of the boundary particles, `lanes` threads each.
+/// mDBC's ghost-node densities of the boundary particles, `lanes` threads each, from the
+/// packed copies (launch_pack runs first); writes rho and the boundary's packed entries.
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,
                  int lanes, bool force, cudaStream_t s);
 void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control* ctl, bool force,
@@ -224,13 +231,13 @@ void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* 
 /// The same pass compiled with --use_fast_math (interaction_fast.cu).
 void launch_interact_fast(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
                           int block, int lanes, bool trim, bool force, cudaStream_t s);
-void launch_predictor(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
-void launch_corrector(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s);
-void launch_damping(const Params& p, Fields f, const Control* ctl, cudaStream_t s);
-/// Periodic y (periodic.cu): fluid particles that left the period back into it (no-op
-/// without a period).
-void launch_wrap_periodic(const Params& p, const Grid& g, Fields f, const Control* ctl,
-                          cudaStream_t s);
+/// 7a. The predictor stage (physics/symplectic.hpp), then the moving boundaries at t + dt/2.
+void launch_predictor(const Params& p, const Grid& g, Fields f, Work w, Static st, MotionTables mt,
+                      const Control* ctl, cudaStream_t s);
+/// 7b. The corrector stage, then per fluid particle the periodic wrap into the period (no-op
+/// without one) and the damping zones (6.), and the moving boundaries at t + dt.
+void launch_corrector(const Params& p, const Grid& g, Fields f, Work w, Static st, MotionTables mt,
+                      const Control* ctl, cudaStream_t s);
 void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s);
 /// Marks the fluid particles that leave the run (exclusion_check) and records them.
 void launch_exclude(const Params& p, Fields f, Control* ctl, const Bounds* b, const Faults& fl,

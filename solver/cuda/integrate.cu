@@ -4,8 +4,9 @@
 //    the motion tables cover t + dt, no NaN so far) and clears the pass reductions, so that a
 //    batch of captured steps replays without the host reading anything;
 //  - move: imposed motions (piston, sinusoid, file) from the host-sampled tables;
-//  - predictor / corrector: physics/symplectic.hpp;
-//  - damping: physics/damping.hpp (DampingProfile::factors);
+//  - predictor / corrector: physics/symplectic.hpp, each fused with the imposed motion at
+//    the stage's end and the corrector with the periodic wrap and the damping zones
+//    (physics/damping.hpp, DampingProfile::factors);
 //  - finish_step: dt from both passes (physics/time_step.hpp), DtMin and the dt-collapse
 //    rules (numerical_faults.hpp's dt_collapse_step, as the CPU), t += dt;
 //  - exclude: fluid particles out of the domain or the density range, or non-finite
@@ -45,24 +46,21 @@ struct MoveArgs {
   double frac;  ///< the stage time is t + frac dt
 };
 
-__global__ void move_kernel(MoveArgs a) {
-  if (!a.ctl->active) return;
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= a.n || a.f.kind[i] != kMoving) return;
-  const std::uint32_t id = a.f.id[i];
-  const int m = a.st.motion[id];
+// Moving boundary particle i at stage time t: cubic Hermite on the tables' (displacement,
+// velocity) nodes; linear for the velocity.
+__device__ void move_particle(int i, Fields f, const Static& st, const MotionTables& mt, double t) {
+  const std::uint32_t id = f.id[i];
+  const int m = st.motion[id];
   if (m < 0) return;
-  const double t = a.ctl->t + a.frac * a.ctl->dt;
-  // Cubic Hermite on (displacement, velocity) nodes; linear for the velocity.
-  const double t0 = a.mt.head[0], tdt = a.mt.head[1];
+  const double t0 = mt.head[0], tdt = mt.head[1];
   double s = (t - t0) / tdt;
   if (s < 0.0) s = 0.0;
-  const double smax = double(a.mt.nodes - 1);
+  const double smax = double(mt.nodes - 1);
   if (s > smax) s = smax;
   int k = int(s);
-  if (k > a.mt.nodes - 2) k = a.mt.nodes - 2;
+  if (k > mt.nodes - 2) k = mt.nodes - 2;
   const double u = s - double(k);
-  const double* n0 = a.mt.data + (std::size_t(m) * std::size_t(a.mt.nodes) + std::size_t(k)) * 6;
+  const double* n0 = mt.data + (std::size_t(m) * std::size_t(mt.nodes) + std::size_t(k)) * 6;
   const double* n1 = n0 + 6;
   const double u2 = u * u, u3 = u2 * u;
   const double h00 = 2.0 * u3 - 3.0 * u2 + 1.0, h10 = u3 - 2.0 * u2 + u;
@@ -72,21 +70,64 @@ __global__ void move_kernel(MoveArgs a) {
     d[c] = h00 * n0[c] + h10 * tdt * n0[3 + c] + h01 * n1[c] + h11 * tdt * n1[3 + c];
     v[c] = n0[3 + c] + u * (n1[3 + c] - n0[3 + c]);
   }
-  a.f.x[i] = a.st.xref[id] + d[0];
-  a.f.y[i] = a.st.yref[id] + d[1];
-  a.f.z[i] = a.st.zref[id] + d[2];
-  a.f.vx[i] = float(v[0]);
-  a.f.vy[i] = float(v[1]);
-  a.f.vz[i] = float(v[2]);
+  f.x[i] = st.xref[id] + d[0];
+  f.y[i] = st.yref[id] + d[1];
+  f.z[i] = st.zref[id] + d[2];
+  f.vx[i] = float(v[0]);
+  f.vy[i] = float(v[1]);
+  f.vz[i] = float(v[2]);
 }
 
+__global__ void move_kernel(MoveArgs a) {
+  if (!a.ctl->active) return;
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= a.n || a.f.kind[i] != kMoving) return;
+  move_particle(i, a.f, a.st, a.mt, a.ctl->t + a.frac * a.ctl->dt);
+}
+
+/// The predictor and corrector stages: the integration of every particle, fused with what
+/// the stage does to the same particle afterwards (one kernel instead of four): the imposed
+/// motion of the moving boundaries at the stage's end time and, after the corrector, the
+/// periodic wrap and the damping zones of the fluid. Floating bodies (bodies.cu, between
+/// these in the recipe) touch only their own particles, so the order per particle is that of
+/// the step's recipe.
 struct IntegrateArgs {
   int n;
   double rho0;
   Fields f;
   Work w;
   const Control* ctl;
+  Static st;
+  MotionTables mt;      ///< data null: no imposed motion
+  double oy, period_y;  ///< periodic y (period 0: none) [m]
+  int zones;
+  const physics::DampingProfile* prof;
 };
+
+// Periodic y (DualSPHysics's YPeriodicInc*; CPU: Simulation::wrap_periodic): a fluid particle
+// that left the period [oy, oy + period) re-enters from the other side. Its neighbours across
+// the seam come from the wrapped cell rows of the search (grid.cuh, range_trim.hpp), which
+// carry the image's shift.
+__device__ void wrap_periodic(int i, Fields f, double oy, double period) {
+  const double q = (f.y[i] - oy) / period;
+  if (q < 0.0 || q >= 1.0) f.y[i] -= period * floor(q);
+}
+
+// Damping zones (physics/damping.hpp, DampingProfile::factors; CPU: bodies/damping_zones.cpp).
+__device__ void damp(int i, Fields f, int zones, const physics::DampingProfile* prof, double dt) {
+  const double p[3] = {f.x[i], f.y[i], f.z[i]};
+  double vx = f.vx[i], vy = f.vy[i], vz = f.vz[i];
+  for (int z = 0; z < zones; ++z) {
+    double fk[3];
+    prof[z].factors(p, dt, fk);
+    vx *= fk[0];
+    vy *= fk[1];
+    vz *= fk[2];
+  }
+  f.vx[i] = float(vx);
+  f.vy[i] = float(vy);
+  f.vz[i] = float(vz);
+}
 
 __global__ void predictor_kernel(IntegrateArgs a) {
   if (!a.ctl->active) return;
@@ -115,6 +156,7 @@ __global__ void predictor_kernel(IntegrateArgs a) {
     a.f.vz[i] = float(physics::symplectic_half(double(vz0), double(a.w.az[i]), dt));
   } else {
     a.f.rho[i] = float(rho > a.rho0 ? rho : a.rho0);
+    if (kind == kMoving && a.mt.data) move_particle(i, a.f, a.st, a.mt, a.ctl->t + 0.5 * dt);
   }
 }
 
@@ -138,36 +180,12 @@ __global__ void corrector_kernel(IntegrateArgs a) {
     a.f.vx[i] = float(vx);
     a.f.vy[i] = float(vy);
     a.f.vz[i] = float(vz);
+    if (a.period_y > 0.0) wrap_periodic(i, a.f, a.oy, a.period_y);
+    if (a.zones > 0) damp(i, a.f, a.zones, a.prof, dt);
   } else {
     a.f.rho[i] = float(rho_new > a.rho0 ? rho_new : a.rho0);
+    if (kind == kMoving && a.mt.data) move_particle(i, a.f, a.st, a.mt, a.ctl->t + dt);
   }
-}
-
-struct DampingArgs {
-  int n;
-  int zones;
-  const physics::DampingProfile* prof;
-  Fields f;
-  const Control* ctl;
-};
-
-__global__ void damping_kernel(DampingArgs a) {
-  if (!a.ctl->active) return;
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= a.n || a.f.kind[i] != kFluid) return;
-  const double p[3] = {a.f.x[i], a.f.y[i], a.f.z[i]};
-  const double dt = a.ctl->dt;
-  double vx = a.f.vx[i], vy = a.f.vy[i], vz = a.f.vz[i];
-  for (int z = 0; z < a.zones; ++z) {
-    double fk[3];
-    a.prof[z].factors(p, dt, fk);
-    vx *= fk[0];
-    vy *= fk[1];
-    vz *= fk[2];
-  }
-  a.f.vx[i] = float(vx);
-  a.f.vy[i] = float(vy);
-  a.f.vz[i] = float(vz);
 }
 
 struct FinishArgs {
@@ -268,22 +286,20 @@ void launch_move(const Params& p, Fields f, Static st, MotionTables mt, const Co
   WT_CUDA_LAUNCH("move_kernel");
 }
 
-void launch_predictor(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s) {
+void launch_predictor(const Params& p, const Grid& g, Fields f, Work w, Static st, MotionTables mt,
+                      const Control* ctl, cudaStream_t s) {
   if (p.n == 0) return;
-  predictor_kernel<<<blocks(p.n, 256), 256, 0, s>>>(IntegrateArgs{p.n, p.rho0, f, w, ctl});
+  predictor_kernel<<<blocks(p.n, 256), 256, 0, s>>>(
+      IntegrateArgs{p.n, p.rho0, f, w, ctl, st, mt, g.oy, g.period_y, p.n_damping, p.damping});
   WT_CUDA_LAUNCH("predictor_kernel");
 }
 
-void launch_corrector(const Params& p, Fields f, Work w, const Control* ctl, cudaStream_t s) {
+void launch_corrector(const Params& p, const Grid& g, Fields f, Work w, Static st, MotionTables mt,
+                      const Control* ctl, cudaStream_t s) {
   if (p.n == 0) return;
-  corrector_kernel<<<blocks(p.n, 256), 256, 0, s>>>(IntegrateArgs{p.n, p.rho0, f, w, ctl});
+  corrector_kernel<<<blocks(p.n, 256), 256, 0, s>>>(
+      IntegrateArgs{p.n, p.rho0, f, w, ctl, st, mt, g.oy, g.period_y, p.n_damping, p.damping});
   WT_CUDA_LAUNCH("corrector_kernel");
-}
-
-void launch_damping(const Params& p, Fields f, const Control* ctl, cudaStream_t s) {
-  if (p.n == 0 || p.n_damping == 0) return;
-  damping_kernel<<<blocks(p.n, 256), 256, 0, s>>>(DampingArgs{p.n, p.n_damping, p.damping, f, ctl});
-  WT_CUDA_LAUNCH("damping_kernel");
 }
 
 void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s) {

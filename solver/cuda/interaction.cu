@@ -199,18 +199,22 @@ struct MdbcArgs {
 // mDBC ghost nodes (physics/mdbc.hpp; CPU: cpu/mdbc.cpp): `lanes` threads per boundary
 // particle (a power of two dividing 32), each summing every lanes-th candidate of each range,
 // the group's sums added by warp shuffles (all threads of a warp take part, so no thread
-// returns before them). The boundary particles are a small share of the 2D flume's (about
-// 1 in 8): one thread each would leave most of the device idle.
+// returns before them). The threads run over the boundary particles alone (Work::bound_slot,
+// about 1 in 8 of the 2D flume's: one thread per particle left most warps idle), and read the
+// neighbours' packed copies (one 16-byte load of position and one of density, instead of
+// four arrays): the pass runs after launch_pack, so it also rewrites the packed pressure and
+// density of the particle whose density it sets. The sums stay in double; the neighbour
+// distances have the float precision of the interaction pass (positions relative to the grid
+// origin).
 template <int D, class Kernel>
 __global__ void mdbc_kernel(MdbcArgs a) {
   if (!a.force && !a.ctl->active) return;  // uniform over the grid
   const int lanes = a.lanes;
   const std::int64_t t = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x;
-  const int i = int(t / lanes);
+  const int k = int(t / lanes);
   const std::uint32_t lane = std::uint32_t(t % lanes);
-  std::uint8_t kind = kFluid;
-  if (i < a.p.n) kind = a.f.kind[i];
-  const bool on = kind != kFluid && kind != kExcluded;
+  const bool on = k < a.p.n_bound;
+  const int i = on ? int(a.w.bound_slot[k]) : 0;
   const Kernel kernel(float(a.p.h));
   physics::MdbcSums<D> sums;
   double nx = 0.0, ny = 0.0, nz = 0.0;
@@ -219,21 +223,25 @@ __global__ void mdbc_kernel(MdbcArgs a) {
     nx = a.st.nx[id];
     ny = a.st.ny[id];
     nz = a.st.nz[id];
-    const double gx = a.f.x[i] + nx, gy = a.f.y[i] + ny, gz = a.f.z[i] + nz;
+    const double ax = a.f.x[i] + nx, ay = a.f.y[i] + ny, az = a.f.z[i] + nz;
+    const CellCoords cc = cell_coords(a.g, a.p.two_d, ax, ay, az);
+    // The ghost node relative to the grid origin, as the packed positions are.
+    const double gx = ax - a.g.ox, gy = ay - a.g.oy, gz = az - a.g.oz;
     const double support2 = 4.0 * double(kernel.h) * double(kernel.h);
     const double mf = a.p.massfluid;
-    const CellCoords cc = cell_coords(a.g, a.p.two_d, gx, gy, gz);
     for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
       for (std::uint32_t j = b + lane; j < e; j += std::uint32_t(lanes)) {
-        if (a.f.kind[j] != kFluid) continue;
-        const double rx = gx - a.f.x[j], rz = gz - a.f.z[j];
-        const double ry = D == 3 ? gy - (a.f.y[j] + double(sy)) : 0.0;
+        const float rhoj = __ldg(&a.w.vel[j].w);
+        if (rhoj < 0.f) continue;  // a boundary neighbour (negative packed density)
+        const float4 pj = __ldg(&a.w.pos[j]);
+        const double rx = gx - double(pj.x), rz = gz - double(pj.z);
+        const double ry = D == 3 ? gy - (double(pj.y) + double(sy)) : 0.0;
         const double r2 = rx * rx + ry * ry + rz * rz;
         if (r2 >= support2) continue;
         const double r = sqrt(r2);
         const double w = double(kernel.w(float(r)));
         const double fk = double(kernel.f(float(r)));
-        sums.add(rx, ry, rz, w, fk, mf / double(a.f.rho[j]), mf);
+        sums.add(rx, ry, rz, w, fk, mf / double(rhoj), mf);
       }
     });
   }
@@ -246,7 +254,13 @@ __global__ void mdbc_kernel(MdbcArgs a) {
   }
   if (!on || lane != 0) return;
   double rho = 0.0;
-  if (sums.density(nx, ny, nz, a.p.rho0, rho)) a.f.rho[i] = float(rho);
+  if (!sums.density(nx, ny, nz, a.p.rho0, rho)) return;
+  const float rf = float(rho);
+  a.f.rho[i] = rf;
+  // The packed copies as launch_pack writes them (boundaries: negative density).
+  const physics::TaitEos<double> eos(a.p.rho0, a.p.c0, a.p.gamma);
+  a.w.pos[i].w = float(eos.pressure(double(rf)));
+  a.w.vel[i].w = -rf;
 }
 #endif
 
@@ -290,8 +304,9 @@ void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* 
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,
                  int lanes, bool force, cudaStream_t s) {
   if (!p.mdbc || p.n == 0) return;
+  if (p.n_bound == 0) return;
   const MdbcArgs args{p, g, f, w, st, ctl, lanes, force};
-  const int grid = int((std::int64_t(p.n) * lanes + 127) / 128);
+  const int grid = int((std::int64_t(p.n_bound) * lanes + 127) / 128);
   if (p.two_d) {
     if (p.wendland)
       mdbc_kernel<2, physics::WendlandC2<2, float>><<<grid, 128, 0, s>>>(args);

@@ -1,9 +1,10 @@
 // Cell sort on the device (DESIGN.md step 2): the cell of each particle (the grid of
 // cell_list.hpp: x fastest, then y, then z; the same clamping as CellGrid::coords), a CUB
 // radix sort of (cell, index) pairs over the key bits in use, a gather of every reordered
-// array, and the CSR cell starts. Excluded particles get the key ncells and end up last.
-// Source: the sorted-cell layout of DualSPHysics (Dominguez et al. 2011, CPC 182); CUB
-// DeviceRadixSort (Merrill & Grimshaw 2011, "High performance and scalable radix sorting").
+// array (and of each boundary particle's new index, Work::bound_slot), and the CSR cell starts.
+// Excluded particles get the key ncells and end up last. Source: the sorted-cell layout of
+// DualSPHysics (Dominguez et al. 2011, CPC 182); CUB DeviceRadixSort (Merrill & Grimshaw 2011,
+// "High performance and scalable radix sorting").
 #include <cub/device/device_radix_sort.cuh>
 
 #include "cuda/device_data.cuh"
@@ -35,6 +36,8 @@ struct GatherArgs {
   int n;
   Fields from, to;
   const std::uint32_t* perm;
+  const std::int32_t* bound_rank;  ///< by id (Params::bound_rank)
+  std::uint32_t* bound_slot;       ///< Work::bound_slot
 };
 
 __global__ void gather_kernel(GatherArgs a) {
@@ -48,8 +51,11 @@ __global__ void gather_kernel(GatherArgs a) {
   a.to.vy[i] = a.from.vy[k];
   a.to.vz[i] = a.from.vz[k];
   a.to.rho[i] = a.from.rho[k];
-  a.to.id[i] = a.from.id[k];
+  const std::uint32_t id = a.from.id[k];
+  a.to.id[i] = id;
   a.to.kind[i] = a.from.kind[k];
+  const std::int32_t r = a.bound_rank[id];
+  if (r >= 0) a.bound_slot[r] = std::uint32_t(i);
 }
 
 struct StartArgs {
@@ -96,7 +102,8 @@ void launch_sort(const Params& p, const Grid& g, Fields from, Fields to, Work w,
   WT_CUDA_LAUNCH("keys_kernel");
   WT_CUDA(cub::DeviceRadixSort::SortPairs(temp, temp_bytes, w.key, w.cell, w.iota, w.perm, n, 0,
                                           key_bits, s));
-  gather_kernel<<<blocks(n, 256), 256, 0, s>>>(GatherArgs{n, from, to, w.perm});
+  gather_kernel<<<blocks(n, 256), 256, 0, s>>>(
+      GatherArgs{n, from, to, w.perm, p.bound_rank, w.bound_slot});
   WT_CUDA_LAUNCH("gather_kernel");
   starts_kernel<<<blocks(int(g.ncells) + 2, 256), 256, 0, s>>>(
       StartArgs{n, g.ncells, w.cell, w.start});

@@ -317,9 +317,9 @@ TEST(CpuVsGpu, PhaseProfileRunsThePlainSteps) {
   EXPECT_NEAR(a.time(), b.time(), 0.0);
   const std::vector<std::string> expected = {
       "begin, move",       "sort",
-      "mdbc (1)",          "pack (1)",
+      "pack (1)",          "mdbc (1)",
       "interaction (1)",   "predictor, bodies, move",
-      "mdbc (2)",          "pack (2)",
+      "pack (2)",          "mdbc (2)",
       "interaction (2)",   "corrector, bodies, damping, move",
       "finish, exclusion", "gauges"};
   ASSERT_EQ(phases.size(), expected.size());

@@ -1,6 +1,6 @@
-// Periodic y on the GPU (solver/cuda/periodic.cu, the wrapped rows of grid.cuh and
-// range_trim.hpp): the CPU's test body on the device (a current through the period loses
-// nothing and keeps the water level), and the device against the CPU on the same channel:
+// Periodic y on the GPU (the corrector stage of solver/cuda/integrate.cu, the wrapped rows of
+// grid.cuh and range_trim.hpp): the CPU's test body on the device (a current through the period
+// loses nothing and keeps the water level), and the device against the CPU on the same channel:
 // after 20 steps, before any particle has crossed the seam (only the search across it
 // differs from a closed channel), and at t = 0.05 s, once the first rows have crossed and
 // wrapped. Positions compare by their nearest image across the period.
