@@ -26,6 +26,7 @@
 #   run3d   RUN3D_CASE (default data/buoy3d/nanociem_moored_waveC_dp0.005.xml) through
 #           bench_solver_gpu (or RUN3D_BIN) --run to RUN3D_TMAX (1 s) within RUN3D_LIMIT s (450); its
 #           bodies.csv, mooring.csv, gauges.csv and run_status.json come back in csv.tgz
+#   ncu     Nsight Compute's time per kernel on the 2D flume (bench/ncu_table.py's table)
 #   profile the 2D flume at dp 0.002: bench_solver_gpu --phases (GPU time per operator group,
 #           $OUT/phases.log), then nsys (if the machine has it) over bench_solver_gpu
 #           --case-only (PROFILE_STEPS steps, 300): the kernel time table in $OUT/profile.txt
@@ -286,6 +287,24 @@ EOF
       timeout "$(limit 60)" "$NSYS" stats --report cuda_gpu_kern_sum --format csv \
         /tmp/wt_prof.nsys-rep >"$OUT/profile.txt" 2>&1
       head -40 "$OUT/profile.txt" | cut -c1-220 | tee -a "$S"
+    fi
+    ;;
+  ncu)
+    # Nsight Compute's GPU time of each kernel (graph nodes one by one) over NCU_COUNT kernels
+    # of the 2D flume at dp 0.002 after NCU_SKIP (set-up and warm-up): which kernels the step's
+    # time goes to, without the launch gaps the phase table includes. bench/ncu_table.py sums
+    # them per kernel name.
+    NCU=$(command -v ncu || ls /usr/local/cuda/bin/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null |
+      head -1)
+    if [ -z "$NCU" ]; then
+      echo "ncu: not found" | tee -a "$S"
+    else
+      timeout "$(limit 150)" "$NCU" --csv --metrics gpu__time_duration.sum \
+        --launch-skip ${NCU_SKIP:-400} --launch-count ${NCU_COUNT:-300} \
+        $B/bench/bench_solver_gpu --case-only --case ${NCU_CASE:-data/flume2d/flume2d_waveC_dp0.002.xml} \
+        --steps 40 --warmup 20 >"$OUT/ncu.log" 2>&1
+      echo "ncu rc=$?" | tee -a "$S"
+      python3 bench/ncu_table.py "$OUT/ncu.log" | tee -a "$S"
     fi
     ;;
   killresume)
