@@ -334,13 +334,16 @@ int main(int argc, char** argv) {
       const int phase_steps = std::atoi(arg_after(argc, argv, "--phases", "0").c_str());
       if (phase_steps > 0) {
         // Where a step's time goes: ungraphed, an event per operator group; then the graphed
-        // step time of the same simulation. The default options, then one thread per
-        // boundary particle in mDBC (mdbc_lanes 1, before 2026-12-13's fifth session).
-        CudaOptions one_lane;
-        one_lane.mdbc_lanes = 1;
+        // step time of the same simulation. The default options, then other numbers of
+        // threads per boundary particle in mDBC (CudaOptions::mdbc_lanes; automatic: 16 on
+        // the 2D flume).
+        CudaOptions eight, thirty_two;
+        eight.mdbc_lanes = 8;
+        thirty_two.mdbc_lanes = 32;
         for (const auto& [label, opts] :
              {std::pair<const char*, CudaOptions>{"default", CudaOptions{}},
-              std::pair<const char*, CudaOptions>{"mdbc_lanes 1", one_lane}})
+              std::pair<const char*, CudaOptions>{"mdbc_lanes 8", eight},
+              std::pair<const char*, CudaOptions>{"mdbc_lanes 32", thirty_two}})
           phase_table(c, label, opts, case_warmup, phase_steps);
         return 0;
       }

@@ -26,6 +26,7 @@
 #   run3d   RUN3D_CASE (default data/buoy3d/nanociem_moored_waveC_dp0.005.xml) through
 #           bench_solver_gpu (or RUN3D_BIN) --run to RUN3D_TMAX (1 s) within RUN3D_LIMIT s (450); its
 #           bodies.csv, mooring.csv, gauges.csv and run_status.json come back in csv.tgz
+#   phasesbase  the phase table of BASE_BIN (another carried bench_solver_gpu) for ratios
 #   ncu     Nsight Compute's time per kernel on the 2D flume (bench/ncu_table.py's table)
 #   profile the 2D flume at dp 0.002: bench_solver_gpu --phases (GPU time per operator group,
 #           $OUT/phases.log), then nsys (if the machine has it) over bench_solver_gpu
@@ -288,6 +289,15 @@ EOF
         /tmp/wt_prof.nsys-rep >"$OUT/profile.txt" 2>&1
       head -40 "$OUT/profile.txt" | cut -c1-220 | tee -a "$S"
     fi
+    ;;
+  phasesbase)
+    # The phase table of another carried bench_solver_gpu (BASE_BIN, e.g. the commit before a
+    # change) in the same call: ratios between versions on one card.
+    timeout "$(limit 60)" "$ROOT/$BASE_BIN" --case-only \
+      --case data/flume2d/flume2d_waveC_dp0.002.xml --phases ${PROFILE_STEPS:-300} --warmup 50 \
+      >"$OUT/phases_base.log" 2>&1
+    { echo "base: $(cat "$(dirname "$ROOT/$BASE_BIN")/../commit.txt" 2>/dev/null)"; cat "$OUT/phases_base.log"; } |
+      grep -v '^json' | tee -a "$S"
     ;;
   ncu)
     # Nsight Compute's GPU time of each kernel (graph nodes one by one) over NCU_COUNT kernels

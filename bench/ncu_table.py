@@ -24,11 +24,12 @@ def main(path):
             v = float(r["Metric Value"].replace(",", ""))
         except (KeyError, ValueError):
             continue
-        scale = {"nsecond": 1e-3, "usecond": 1.0, "msecond": 1e3, "second": 1e6}.get(unit)
+        scale = {"ns": 1e-3, "nsecond": 1e-3, "us": 1.0, "usecond": 1.0, "ms": 1e3,
+                 "msecond": 1e3, "s": 1e6, "second": 1e6}.get(unit)
         if scale is None:
             continue
         # Template arguments and parameter lists make names long: the base name.
-        name = r["Kernel Name"].replace("(anonymous namespace)::", "")
+        name = r["Kernel Name"].replace("(anonymous namespace)::", "").replace("<unnamed>::", "")
         name = re.sub(r"^void ", "", name)
         name = re.sub(r"[(<].*$", "", name).strip().split("::")[-1] or r["Kernel Name"][:60]
         total[name] = total.get(name, 0.0) + v * scale
