@@ -82,7 +82,7 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
   }
   const bool syn_sph = run && run->synthetic;
   const bool syn_exp = run && !run->experiment.empty()
-                           ? run->synthetic
+                           ? run->synthetic || run->experiment_synthetic
                            : (w.wave->experiment && w.wave->experiment->synthetic);
   if (exp) {
     surge.push_back({label_of("experiment", syn_exp), exp->surge});
@@ -100,6 +100,7 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
                    "current). Seed: surge drifts forward each period; SPH and experiment agree "
                    "on surge, heave differs by the side-wall reflection. ";
   if (sph) text += "SPH: " + sph->source + ". ";
+  if (sph && !run->sph_about.empty()) text += "SPH run: " + run->sph_about + ". ";
   if (exp) text += "Experiment: " + exp->source + ". ";
   ctx.report.add_section(kind + ", wave " + w.wave->name, text);
   // Window: the overlap after the front reaches the buoy plus the ramp and one period.

@@ -52,6 +52,13 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
   EXPECT_EQ(c.decay->mk, 50);
   EXPECT_NEAR(c.decay->release, 0.02, 1e-12);  // seed sec. 6.3: 2 cm above equilibrium
   EXPECT_TRUE(std::filesystem::exists(c.decay->sph_bodies)) << c.decay->sph_bodies;
+  // Wave C's moored buoy: our 3D GPU run (mk 15, the seed's), a synthetic experiment.
+  ASSERT_TRUE(c.waves[2].moored_buoy.has_value());
+  EXPECT_FALSE(c.waves[2].moored_buoy->synthetic);
+  EXPECT_TRUE(c.waves[2].moored_buoy->experiment_synthetic);
+  EXPECT_EQ(c.waves[2].moored_buoy->mk, 15);
+  EXPECT_NE(c.waves[2].moored_buoy->sph_about.find("9.04 s"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(c.waves[2].moored_buoy->sph_mooring));
   pl::Campaign r = c;
   pl::resolve_profile(r, pl::find_profile(r, "quick"));
   // quick runs only wave C's SPH; A and B say why they have none.

@@ -84,7 +84,9 @@ struct BuoyRun {
   std::filesystem::path experiment;         ///< trajectory CSV (surge, heave columns)
   std::optional<double> experiment_offset;  ///< experiment clock offset [s] (manual)
   std::string published;  ///< what the reference study reports (free text, for the report)
-  bool synthetic = false;
+  bool synthetic = false;             ///< both records are synthetic stand-ins
+  bool experiment_synthetic = false;  ///< only the experiment's record is synthetic
+  std::string sph_about;  ///< what the SPH run is (resolution, backend, caveats), for the report
 };
 
 struct Wave {
