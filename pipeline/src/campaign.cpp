@@ -246,10 +246,13 @@ Campaign read_tables(const toml::table& root, const std::string& name,
 
   if (r.has("buoy")) {
     const TableReader b = r.sub("buoy", true);
-    b.only({"radius", "mass", "x"});
+    b.only({"radius", "mass", "x", "moored_x"});
     c.buoy.radius = b.number("radius", 1e-4, 100.0, "the sphere's radius [m]");
     c.buoy.mass = b.number("mass", 1e-6, 1e6, "the buoy's mass [kg]");
     c.buoy.x = b.number("x", 0.0, 1e4, "the free buoy's distance from the paddle [m]");
+    c.buoy.moored_x =
+        b.opt_number("moored_x", 0.0, 1e4, "the moored buoy's distance from the paddle [m]")
+            .value_or(c.buoy.x);
   }
 
   if (r.has("profile")) {

@@ -59,7 +59,10 @@ void add_provenance(Context& ctx, const std::vector<StageResult>& stages) {
                                  " m"});
   if (c.buoy.radius > 0)
     p.rows.push_back({"buoy", "R = " + num(c.buoy.radius) + " m, M = " + num(c.buoy.mass) +
-                                  " kg, x = " + num(c.buoy.x) + " m"});
+                                  " kg, x = " + num(c.buoy.x) + " m" +
+                                  (c.buoy.moored_x != c.buoy.x
+                                       ? " (free), " + num(c.buoy.moored_x) + " m (moored)"
+                                       : std::string())});
   p.rows.push_back(
       {"SPH backend", ctx.options->device == "cuda"
                           ? std::string("cuda (GPU)")

@@ -51,7 +51,7 @@ std::pair<analysis::Signal, analysis::Signal> theory_buoy(const WaveTheory& th, 
 void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
   const WaveTheory& th = *w.theory;
   const double T = th.paddle.period;
-  const double xb = ctx.campaign->buoy.x;
+  const double xb = moored ? ctx.campaign->buoy.moored_x : ctx.campaign->buoy.x;
   std::vector<Named> surge, heave;
   double t1 = 0.0;
   std::optional<BodyMotion> sph, exp;

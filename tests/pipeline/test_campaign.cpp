@@ -57,6 +57,7 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
   EXPECT_FALSE(c.waves[2].moored_buoy->synthetic);
   EXPECT_TRUE(c.waves[2].moored_buoy->experiment_synthetic);
   EXPECT_EQ(c.waves[2].moored_buoy->mk, 15);
+  EXPECT_NEAR(c.buoy.moored_x, 0.925, 1e-12);  // over the anchor, REFERENCE.md sec. 6.5
   EXPECT_NE(c.waves[2].moored_buoy->sph_about.find("9.04 s"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(c.waves[2].moored_buoy->sph_mooring));
   pl::Campaign r = c;

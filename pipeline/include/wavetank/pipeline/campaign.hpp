@@ -34,6 +34,8 @@ struct Buoy {
   double radius = 0.0;  ///< R [m]
   double mass = 0.0;    ///< M [kg]
   double x = 0.0;       ///< rest position of the free buoy, from the paddle [m]
+  double moored_x =
+      0.0;  ///< rest position of the moored buoy (over its anchor) [m]; x if not given
 };
 
 /// A named resolution: `{dp}` in an SPH case path is replaced by `dp`.
@@ -83,8 +85,8 @@ struct BuoyRun {
   std::filesystem::path sph_mooring;        ///< mooring.csv (ours) or MoorDynPlus_tension.csv
   std::filesystem::path experiment;         ///< trajectory CSV (surge, heave columns)
   std::optional<double> experiment_offset;  ///< experiment clock offset [s] (manual)
-  std::string published;  ///< what the reference study reports (free text, for the report)
-  bool synthetic = false;             ///< both records are synthetic stand-ins
+  std::string published;   ///< what the reference study reports (free text, for the report)
+  bool synthetic = false;  ///< both records are synthetic stand-ins
   bool experiment_synthetic = false;  ///< only the experiment's record is synthetic
   std::string sph_about;  ///< what the SPH run is (resolution, backend, caveats), for the report
 };
