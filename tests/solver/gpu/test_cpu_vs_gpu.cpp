@@ -296,9 +296,10 @@ TEST(CpuVsGpu, CellSortIsAStableSortByCell) {
       moved += order[k] != k ? 1 : 0;
       wrong += after.id[k] != before.id[order[k]] ? 1 : 0;
     }
-    std::printf("[cpu-vs-gpu] cell sort %s: %zu particles, %zu out of the previous order, %zu "
-                "differ from the stable sort\n",
-                two_d ? "2D" : "3D", order.size(), moved, wrong);
+    std::printf(
+        "[cpu-vs-gpu] cell sort %s: %zu particles, %zu out of the previous order, %zu "
+        "differ from the stable sort\n",
+        two_d ? "2D" : "3D", order.size(), moved, wrong);
     EXPECT_GT(moved, std::size_t(20));  // the sort had something to do
     EXPECT_EQ(wrong, std::size_t(0));
   }
