@@ -334,14 +334,16 @@ int main(int argc, char** argv) {
       const int phase_steps = std::atoi(arg_after(argc, argv, "--phases", "0").c_str());
       if (phase_steps > 0) {
         // Where a step's time goes: ungraphed, an event per operator group; then the graphed
-        // step time of the same simulation. The default options, then other numbers of
-        // threads per boundary particle in mDBC (CudaOptions::mdbc_lanes; automatic: 16 on
-        // the 2D flume).
-        CudaOptions eight, thirty_two;
+        // step time of the same simulation. The default options, then CUB's radix sort instead
+        // of the counting sort (CudaOptions::counting_sort), and other numbers of threads per
+        // boundary particle in mDBC (CudaOptions::mdbc_lanes; automatic: 16 on the 2D flume).
+        CudaOptions eight, thirty_two, radix;
         eight.mdbc_lanes = 8;
         thirty_two.mdbc_lanes = 32;
+        radix.counting_sort = false;
         for (const auto& [label, opts] :
              {std::pair<const char*, CudaOptions>{"default", CudaOptions{}},
+              std::pair<const char*, CudaOptions>{"radix sort", radix},
               std::pair<const char*, CudaOptions>{"mdbc_lanes 8", eight},
               std::pair<const char*, CudaOptions>{"mdbc_lanes 32", thirty_two}})
           phase_table(c, label, opts, case_warmup, phase_steps);

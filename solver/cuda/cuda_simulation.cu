@@ -57,8 +57,7 @@ struct CudaSimulation::Impl {
   Bounds* d_bounds = nullptr;
   Control* h_ctl = nullptr;
   Bounds* h_bounds = nullptr;
-  void* sort_temp = nullptr;
-  std::size_t sort_bytes = 0;
+  SortPlan sort;
   double* d_table = nullptr;  // head (2) + data
   double* h_table = nullptr;
   MotionTables mt{};
@@ -148,7 +147,7 @@ struct CudaSimulation::Impl {
     launch_begin_step(d_ctl, d_bounds, has_motion, faults, s);
     launch_move(p, from, st, mt, d_ctl, 0.0, s);  // 1. boundaries at t
     mark("begin, move", s);
-    launch_sort(p, g, from, to, w, sort_temp, sort_bytes, s);  // 2. cells
+    launch_sort(p, g, from, to, w, sort, s);  // 2. cells
     mark("sort", s);
     launch_body_slots(p, bd, to, d_ctl, false, s);
     launch_pack(p, g, to, w, d_ctl, false, s);
@@ -740,8 +739,16 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   w.key = m.alloc<std::uint32_t>(nn);
   w.cell = m.alloc<std::uint32_t>(nn);
   w.perm = m.alloc<std::uint32_t>(nn);
+  m.sort.counting = options.counting_sort;
+  while ((1ull << m.sort.key_bits) <= std::uint64_t(g.ncells)) ++m.sort.key_bits;
   w.count = m.alloc<std::uint32_t>(std::size_t(g.ncells) + 2);
   WT_CUDA(cudaMemset(w.count, 0, (std::size_t(g.ncells) + 2) * sizeof(std::uint32_t)));
+  w.iota = nullptr;
+  if (!m.sort.counting) {
+    std::vector<std::uint32_t> iota(nn);
+    for (std::size_t i = 0; i < nn; ++i) iota[i] = std::uint32_t(i);
+    w.iota = m.upload(iota);
+  }
   w.start = m.alloc<std::uint32_t>(std::size_t(g.ncells) + 2);
   {
     // The boundary particles' ranks (id order) and their slots in the sorted arrays.
@@ -751,8 +758,8 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     p.bound_rank = m.upload(rank);
     w.bound_slot = m.alloc<std::uint32_t>(std::size_t(std::max(p.n_bound, 1)));
   }
-  m.sort_bytes = sort_temp_bytes(g.ncells);
-  m.sort_temp = m.alloc<unsigned char>(m.sort_bytes);
+  m.sort.temp_bytes = sort_temp_bytes(m.sort, n, g.ncells);
+  m.sort.temp = m.alloc<unsigned char>(m.sort.temp_bytes);
   WT_CUDA(cudaMemset(w.ax, 0, nn * sizeof(float)));
   WT_CUDA(cudaMemset(w.ay, 0, nn * sizeof(float)));
   WT_CUDA(cudaMemset(w.az, 0, nn * sizeof(float)));
@@ -860,7 +867,7 @@ PassExtrema CudaSimulation::interact() {
   Fields from = m.f[par], to = m.f[1 - par];
   launch_begin_step(m.d_ctl, m.d_bounds, m.has_motion, m.faults, s);
   launch_move(m.p, from, m.st, m.mt, m.d_ctl, 0.0, s);
-  launch_sort(m.p, m.g, from, to, m.w, m.sort_temp, m.sort_bytes, s);
+  launch_sort(m.p, m.g, from, to, m.w, m.sort, s);
   launch_body_slots(m.p, m.bd, to, m.d_ctl, true, s);
   launch_pack(m.p, m.g, to, m.w, m.d_ctl, true, s);
   launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, m.mdbc_lanes, true, s);

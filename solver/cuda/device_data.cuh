@@ -42,18 +42,19 @@ struct Fields {
 
 /// Arrays in the current (sorted) order that every step rewrites before reading.
 struct Work {
-  double *x0, *y0, *z0;    ///< position at the step start [m]
-  float *vx0, *vy0, *vz0;  ///< [m/s]
-  float* rho0;             ///< [kg/m^3]
-  float *ax, *ay, *az;     ///< [m/s^2]
-  float* ar;               ///< [kg/(m^3 s)]
-  float4* pos;             ///< (x - origin [m], pressure [Pa]) as floats
-  float4* vel;             ///< (v [m/s], rho [kg/m^3], negative for boundaries)
-  std::uint32_t* key;      ///< cell of each particle before the sort
-  std::uint32_t* cell;     ///< cell of each particle after the sort
-  std::uint32_t* perm;     ///< sorted i <- unsorted perm[i]
-  std::uint32_t* count;    ///< particles per cell (ncells+2 entries; zero between sorts)
-  std::uint32_t* start;    ///< CSR: cell c holds [start[c], start[c+1]); ncells+2 entries
+  double *x0, *y0, *z0;       ///< position at the step start [m]
+  float *vx0, *vy0, *vz0;     ///< [m/s]
+  float* rho0;                ///< [kg/m^3]
+  float *ax, *ay, *az;        ///< [m/s^2]
+  float* ar;                  ///< [kg/(m^3 s)]
+  float4* pos;                ///< (x - origin [m], pressure [Pa]) as floats
+  float4* vel;                ///< (v [m/s], rho [kg/m^3], negative for boundaries)
+  std::uint32_t* key;         ///< cell of each particle before the sort
+  std::uint32_t* cell;        ///< cell of each particle after the sort
+  std::uint32_t* perm;        ///< sorted i <- unsorted perm[i]
+  std::uint32_t* count;       ///< particles per cell (ncells+2 entries; zero between sorts)
+  const std::uint32_t* iota;  ///< 0, 1, ..., n-1 (the radix sort's values; null otherwise)
+  std::uint32_t* start;       ///< CSR: cell c holds [start[c], start[c+1]); ncells+2 entries
   /// [k] the sorted index of the k-th boundary particle (Params::bound_rank), rewritten by
   /// every sort: the mDBC pass runs over this list, not over all particles.
   std::uint32_t* bound_slot;
@@ -215,11 +216,18 @@ void launch_begin_step(Control* ctl, const Bounds* b, bool has_motion, const Fau
                        cudaStream_t s);
 void launch_move(const Params& p, Fields f, Static st, MotionTables mt, const Control* ctl,
                  double frac, cudaStream_t s);
-/// Keys, the cell starts, a stable counting sort, gather from `from` into `to` (sort.cu).
-/// temp: CUB's scratch for the scan, sort_temp_bytes(ncells) bytes.
-void launch_sort(const Params& p, const Grid& g, Fields from, Fields to, Work w, void* temp,
-                 std::size_t temp_bytes, cudaStream_t s);
-std::size_t sort_temp_bytes(std::uint32_t ncells);
+/// How the cell sort runs (CudaOptions::counting_sort) and CUB's scratch for it.
+struct SortPlan {
+  bool counting = true;  ///< the counting sort; false: CUB's radix sort
+  int key_bits = 1;      ///< the radix sort's key bits (cells + the sentinel)
+  void* temp = nullptr;
+  std::size_t temp_bytes = 0;
+};
+/// Keys, the cell starts, a stable sort by cell, gather from `from` into `to` (sort.cu).
+void launch_sort(const Params& p, const Grid& g, Fields from, Fields to, Work w,
+                 const SortPlan& plan, cudaStream_t s);
+/// CUB's scratch bytes for `plan` (its temp and temp_bytes unused).
+std::size_t sort_temp_bytes(const SortPlan& plan, int n, std::uint32_t ncells);
 /// mDBC's ghost-node densities of the boundary particles, `lanes` threads each, from the
 /// packed copies (launch_pack runs first); writes rho and the boundary's packed entries.
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,

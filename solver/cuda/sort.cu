@@ -10,12 +10,16 @@
 //  4. each cell's slots in ascending old index (an insertion sort per cell: a few particles
 //     each), so that the order is that of a stable sort and does not depend on the atomics;
 //  5. gather.
-// Why not a radix sort: CUB's onesweep radix sort of the 2D flume's 80,000 keys over 17 bits
+// CudaOptions::counting_sort = false keeps the radix sort it replaced, for comparison: keys,
+// CUB DeviceRadixSort::SortPairs over the key bits in use, the starts by a binary search per
+// cell, gather; the same order (both are stable sorts by cell), so the same run.
+// Why the counting sort: CUB's onesweep radix sort of the 2D flume's 80,000 keys over 17 bits
 // ran as three passes of ten thread blocks each, 40 of the step's ~250 microseconds (Nsight
 // Compute on an H200, bench/RESULTS.md); the counting sort needs one pass over the particles.
 // Source: the sorted-cell layout of DualSPHysics (Dominguez et al. 2011, CPC 182); the
 // counting sort of particle codes (Green 2010, "Particle Simulation using CUDA", NVIDIA);
 // CUB DeviceScan (Merrill & Garland 2016, single-pass prefix scan with decoupled look-back).
+#include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_scan.cuh>
 
 #include "cuda/device_data.cuh"
@@ -31,7 +35,7 @@ struct KeyArgs {
   bool two_d;
   Fields f;
   std::uint32_t* key;
-  std::uint32_t* count;
+  std::uint32_t* count;  ///< null: no counts (the radix sort)
 };
 
 __global__ void keys_kernel(KeyArgs a) {
@@ -41,7 +45,7 @@ __global__ void keys_kernel(KeyArgs a) {
                               ? a.g.ncells
                               : cell_index(a.g, a.two_d, a.f.x[i], a.f.y[i], a.f.z[i]);
   a.key[i] = k;
-  atomicAdd(&a.count[k], 1u);
+  if (a.count) atomicAdd(&a.count[k], 1u);
 }
 
 struct ScatterArgs {
@@ -95,6 +99,29 @@ __global__ void cell_order_kernel(CellOrderArgs a) {
   }
 }
 
+struct StartArgs {
+  int n;
+  std::uint32_t ncells;  ///< real cells; the sentinel is ncells, start has ncells + 2 entries
+  const std::uint32_t* cell;
+  std::uint32_t* start;
+};
+
+// The radix sort's starts: start[c] = first sorted index whose cell is >= c, for
+// c = 0 .. ncells + 1, one thread per cell, a lower-bound binary search in the sorted cells.
+__global__ void starts_kernel(StartArgs a) {
+  const std::uint32_t c = blockIdx.x * blockDim.x + threadIdx.x;
+  if (c > a.ncells + 1) return;
+  std::uint32_t lo = 0, hi = std::uint32_t(a.n);
+  while (lo < hi) {
+    const std::uint32_t mid = (lo + hi) / 2;
+    if (a.cell[mid] < c)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  a.start[c] = lo;
+}
+
 struct GatherArgs {
   int n;
   Fields from, to;
@@ -128,25 +155,44 @@ int blocks(std::int64_t n, int b) { return int((n + b - 1) / b); }
 
 }  // namespace
 
-std::size_t sort_temp_bytes(std::uint32_t ncells) {
+std::size_t sort_temp_bytes(const SortPlan& plan, int n, std::uint32_t ncells) {
   std::size_t bytes = 0;
-  WT_CUDA(cub::DeviceScan::ExclusiveSum(nullptr, bytes, static_cast<const std::uint32_t*>(nullptr),
-                                        static_cast<std::uint32_t*>(nullptr), int(ncells) + 2));
+  if (plan.counting)
+    WT_CUDA(cub::DeviceScan::ExclusiveSum(nullptr, bytes,
+                                          static_cast<const std::uint32_t*>(nullptr),
+                                          static_cast<std::uint32_t*>(nullptr), int(ncells) + 2));
+  else
+    WT_CUDA(cub::DeviceRadixSort::SortPairs(
+        nullptr, bytes, static_cast<const std::uint32_t*>(nullptr),
+        static_cast<std::uint32_t*>(nullptr), static_cast<const std::uint32_t*>(nullptr),
+        static_cast<std::uint32_t*>(nullptr), n, 0, plan.key_bits));
   return bytes;
 }
 
-void launch_sort(const Params& p, const Grid& g, Fields from, Fields to, Work w, void* temp,
-                 std::size_t temp_bytes, cudaStream_t s) {
+void launch_sort(const Params& p, const Grid& g, Fields from, Fields to, Work w,
+                 const SortPlan& plan, cudaStream_t s) {
   const int n = p.n;
   if (n == 0) return;
-  keys_kernel<<<blocks(n, 256), 256, 0, s>>>(KeyArgs{n, g, p.two_d, from, w.key, w.count});
+  keys_kernel<<<blocks(n, 256), 256, 0, s>>>(
+      KeyArgs{n, g, p.two_d, from, w.key, plan.counting ? w.count : nullptr});
   WT_CUDA_LAUNCH("keys_kernel");
-  // count[ncells + 1] stays 0: start[ncells + 1] = n.
-  WT_CUDA(cub::DeviceScan::ExclusiveSum(temp, temp_bytes, w.count, w.start, int(g.ncells) + 2, s));
-  scatter_kernel<<<blocks(n, 256), 256, 0, s>>>(ScatterArgs{n, w.key, w.start, w.count, w.perm});
-  WT_CUDA_LAUNCH("scatter_kernel");
-  cell_order_kernel<<<blocks(g.ncells, 128), 128, 0, s>>>(CellOrderArgs{g.ncells, w.start, w.perm});
-  WT_CUDA_LAUNCH("cell_order_kernel");
+  std::size_t bytes = plan.temp_bytes;  // CUB takes the size by reference
+  if (plan.counting) {
+    // count[ncells + 1] stays 0: start[ncells + 1] = n.
+    WT_CUDA(
+        cub::DeviceScan::ExclusiveSum(plan.temp, bytes, w.count, w.start, int(g.ncells) + 2, s));
+    scatter_kernel<<<blocks(n, 256), 256, 0, s>>>(ScatterArgs{n, w.key, w.start, w.count, w.perm});
+    WT_CUDA_LAUNCH("scatter_kernel");
+    cell_order_kernel<<<blocks(g.ncells, 128), 128, 0, s>>>(
+        CellOrderArgs{g.ncells, w.start, w.perm});
+    WT_CUDA_LAUNCH("cell_order_kernel");
+  } else {
+    WT_CUDA(cub::DeviceRadixSort::SortPairs(plan.temp, bytes, w.key, w.cell, w.iota, w.perm, n, 0,
+                                            plan.key_bits, s));
+    starts_kernel<<<blocks(std::int64_t(g.ncells) + 2, 256), 256, 0, s>>>(
+        StartArgs{n, g.ncells, w.cell, w.start});
+    WT_CUDA_LAUNCH("starts_kernel");
+  }
   gather_kernel<<<blocks(n, 256), 256, 0, s>>>(
       GatherArgs{n, from, to, w.perm, w.key, w.cell, p.bound_rank, w.bound_slot});
   WT_CUDA_LAUNCH("gather_kernel");

@@ -265,44 +265,65 @@ void expect_same_state(const CudaSimulation& a, const CudaSimulation& b) {
 // across cells (random velocities of up to 2 m/s), the order of the next sort is that of a
 // stable sort of the previous order by cell index (the CPU's CellGrid, which the device uses
 // by default). CudaSimulation::interact() sorts the current positions (a tank: nothing moves
-// before the sort).
+// before the sort). Both sorts: the counting sort and CUB's radix sort
+// (CudaOptions::counting_sort).
 TEST(CpuVsGpu, CellSortIsAStableSortByCell) {
   WT_REQUIRE_CUDA();
-  for (bool two_d : {true, false}) {
-    Case c = random_block(two_d, BoundaryMethod::dbc, two_d ? 31u : 32u);
-    std::mt19937 rng(two_d ? 5u : 6u);
-    std::uniform_real_distribution<double> vel(-2.0, 2.0);
-    for (std::size_t i = 0; i < c.particles.size(); ++i) {
-      if (c.particles.kind[i] != ParticleKind::fluid) continue;
-      for (int a = 0; a < 3; ++a)
-        if (!(two_d && a == 1)) c.particles.velocity[i][std::size_t(a)] = double(float(vel(rng)));
+  for (bool counting : {true, false})
+    for (bool two_d : {true, false}) {
+      Case c = random_block(two_d, BoundaryMethod::dbc, two_d ? 31u : 32u);
+      std::mt19937 rng(two_d ? 5u : 6u);
+      std::uniform_real_distribution<double> vel(-2.0, 2.0);
+      for (std::size_t i = 0; i < c.particles.size(); ++i) {
+        if (c.particles.kind[i] != ParticleKind::fluid) continue;
+        for (int a = 0; a < 3; ++a)
+          if (!(two_d && a == 1)) c.particles.velocity[i][std::size_t(a)] = double(float(vel(rng)));
+      }
+      const CellGrid grid = Simulation(c, SimulationOptions{1}).cells().grid;
+      CudaOptions o;
+      o.counting_sort = counting;
+      CudaSimulation g(c, o);
+      g.advance(3);
+      const ParticleState before = g.state();
+      g.interact();
+      const ParticleState after = g.state();
+      ASSERT_EQ(after.size(), before.size());
+      std::vector<std::uint32_t> key(before.size());
+      for (std::size_t i = 0; i < before.size(); ++i)
+        key[i] = grid.index(grid.coords(before.x[i], before.y[i], before.z[i]));
+      std::vector<std::size_t> order(before.size());
+      std::iota(order.begin(), order.end(), std::size_t(0));
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+      std::size_t moved = 0, wrong = 0;
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        moved += order[k] != k ? 1 : 0;
+        wrong += after.id[k] != before.id[order[k]] ? 1 : 0;
+      }
+      std::printf(
+          "[cpu-vs-gpu] %s sort %s: %zu particles, %zu out of the previous order, %zu "
+          "differ from the stable sort\n",
+          counting ? "counting" : "radix", two_d ? "2D" : "3D", order.size(), moved, wrong);
+      EXPECT_GT(moved, std::size_t(20));  // the sort had something to do
+      EXPECT_EQ(wrong, std::size_t(0));
     }
-    const CellGrid grid = Simulation(c, SimulationOptions{1}).cells().grid;
-    CudaSimulation g(c);
-    g.advance(3);
-    const ParticleState before = g.state();
-    g.interact();
-    const ParticleState after = g.state();
-    ASSERT_EQ(after.size(), before.size());
-    std::vector<std::uint32_t> key(before.size());
-    for (std::size_t i = 0; i < before.size(); ++i)
-      key[i] = grid.index(grid.coords(before.x[i], before.y[i], before.z[i]));
-    std::vector<std::size_t> order(before.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-    std::size_t moved = 0, wrong = 0;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      moved += order[k] != k ? 1 : 0;
-      wrong += after.id[k] != before.id[order[k]] ? 1 : 0;
-    }
-    std::printf(
-        "[cpu-vs-gpu] cell sort %s: %zu particles, %zu out of the previous order, %zu "
-        "differ from the stable sort\n",
-        two_d ? "2D" : "3D", order.size(), moved, wrong);
-    EXPECT_GT(moved, std::size_t(20));  // the sort had something to do
-    EXPECT_EQ(wrong, std::size_t(0));
-  }
+}
+
+// The counting sort and CUB's radix sort give the same order, so the same run to the last bit:
+// the flume with its piston and mDBC, 40 steps.
+TEST(CpuVsGpu, CountingAndRadixSortsGiveTheSameRun) {
+  WT_REQUIRE_CUDA();
+  FlumeSpec f;
+  f.dp = 0.02;
+  f.boundary = BoundaryMethod::mdbc;
+  const Case c = make_flume_case(f);
+  CudaOptions radix;
+  radix.counting_sort = false;
+  CudaSimulation a(c), b(c, radix);
+  a.advance(40);
+  b.advance(40);
+  EXPECT_NEAR(a.time(), b.time(), 0.0);
+  expect_same_state(a, b);
 }
 
 TEST(CpuVsGpu, GraphReplayIsThePlainLaunchSequence) {

@@ -61,6 +61,11 @@ struct CudaOptions {
   /// (the same neighbours, the same sums; on random particles 43 % fewer candidates in 3D,
   /// 24 % in 2D, with no neighbour missed: a host emulation against brute force).
   bool trim_ranges = true;
+  /// The cell sort as a stable counting sort (cuda/sort.cu: atomic counts per cell, a scan
+  /// that is the start array, scatter, each cell's slots in ascending old index); false:
+  /// CUB's radix sort over the key bits in use, as before 2026-12-13's sixth session. Both give
+  /// the same order, so the same run; kept to compare them (bench_solver_gpu --phases).
+  bool counting_sort = true;
   /// Floating bodies (<floatings>) on the device (cuda/bodies.cu), with their mooring lines
   /// (<moorings>: the CPU's line model on the host, stepped by a host node of the step's
   /// graph, cuda/moorings.cuh). On by default since the body tests (GpuBodies.*) passed on an
