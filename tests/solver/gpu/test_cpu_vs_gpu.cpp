@@ -258,6 +258,20 @@ void expect_same_state(const CudaSimulation& a, const CudaSimulation& b) {
   }
   EXPECT_NEAR(dmax, 0.0, 0.0);
 }
+
+/// The flume at dp 0.02 (boundary method bnd) for 40 steps with the default options and with
+/// `other`: the same time and state to the last bit.
+void expect_same_run(BoundaryMethod bnd, const CudaOptions& other) {
+  FlumeSpec f;
+  f.dp = 0.02;
+  f.boundary = bnd;
+  const Case c = make_flume_case(f);
+  CudaSimulation a(c), b(c, other);
+  a.advance(40);
+  b.advance(40);
+  EXPECT_NEAR(a.time(), b.time(), 0.0);
+  expect_same_state(a, b);
+}
 }  // namespace
 
 // The device's cell sort (sort.cu: a counting sort with atomics, each cell's slots then put in
@@ -313,31 +327,16 @@ TEST(CpuVsGpu, CellSortIsAStableSortByCell) {
 // the flume with its piston and mDBC, 40 steps.
 TEST(CpuVsGpu, CountingAndRadixSortsGiveTheSameRun) {
   WT_REQUIRE_CUDA();
-  FlumeSpec f;
-  f.dp = 0.02;
-  f.boundary = BoundaryMethod::mdbc;
-  const Case c = make_flume_case(f);
   CudaOptions radix;
   radix.counting_sort = false;
-  CudaSimulation a(c), b(c, radix);
-  a.advance(40);
-  b.advance(40);
-  EXPECT_NEAR(a.time(), b.time(), 0.0);
-  expect_same_state(a, b);
+  expect_same_run(BoundaryMethod::mdbc, radix);
 }
 
 TEST(CpuVsGpu, GraphReplayIsThePlainLaunchSequence) {
   WT_REQUIRE_CUDA();
-  FlumeSpec f;
-  f.dp = 0.02;
-  const Case c = make_flume_case(f);
   CudaOptions plain;
   plain.use_graph = false;
-  CudaSimulation a(c), b(c, plain);
-  a.advance(40);
-  b.advance(40);
-  EXPECT_NEAR(a.time(), b.time(), 0.0);
-  expect_same_state(a, b);
+  expect_same_run(BoundaryMethod::dbc, plain);
 }
 
 TEST(CpuVsGpu, ParticleLeavingTheDomainIsExcluded) {
