@@ -231,8 +231,11 @@ __global__ void mdbc_kernel(MdbcArgs a) {
     const double mf = a.p.massfluid;
     for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
       for (std::uint32_t j = b + lane; j < e; j += std::uint32_t(lanes)) {
+        // A boundary neighbour (negative packed density) is skipped. Other groups rewrite
+        // boundary entries during this pass, but only from one negative value to another,
+        // so the test cannot change; fluid entries, the only ones read further, stay put.
         const float rhoj = __ldg(&a.w.vel[j].w);
-        if (rhoj < 0.f) continue;  // a boundary neighbour (negative packed density)
+        if (rhoj < 0.f) continue;
         const float4 pj = __ldg(&a.w.pos[j]);
         const double rx = gx - double(pj.x), rz = gz - double(pj.z);
         const double ry = D == 3 ? gy - (double(pj.y) + double(sy)) : 0.0;
@@ -303,8 +306,7 @@ void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* 
 #ifndef WT_FAST_PAIRS
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,
                  int lanes, bool force, cudaStream_t s) {
-  if (!p.mdbc || p.n == 0) return;
-  if (p.n_bound == 0) return;
+  if (!p.mdbc || p.n_bound == 0) return;
   const MdbcArgs args{p, g, f, w, st, ctl, lanes, force};
   const int grid = int((std::int64_t(p.n_bound) * lanes + 127) / 128);
   if (p.two_d) {
