@@ -14,13 +14,14 @@
 //  - any case file (--case FILE.xml, e.g. bench/cases/flume3d_seed_nofloat_dp0.002.xml, the
 //    seed's 3D 20 cm flume without its floating sphere), for --steps steps; with --phases N,
 //    instead, the GPU time per step of each operator group over N ungraphed steps
-//    (CudaSimulation::profile_phases) against the graphed step time.
+//    (CudaSimulation::profile_phases) against the graphed step time, for the default options
+//    and one option changed at a time (--variants NAME,NAME: some of them only).
 // Each variant is a CudaOptions set (lanes per particle, exact or fast-math pair loop, cell
 // reach, block size, CUDA Graph); the default options are timed twice (first and last) so
 // that the run's own spread is in the output.
 // Usage: bench_solver_gpu [--quick] [--cpu-threads N] [--skip-3d-full] [--skip-3d]
 //          [--flume2d FILE.xml] [--case FILE.xml] [--steps N] [--warmup N] [--case-only]
-//          [--phases N]
+//          [--phases N [--variants NAME,NAME]]
 // Prints one line per measurement and a JSON line per case ("json: {...}").
 #include <algorithm>
 #include <chrono>
@@ -30,6 +31,7 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "wavetank/solver/case/read_case.hpp"
 #include "wavetank/solver/case_builder.hpp"
@@ -334,19 +336,39 @@ int main(int argc, char** argv) {
       const int phase_steps = std::atoi(arg_after(argc, argv, "--phases", "0").c_str());
       if (phase_steps > 0) {
         // Where a step's time goes: ungraphed, an event per operator group; then the graphed
-        // step time of the same simulation. The default options, then CUB's radix sort instead
-        // of the counting sort (CudaOptions::counting_sort), and other numbers of threads per
-        // boundary particle in mDBC (CudaOptions::mdbc_lanes; automatic: 16 on the 2D flume).
-        CudaOptions eight, thirty_two, radix;
-        eight.mdbc_lanes = 8;
-        thirty_two.mdbc_lanes = 32;
-        radix.counting_sort = false;
-        for (const auto& [label, opts] :
-             {std::pair<const char*, CudaOptions>{"default", CudaOptions{}},
-              std::pair<const char*, CudaOptions>{"radix sort", radix},
-              std::pair<const char*, CudaOptions>{"mdbc_lanes 8", eight},
-              std::pair<const char*, CudaOptions>{"mdbc_lanes 32", thirty_two}})
-          phase_table(c, label, opts, case_warmup, phase_steps);
+        // step time of the same simulation. The default options, then one option changed at a
+        // time: CUB's radix sort instead of the counting sort (CudaOptions::counting_sort),
+        // other numbers of threads per boundary particle in mDBC (CudaOptions::mdbc_lanes;
+        // automatic: 8 on the 2D flume, 1 on the 3D) and per gauge point
+        // (CudaOptions::gauge_lanes; automatic: 32). --variants NAME,NAME picks some of them
+        // (the 3D flume's set-up takes seconds each).
+        std::vector<std::pair<std::string, CudaOptions>> variants{{"default", CudaOptions{}}};
+        auto with = [&](const char* label, auto set) {
+          CudaOptions o;
+          set(o);
+          variants.emplace_back(label, o);
+        };
+        with("radix sort", [](CudaOptions& o) { o.counting_sort = false; });
+        with("mdbc_lanes 2", [](CudaOptions& o) { o.mdbc_lanes = 2; });
+        with("mdbc_lanes 4", [](CudaOptions& o) { o.mdbc_lanes = 4; });
+        with("mdbc_lanes 8", [](CudaOptions& o) { o.mdbc_lanes = 8; });
+        with("mdbc_lanes 16", [](CudaOptions& o) { o.mdbc_lanes = 16; });
+        with("gauge_lanes 8", [](CudaOptions& o) { o.gauge_lanes = 8; });
+        with("gauge_lanes 16", [](CudaOptions& o) { o.gauge_lanes = 16; });
+        const std::string picked = arg_after(argc, argv, "--variants", "");
+        for (std::size_t b = 0; !picked.empty() && b <= picked.size();) {
+          const std::size_t e = std::min(picked.find(',', b), picked.size());
+          const std::string name = picked.substr(b, e - b);
+          if (std::none_of(variants.begin(), variants.end(),
+                           [&](const auto& v) { return v.first == name; }))
+            throw std::invalid_argument("--variants: no variant named '" + name + "'");
+          b = e + 1;
+        }
+        for (const auto& [label, opts] : variants) {
+          if (!picked.empty() && ("," + picked + ",").find("," + label + ",") == std::string::npos)
+            continue;
+          phase_table(c, label.c_str(), opts, case_warmup, phase_steps);
+        }
         return 0;
       }
       sweep("case", c, case_warmup, case_steps, vc, quick ? 1 : sizeof vc / sizeof vc[0]);

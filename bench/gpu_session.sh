@@ -3,6 +3,7 @@
 # then, each under the time left of a fixed budget, the steps named on the command line:
 #   bench   bench_solver_gpu --quick (2D flume from data/flume2d at dp 0.002 and the 3D
 #           extrusions; lanes x exact/fast-math sweep)
+#   phases3d  the phase table of the 3D flume (bench_solver_gpu --phases --variants)
 #   case3d  bench_solver_gpu --case-only --case bench/cases/flume3d_seed_nofloat_dp0.002.xml
 #   tests   the gpu test binary (CPU-vs-GPU comparisons)
 #   wavec5  wavetank run data/flume2d/flume2d_waveC_dp0.005.xml --device cuda --tmax 12
@@ -112,6 +113,15 @@ for step in "$@"; do
       --flume2d data/flume2d/flume2d_waveC_dp0.002.xml >"$OUT/bench.log" 2>&1
     echo "rc=$?" >>"$OUT/bench.log"
     grep -v '^json' "$OUT/bench.log" | tee -a "$S"
+    ;;
+  phases3d)
+    # The phase table of the 3D flume (PHASES3D_VARIANTS: default and CUB's radix sort),
+    # few steps: a step takes about 100 ms and each variant's set-up several seconds.
+    timeout "$(limit 200)" $B/bench/bench_solver_gpu --case-only --phases ${PHASES3D_STEPS:-10} \
+      --warmup 3 --variants "${PHASES3D_VARIANTS:-default,radix sort,mdbc_lanes 2}" \
+      --case bench/cases/flume3d_seed_nofloat_dp0.002.xml >"$OUT/phases3d.log" 2>&1
+    echo "rc=$?" >>"$OUT/phases3d.log"
+    grep -v '^json' "$OUT/phases3d.log" | tee -a "$S"
     ;;
   case3d)
     timeout "$(limit 150)" $B/bench/bench_solver_gpu --case-only --steps 20 --warmup 3 \

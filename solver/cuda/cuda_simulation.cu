@@ -584,6 +584,9 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
                                   (options.mdbc_lanes & (options.mdbc_lanes - 1)) != 0))
     throw std::invalid_argument(
         "CUDA backend: mdbc_lanes must be 0 (automatic) or a power of two up to 32");
+  if (options.gauge_lanes != 0 && options.gauge_lanes != 4 && options.gauge_lanes != 8 &&
+      options.gauge_lanes != 16 && options.gauge_lanes != 32)
+    throw std::invalid_argument("CUDA backend: gauge_lanes must be 0 (automatic), 4, 8, 16 or 32");
   if (options.block_size < 32 || options.block_size > 1024 || options.block_size % 32 != 0)
     throw std::invalid_argument("CUDA backend: block_size must be a multiple of 32 in [32, 1024]");
   WT_CUDA(cudaSetDevice(options.device));
@@ -607,13 +610,15 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     while (m.lanes < 8 && std::int64_t(n) * m.lanes < (std::int64_t(1) << 18)) m.lanes *= 2;
   }
   // mDBC: the same rule over the boundary particles alone (one thread each would leave the
-  // device idle on the 2D flume's ~10,000), at most 16.
+  // device idle on the 2D flume's ~10,000), for about 2^17 threads, at most 8: on an H100
+  // 8 lanes took 18.8 us a pass on the 2D flume against 23.9 with 16 and 31.4 with 32
+  // (bench/RESULTS.md, seventh session).
   m.mdbc_lanes = options.mdbc_lanes;
   if (m.mdbc_lanes == 0) {
     std::int64_t nb = 0;
     for (int i = 0; i < n; ++i) nb += s.kind[std::size_t(i)] != ParticleKind::fluid ? 1 : 0;
     m.mdbc_lanes = 1;
-    while (m.mdbc_lanes < 16 && nb * m.mdbc_lanes < (std::int64_t(1) << 18)) m.mdbc_lanes *= 2;
+    while (m.mdbc_lanes < 8 && nb * m.mdbc_lanes < (std::int64_t(1) << 17)) m.mdbc_lanes *= 2;
   }
   p.two_d = c.two_d;
   p.mdbc = pr.boundary == BoundaryMethod::mdbc;
@@ -982,6 +987,7 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
   gs.n = int(gauges.size());
   gs.n_points = int(points.size() / 3);
   gs.n_maxz = n_maxz;
+  gs.lanes = m.o.gauge_lanes == 0 ? 32 : m.o.gauge_lanes;
   gs.type = up(type);
   gs.first = up(first);
   gs.points = up(points);
@@ -1050,6 +1056,7 @@ std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) co
   Gauges gs{};
   gs.n = np;
   gs.n_points = np;
+  gs.lanes = 32;
   gs.type = up(type);
   gs.first = up(first);
   gs.points = up(pts);

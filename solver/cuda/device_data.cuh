@@ -207,6 +207,7 @@ struct Gauges {
   const double* limit;       ///< [g] swl mass threshold [kg]; maxz: squared radius [m^2]
   const double* line;        ///< [g][3]: step of the line in z, point0 z, point2 z [m]
   int n_maxz;                ///< gauges of type maxz
+  int lanes;                 ///< threads per point in the sums (4, 8, 16 or 32)
 };
 
 // Kernel drivers (one argument struct each; all asynchronous on `stream`).

@@ -46,17 +46,16 @@ __global__ void gauge_reset_kernel(GaugeArgs a) {
   a.gs.zmax[k] = ordered(a.gs.line[3 * k + 1]);
 }
 
-// kSumLanes threads per point, each summing every kSumLanes-th candidate of each range; the
+// L threads per point (Gauges::lanes), each summing every L-th candidate of each range; the
 // group's sums added by warp shuffles. One thread per point (a few hundred on the 2D flume)
-// left the pass latency-bound: it took a quarter of the 2D flume's step on an H100.
-constexpr int kSumLanes = 8;
-
-template <int D, class Kernel>
+// left the pass latency-bound: it took a quarter of the 2D flume's step on an H100; with 8
+// the 2D flume's 1,081 points still made only two warps per SM (24 us of a 219 us step).
+template <int D, class Kernel, int L>
 __global__ void gauge_sums_kernel(GaugeArgs a) {
   if (!a.force && !a.ctl->active) return;  // uniform over the grid
   const int t = blockIdx.x * blockDim.x + threadIdx.x;
-  const int q = t / kSumLanes;
-  const std::uint32_t lane = std::uint32_t(t % kSumLanes);
+  const int q = t / L;
+  const std::uint32_t lane = std::uint32_t(t % L);
   double sw = 0.0, su = 0.0, sv = 0.0, sz = 0.0;
   if (q < a.gs.n_points) {
     const Kernel kernel(a.p.h);
@@ -64,7 +63,7 @@ __global__ void gauge_sums_kernel(GaugeArgs a) {
     const double m = a.p.massfluid;
     const CellCoords cc = cell_coords(a.g, a.p.two_d, px, py, pz);
     for_each_range(a.g, a.w.start, cc, [&](std::uint32_t b, std::uint32_t e, float sy) {
-      for (std::uint32_t j = b + lane; j < e; j += kSumLanes) {
+      for (std::uint32_t j = b + lane; j < e; j += L) {
         if (a.f.kind[j] != kFluid) continue;
         const double dx = px - a.f.x[j], dz = pz - a.f.z[j];
         const double dy = D == 2 ? 0.0 : py - (a.f.y[j] + double(sy));
@@ -78,7 +77,7 @@ __global__ void gauge_sums_kernel(GaugeArgs a) {
       }
     });
   }
-  for (int o = kSumLanes / 2; o > 0; o >>= 1) {
+  for (int o = L / 2; o > 0; o >>= 1) {
     sw += __shfl_xor_sync(0xffffffffu, sw, o);
     su += __shfl_xor_sync(0xffffffffu, su, o);
     sv += __shfl_xor_sync(0xffffffffu, sv, o);
@@ -166,6 +165,22 @@ __global__ void gauge_finish_kernel(GaugeArgs a) {
   if (a.update_peak && peak_candidate > a.gs.peak[k]) a.gs.peak[k] = peak_candidate;
 }
 
+template <int L>
+void launch_sums(const GaugeArgs& a, cudaStream_t s) {
+  const int gr = blocks(a.gs.n_points * L, 64);
+  if (a.p.two_d) {
+    if (a.p.wendland)
+      gauge_sums_kernel<2, physics::WendlandC2<2, double>, L><<<gr, 64, 0, s>>>(a);
+    else
+      gauge_sums_kernel<2, physics::CubicSpline<2, double>, L><<<gr, 64, 0, s>>>(a);
+  } else {
+    if (a.p.wendland)
+      gauge_sums_kernel<3, physics::WendlandC2<3, double>, L><<<gr, 64, 0, s>>>(a);
+    else
+      gauge_sums_kernel<3, physics::CubicSpline<3, double>, L><<<gr, 64, 0, s>>>(a);
+  }
+}
+
 }  // namespace
 
 void launch_gauges(const Params& p, const Grid& g, Fields f, Work w, Gauges gs, const Control* ctl,
@@ -175,17 +190,19 @@ void launch_gauges(const Params& p, const Grid& g, Fields f, Work w, Gauges gs, 
   gauge_reset_kernel<<<blocks(gs.n, 64), 64, 0, s>>>(a);
   WT_CUDA_LAUNCH("gauge_reset_kernel");
   if (gs.n_points > 0) {
-    const int gr = blocks(gs.n_points * kSumLanes, 64);
-    if (p.two_d) {
-      if (p.wendland)
-        gauge_sums_kernel<2, physics::WendlandC2<2, double>><<<gr, 64, 0, s>>>(a);
-      else
-        gauge_sums_kernel<2, physics::CubicSpline<2, double>><<<gr, 64, 0, s>>>(a);
-    } else {
-      if (p.wendland)
-        gauge_sums_kernel<3, physics::WendlandC2<3, double>><<<gr, 64, 0, s>>>(a);
-      else
-        gauge_sums_kernel<3, physics::CubicSpline<3, double>><<<gr, 64, 0, s>>>(a);
+    switch (gs.lanes) {
+      case 4:
+        launch_sums<4>(a, s);
+        break;
+      case 8:
+        launch_sums<8>(a, s);
+        break;
+      case 16:
+        launch_sums<16>(a, s);
+        break;
+      default:
+        launch_sums<32>(a, s);
+        break;
     }
     WT_CUDA_LAUNCH("gauge_sums_kernel");
   }

@@ -50,9 +50,11 @@ struct CudaOptions {
   /// 2D flume, 1 from 262k particles on).
   int lanes = 0;
   /// Threads per boundary particle in the mDBC ghost-node pass (power of two <= 32); 0:
-  /// automatic (the lanes rule over the boundary particles alone: about 2^18 threads, at
-  /// most 16: 16 for the 2D flume's ~10,000, 1 for the 3D flume's 750,000).
+  /// automatic (the lanes rule over the boundary particles alone: about 2^17 threads, at
+  /// most 8: 8 for the 2D flume's ~10,000, 1 for the 3D flume's 750,000).
   int mdbc_lanes = 0;
+  /// Threads per gauge point in the gauges' kernel sums (4, 8, 16 or 32); 0: automatic (32).
+  int gauge_lanes = 0;
   /// The interaction pass compiled with --use_fast_math (approximate division and square
   /// root in the pair loop, as DualSPHysics builds its GPU code); false: IEEE float division
   /// and square root.
