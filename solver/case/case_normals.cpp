@@ -1,8 +1,12 @@
 // Boundary normals for mDBC: GenCase's <normals> (the vector from each boundary particle to
 // the nearest point of the geometry saved by <shapeout>) and DualSPHysics's <initialize>
 // boundnormal_set / boundnormal_plane / boundnormal_sphere (JSphInitialize: the vector from the
-// particle to its orthogonal projection on the plane or sphere). A normal is the vector from
-// the particle to the boundary limit [m]; the ghost node is at twice that distance.
+// particle to its orthogonal projection on the plane or sphere). Both give the vector from the
+// particle to the boundary limit [m] (maxdisth and distanceh bound that distance); the case
+// keeps twice it, the vector to the ghost node x_g = x_b + n (the boundary point mirrored
+// through the limit, English et al. 2022), as DualSPHysics does once all normals are
+// loaded (JSph::ConfigBoundNormals: "normals to point from boundary particle to ghost node
+// (full distance)", boundnormal *= 2).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -207,6 +211,9 @@ void compute_normals(ReaderContext& ctx, const Geometry& g, pugi::xml_node norma
                      pugi::xml_node initialize) {
   if (normals) geometry_normals(ctx, g, normals);
   if (initialize) initialize_normals(ctx, initialize);
+  // From the vectors to the boundary limit to the vectors to the ghost nodes (see the file
+  // comment): without this the ghost node of every layer of a wall sits on the limit itself.
+  for (Vec3& n : ctx.out.particles.normal) n = mul(n, 2.0);
 }
 
 }  // namespace wavetank::solver::detail

@@ -117,6 +117,14 @@ void read_parameters(ReaderContext& ctx, pugi::xml_node n) {
         p.boundary = BoundaryMethod::mdbc;
       else
         bad("expected 1 (DBC) or 2 (mDBC)");
+    } else if (key == "MDBCCorrector") {
+      const int v = code();
+      if (v != 0 && v != 1) bad("expected 0 (mDBC before the predictor only) or 1 (both stages)");
+      p.mdbc_corrector = v == 1;
+    } else if (key == "SlipMode") {
+      const int v = code();
+      if (v == 2 || v == 3) bad("no-slip (2) and free-slip (3) mDBC are not implemented (use 1)");
+      if (v != 1) bad("expected 1 (DBC velocity 0)");
     } else if (key == "StepAlgorithm") {
       const int v = code();
       if (v == 2)

@@ -129,8 +129,11 @@ void mdbc_pass(ParticleState& s, const CellList& cl, const Kernel& kernel, doubl
 
 }  // namespace
 
-void Simulation::boundary_state(const StepContext& /*ctx*/) {
+void Simulation::boundary_state(const StepContext& ctx) {
   if (case_.parameters.boundary != BoundaryMethod::mdbc) return;
+  // DualSPHysics's MDBCCorrector (default off): the corrector's pass reads the boundary
+  // densities of the predictor's ghost nodes (JSphCpuSingle::MdbcBoundCorrection).
+  if (ctx.stage == Stage::corrector && !case_.parameters.mdbc_corrector) return;
   const CellList& cl = cells();
   const double h = case_.constants.h;
   const double mf = case_.constants.massfluid, rho0 = case_.constants.rho0;

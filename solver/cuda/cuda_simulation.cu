@@ -162,7 +162,7 @@ struct CudaSimulation::Impl {
     mark("predictor, bodies, move", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (2)", s);
-    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3.
+    if (p.mdbc_corrector) launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3.
     mark("mdbc (2)", s);
     interact(to, 1, false, s);  // 4. corrector pass
     mark("interaction (2)", s);
@@ -622,6 +622,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   }
   p.two_d = c.two_d;
   p.mdbc = pr.boundary == BoundaryMethod::mdbc;
+  p.mdbc_corrector = pr.mdbc_corrector;
   p.wendland = pr.kernel == KernelType::wendland;
   p.h = k.h;
   p.support2 = 4.0 * k.h * k.h;

@@ -143,6 +143,7 @@ struct Params {
   int n;  ///< particles (excluded ones included, at the end after the sort)
   bool two_d;
   bool mdbc;
+  bool mdbc_corrector;  ///< mDBC before the corrector's pass too (MDBCCorrector)
   bool wendland;
   double h;         ///< [m]
   double support2;  ///< (2h)^2 [m^2]

@@ -187,8 +187,10 @@ void launch_gauges(const Params& p, const Grid& g, Fields f, Work w, Gauges gs, 
                    bool force, bool update_peak, cudaStream_t s) {
   if (gs.n == 0) return;
   const GaugeArgs a{p, g, f, w, gs, ctl, force, update_peak};
-  gauge_reset_kernel<<<blocks(gs.n, 64), 64, 0, s>>>(a);
-  WT_CUDA_LAUNCH("gauge_reset_kernel");
+  if (gs.n_maxz > 0) {  // the maxz gauges' reduction start (the others do not read it)
+    gauge_reset_kernel<<<blocks(gs.n, 64), 64, 0, s>>>(a);
+    WT_CUDA_LAUNCH("gauge_reset_kernel");
+  }
   if (gs.n_points > 0) {
     switch (gs.lanes) {
       case 4:

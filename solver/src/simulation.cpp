@@ -141,7 +141,7 @@ double Simulation::step() {
   floating_bodies(pre);  // 5. body forces -> bodies at t + dt/2 -> their particles
   const StepContext cor{t_ + 0.5 * dt, dt, Stage::corrector};
   move_boundaries(cor);                  // 1. imposed boundaries at t + dt/2
-  boundary_state(cor);                   // 3.
+  boundary_state(cor);                   // 3. (only with MDBCCorrector 1)
   const PassExtrema ec = interact(cor);  // 4.
   if (!std::isfinite(ec.ace_max) || !std::isfinite(ec.visc_dt_max)) {
     restore_step_start();

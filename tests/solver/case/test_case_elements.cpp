@@ -144,12 +144,12 @@ TEST(CaseElements, BoundNormalPlaneWithAutoPoint) {
       <normal x="1" y="0" z="0" /><maxdisth v="0" /></boundnormal_plane></initialize>)";
   const Case c = t.read();
   // The plane lies dp/2 beyond the piston's outermost column (x = 0): x = 0.05 m. Each piston
-  // particle's normal points to it.
+  // particle's normal points through it to the ghost node, twice the distance beyond.
   std::size_t n = 0;
   for (std::size_t i = 0; i < c.particles.size(); ++i) {
     if (c.particles.kind[i] != ParticleKind::moving) continue;
     ++n;
-    EXPECT_NEAR(c.particles.normal[i][0], 0.05 - c.particles.position[i][0], 1e-12);
+    EXPECT_NEAR(c.particles.normal[i][0], 2.0 * (0.05 - c.particles.position[i][0]), 1e-12);
     EXPECT_NEAR(c.particles.normal[i][2], 0.0, 1e-15);
   }
   EXPECT_EQ(n, 30u);
@@ -175,7 +175,7 @@ TEST(CaseElements, BoundNormalSphere) {
     if (r == 0) {
       EXPECT_NEAR(len, 0.0, 1e-15);  // the centre has no direction
     } else {
-      EXPECT_NEAR(len, 0.35 - r, 1e-12);  // to the surface, radially
+      EXPECT_NEAR(len, 2.0 * (0.35 - r), 1e-12);  // to the ghost node: twice to the surface
     }
   }
 }
@@ -203,7 +203,7 @@ TEST(CaseElements, NormalsFromSavedShapes) {
     const Vec3& p = c.particles.position[i];
     if (p[0] < 0.25 || p[0] > 1.75) continue;
     ++n;
-    EXPECT_NEAR(c.particles.normal[i][2], 0.05 - p[2], 1e-12);
+    EXPECT_NEAR(c.particles.normal[i][2], 2.0 * (0.05 - p[2]), 1e-12);  // to the ghost node
     EXPECT_NEAR(c.particles.normal[i][0], 0.0, 1e-12);
   }
   EXPECT_GT(n, 0u);
@@ -222,11 +222,14 @@ TEST(CaseElements, ParametersMapToEnums) {
       <parameter key="TimeOut" value="0.05" /><parameter key="PartsOutMax" value="0.5" />
       <parameter key="RhopOutMin" value="600" /><parameter key="RhopOutMax" value="1400" />
       <parameter key="#Shifting" value="3" /><parameter key="YPeriodicIncZ" value="0.0" />
+      <parameter key="MDBCCorrector" value="1" /><parameter key="SlipMode" value="1" />
       <simulationdomain><posmin x="default - 0.5" y="default" z="-2" />
       <posmax x="default + 10%" y="default" z="default + 50%" /></simulationdomain>)";
   const Case c = t.read();
   const Parameters& p = c.parameters;
   EXPECT_EQ(p.boundary, BoundaryMethod::mdbc);
+  EXPECT_TRUE(p.mdbc_corrector);
+  EXPECT_FALSE(tank().read().parameters.mdbc_corrector) << "DualSPHysics's default: 0";
   EXPECT_EQ(p.step, StepAlgorithm::symplectic);
   EXPECT_EQ(p.kernel, KernelType::cubic_spline);
   EXPECT_EQ(p.density_dt, DensityDiffusion::fourtakas_full);

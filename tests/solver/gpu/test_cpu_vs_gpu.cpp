@@ -92,11 +92,14 @@ auto fluid_only(const ParticleState& s, std::size_t i, std::array<double, 3> v) 
   return s.kind[i] == ParticleKind::fluid ? v : std::array<double, 3>{0.0, 0.0, 0.0};
 }
 
-void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes, bool fast) {
+void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes, bool fast,
+                      bool mdbc_corrector = false) {
   // The fast-math runs also use the trimmed candidate ranges: the variant predicted fastest.
-  const Case c = random_block(two_d, bnd, seed);
+  Case c = random_block(two_d, bnd, seed);
+  c.parameters.mdbc_corrector = mdbc_corrector;  // MDBCCorrector 1: mDBC in both stages
   SCOPED_TRACE(std::string(two_d ? "2D" : "3D") + (bnd == BoundaryMethod::mdbc ? " mDBC" : " DBC") +
-               " lanes " + std::to_string(lanes) + (fast ? " fast-math trimmed" : " exact"));
+               (mdbc_corrector ? " (both stages)" : "") + " lanes " + std::to_string(lanes) +
+               (fast ? " fast-math trimmed" : " exact"));
   CudaOptions opt;
   opt.lanes = lanes;
   opt.fast_math = fast;
@@ -156,6 +159,8 @@ TEST(CpuVsGpu, OneStepOfARandomBlock) {
       compare_one_step(false, BoundaryMethod::dbc, 13, lanes, fast);
       compare_one_step(false, BoundaryMethod::mdbc, 14, lanes, fast);
     }
+  compare_one_step(true, BoundaryMethod::mdbc, 15, 8, true, true);
+  compare_one_step(false, BoundaryMethod::mdbc, 16, 8, true, true);
 }
 
 // The trimmed candidate ranges (CudaOptions::trim_ranges) drop only candidates outside the
@@ -469,21 +474,26 @@ TEST(CpuVsGpu, GaugesMatchTheCpuGauges) {
   mz.dist_limit = 0.02;
   gauges.push_back(mz);
   Simulation cpu(c, SimulationOptions{4});
-  CudaSimulation gpu(c);
-  gpu.set_gauges(gauges);
   cpu.step();
-  gpu.step();
-  gpu.measure_gauges();
-  const auto r = gpu.readings();
-  ASSERT_EQ(r.size(), gauges.size());
-  for (std::size_t k = 0; k < 5; ++k) {
-    const Vec3 e = measure_swl(cpu, gauges[k]);
-    EXPECT_NEAR(r[k].value[2], e[2], 1e-6) << "swl gauge " << k;
+  for (int lanes : {4, 8, 16, 32}) {  // threads per gauge point (CudaOptions::gauge_lanes)
+    SCOPED_TRACE("gauge_lanes " + std::to_string(lanes));
+    CudaOptions o;
+    o.gauge_lanes = lanes;
+    CudaSimulation gpu(c, o);
+    gpu.set_gauges(gauges);
+    gpu.step();
+    gpu.measure_gauges();
+    const auto r = gpu.readings();
+    ASSERT_EQ(r.size(), gauges.size());
+    for (std::size_t k = 0; k < 5; ++k) {
+      const Vec3 e = measure_swl(cpu, gauges[k]);
+      EXPECT_NEAR(r[k].value[2], e[2], 1e-6) << "swl gauge " << k;
+    }
+    EXPECT_NEAR(r[3].value[2], 0.35, 1e-9);  // above the water: its lower end
+    EXPECT_NEAR(r[4].value[2], 0.20, 1e-9);  // under water: its upper end
+    EXPECT_NEAR(r[0].value[2], 0.30, 0.5 * t.dp);
+    const Vec3 u = measure_velocity(cpu, v.point0);
+    for (std::size_t a = 0; a < 3; ++a) EXPECT_NEAR(r[5].value[a], u[a], 1e-6);
+    EXPECT_NEAR(r[6].value[2], measure_maxz(cpu, mz), 1e-6);
   }
-  EXPECT_NEAR(r[3].value[2], 0.35, 1e-9);  // above the water: its lower end
-  EXPECT_NEAR(r[4].value[2], 0.20, 1e-9);  // under water: its upper end
-  EXPECT_NEAR(r[0].value[2], 0.30, 0.5 * t.dp);
-  const Vec3 u = measure_velocity(cpu, v.point0);
-  for (std::size_t a = 0; a < 3; ++a) EXPECT_NEAR(r[5].value[a], u[a], 1e-6);
-  EXPECT_NEAR(r[6].value[2], measure_maxz(cpu, mz), 1e-6);
 }

@@ -111,7 +111,8 @@ class Simulation {
   void move_boundaries(const StepContext& ctx);
   /// reads x, y, z; writes the cell list and the order of every array.
   void sort_into_cells();
-  /// mDBC: reads fluid x, rho and the normals; writes rho of boundary particles. DBC: nothing.
+  /// mDBC: reads fluid x, rho and the normals; writes rho of boundary particles; in the
+  /// corrector stage only with MDBCCorrector 1 (Parameters::mdbc_corrector). DBC: nothing.
   void boundary_state(const StepContext& ctx);
   /// reads x, v, rho; writes ax, ay, az, ar; returns the time-step reductions.
   PassExtrema interact(const StepContext& ctx);

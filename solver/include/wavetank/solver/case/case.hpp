@@ -59,6 +59,10 @@ struct Parameters {
   StepAlgorithm step = StepAlgorithm::symplectic;
   KernelType kernel = KernelType::wendland;
   BoundaryMethod boundary = BoundaryMethod::dbc;
+  /// MDBCCorrector: the mDBC ghost-node pass also before the symplectic corrector's
+  /// interaction; false (DualSPHysics's default, JSph::LoadConfigParameters): only before the
+  /// predictor's, the corrector's pass reading the boundary densities it set.
+  bool mdbc_corrector = false;
   double visco = 0.01;              ///< artificial viscosity alpha [-]
   double visco_bound_factor = 1.0;  ///< multiplies alpha in fluid-boundary pairs [-]
   DensityDiffusion density_dt = DensityDiffusion::none;
