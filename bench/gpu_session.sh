@@ -275,7 +275,7 @@ EOF
     fi
     tee -a "$S" <$d.json
     tail -c 600 $d.err | tee -a "$S"
-    for f in bodies mooring gauges probes; do cp $d/$f.csv "$OUT/run3d_$f.csv" 2>/dev/null; done
+    for f in bodies mooring gauges probes excluded; do cp $d/$f.csv "$OUT/run3d_$f.csv" 2>/dev/null; done
     cp $d/run_status.json "$OUT/run3d_run_status.csv" 2>/dev/null
     ;;
   profile)
