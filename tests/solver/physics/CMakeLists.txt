@@ -1,2 +1,2 @@
-wavetank_test(test_solver_physics unit test_kernels.cpp test_eos.cpp test_damping.cpp
+wavetank_test(test_solver_physics unit test_kernels.cpp test_eos.cpp test_damping.cpp test_mdbc.cpp
               LIBS wavetank::solver)

@@ -72,6 +72,11 @@ void wave_c(BoundaryMethod boundary) {
   EXPECT_NEAR(h_mean, 0.0267, 0.08 * 0.0267);
   EXPECT_NEAR(period, 0.9, 0.01 * 0.9);
   EXPECT_EQ(sim.diagnostics().excluded(), 0u);
+  for (const ExcludedParticle& e : sim.take_excluded())  // where, if any (for the failure)
+    std::printf(
+        "excluded: id %u at t = %.4f s, x = %.4f z = %.4f m, v = (%.3f, %.3f) m/s, "
+        "rho = %.1f kg/m^3\n",
+        e.id, e.t, e.x[0], e.x[2], e.v[0], e.v[2], e.rho);
 }
 }  // namespace
 
