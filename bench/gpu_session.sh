@@ -3,6 +3,7 @@
 # then, each under the time left of a fixed budget, the steps named on the command line:
 #   bench   bench_solver_gpu --quick (2D flume from data/flume2d at dp 0.002 and the 3D
 #           extrusions; lanes x exact/fast-math sweep)
+#   leak3d  the floor-leak check case to LEAK3D_TMAX (4 s): how many fluid particles it loses
 #   phases3d  the phase table of the 3D flume (bench_solver_gpu --phases --variants)
 #   case3d  bench_solver_gpu --case-only --case bench/cases/flume3d_seed_nofloat_dp0.002.xml
 #   tests   the gpu test binary (CPU-vs-GPU comparisons)
@@ -113,6 +114,17 @@ for step in "$@"; do
       --flume2d data/flume2d/flume2d_waveC_dp0.002.xml >"$OUT/bench.log" 2>&1
     echo "rc=$?" >>"$OUT/bench.log"
     grep -v '^json' "$OUT/bench.log" | tee -a "$S"
+    ;;
+  leak3d)
+    # The floor-leak check (bench/cases/leak3d_waveC_dp0.0065.xml, 127k particles) to
+    # LEAK3D_TMAX (4 s): the excluded particles' count and their rows (excluded.csv).
+    d=$RUNS/leak3d
+    timeout "$(limit ${LEAK3D_LIMIT:-200})" $B/bench/bench_solver_gpu --run \
+      bench/cases/leak3d_waveC_dp0.0065.xml --out $d --tmax ${LEAK3D_TMAX:-4} >$d.json 2>$d.err
+    echo "rc=$?" >>$d.json
+    tee -a "$S" <$d.json
+    echo "leak3d: $(($(wc -l <$d/excluded.csv) - 1)) fluid particles excluded" | tee -a "$S"
+    cp $d/excluded.csv "$OUT/leak3d_excluded.csv" 2>/dev/null
     ;;
   phases3d)
     # The phase table of the 3D flume (PHASES3D_VARIANTS: default and CUB's radix sort),
