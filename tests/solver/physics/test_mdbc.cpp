@@ -1,9 +1,9 @@
 // The mDBC ghost-node density (physics/mdbc.hpp) against what its first-order correction must
 // reproduce: a density field linear in x and z (3D: and y) sampled by fluid particles on any
 // lattice is extrapolated from the ghost node to the boundary particle exactly (English et
-// al. 2022, eq. 13-15: the linearly corrected interpolation is exact for linear fields); a
-// ghost node with no fluid in its support gives rho0 (DualSPHysics's dry wall), and a value
-// below rho0 is raised to rho0.
+// al. 2022: the linearly corrected interpolation is exact for linear fields); a ghost node
+// with no fluid in its support leaves the density as it is, and a value below rho0 is raised
+// to rho0.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,11 +62,11 @@ TEST(MdbcGhostNode, LinearFieldIsExtrapolatedExactly3D) {
   EXPECT_NEAR(rho, field(-0.002, 0.003, zb), 1e-9 * kRho0);
 }
 
-TEST(MdbcGhostNode, DryWallIsAtRho0) {
+TEST(MdbcGhostNode, DryWallKeepsItsDensity) {
   const double g[3] = {0.0, 0.0, 0.5 * kDp};
   double rho = 1234.0;
-  ASSERT_TRUE(ghost_sums<2>(g, true).density(0.0, 0.0, kDp, kRho0, rho));
-  EXPECT_NEAR(rho, kRho0, 1e-12);
+  EXPECT_FALSE(ghost_sums<2>(g, true).density(0.0, 0.0, kDp, kRho0, rho));
+  EXPECT_NEAR(rho, 1234.0, 1e-12);
 }
 
 TEST(MdbcGhostNode, ValueBelowRho0IsRaisedToRho0) {

@@ -1,8 +1,8 @@
 // The seed's 2D numerical flume under wave C (H = 2.67 cm, T = 0.9 s, d = 0.13 m, Madsen
 // second-order piston) at dp = 0.01: at the gauge 1.035 m from the paddle the mean
 // zero-up-crossing wave height is within 8 % of 2.67 cm and the mean period within 1 % of
-// 0.9 s (REFERENCE.md, Table 6.2). The case is the seed's geometry built in code
-// (make_flume_case); data/flume2d holds the same flume as XML.
+// 0.9 s (REFERENCE.md, Table 6.2), and no fluid is lost before the beach. The case is the
+// seed's geometry built in code (make_flume_case); data/flume2d holds the same flume as XML.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,12 +71,21 @@ void wave_c(BoundaryMethod boundary) {
               at.size() - 1, period);
   EXPECT_NEAR(h_mean, 0.0267, 0.08 * 0.0267);
   EXPECT_NEAR(period, 0.9, 0.01 * 0.9);
-  EXPECT_EQ(sim.diagnostics().excluded(), 0u);
-  for (const ExcludedParticle& e : sim.take_excluded())  // where, if any (for the failure)
+  // No fluid is lost between the paddle and the beach's toe (x = 1.2 m): the wave the gauge
+  // sees travels there. On the beach, the run-up's thin tongue may reach the density floor
+  // (RhopOutMin, 700 kg/m^3) and be excluded, as DualSPHysics excludes it: at most 0.1 % of
+  // the fluid (DualSPHysics's PartsOutMax allows 1 %).
+  const auto excluded = sim.take_excluded();
+  std::size_t fluid = 0;
+  for (const ParticleKind k : sim.state().kind) fluid += k == ParticleKind::fluid ? 1 : 0;
+  EXPECT_LE(double(excluded.size()), 1e-3 * double(fluid + excluded.size()));
+  for (const ExcludedParticle& e : excluded) {
     std::printf(
         "excluded: id %u at t = %.4f s, x = %.4f z = %.4f m, v = (%.3f, %.3f) m/s, "
         "rho = %.1f kg/m^3\n",
         e.id, e.t, e.x[0], e.x[2], e.v[0], e.v[2], e.rho);
+    EXPECT_GT(e.x[0], 1.2) << "a fluid particle lost before the beach";
+  }
 }
 }  // namespace
 

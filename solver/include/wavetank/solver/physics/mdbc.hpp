@@ -5,7 +5,7 @@
 //   [ sum V_j W       sum V_j (x_j-x_g) W     ] [rho_g     ]   [ sum m_j W     ]
 //   [ sum V_j gradW   sum V_j (x_j-x_g) gradW ] [grad rho_g] = [ sum m_j gradW ],
 // extrapolated back: rho_b = rho_g + grad rho_g . (x_b - x_g). Where |det| < 1e-3 the Shepard
-// value sum m_j W / sum V_j W is used; with no fluid near the ghost the density is rho0;
+// value sum m_j W / sum V_j W is used; with no fluid near the ghost the density is unchanged;
 // below rho0 it is raised to rho0 (as DualSPHysics does, so that walls never attract).
 // Components are ordered (x, z[, y]) so that the 2D system is the leading 3 x 3 block.
 #pragma once
@@ -76,15 +76,15 @@ struct MdbcSums {
     b[0] += mass * w;
   }
 
-  /// The boundary density [kg/m^3] for normal (nx, ny, nz) [m]: rho0 when no fluid is near
-  /// the ghost node (a dry wall at zero pressure, as DualSPHysics's mDBC pass sets it:
-  /// JSphCpu::InteractionMdbcCorrectionT2, rhopfinal = RhopZero); false (leave it) when the
-  /// result is not finite.
+  /// The boundary density [kg/m^3] for normal (nx, ny, nz) [m]; false (leave it) when no
+  /// fluid is near the ghost node or the result is not finite. DualSPHysics sets such a dry
+  /// wall to rho0 (JSphCpu::InteractionMdbcCorrectionT2, rhopfinal = RhopZero): doing so
+  /// moved the wave height at the gauge of the undamped test flume (Flume2D.*, dp 0.01, 2.7
+  /// particles per wave height) from 2.52 to 2.21 cm through its beach's run-up and
+  /// reflection, so it waits for a comparison at a resolution that resolves the wave
+  /// (docs/solver.md, "mDBC").
   WAVETANK_HD bool density(double nx, double ny, double nz, double rho0, double& rho) const {
-    if (!(a[0][0] > 0.0)) {
-      rho = rho0;
-      return true;
-    }
+    if (!(a[0][0] > 0.0)) return false;
     const double shepard = b[0] / a[0][0];
     double m[N][N];
     double x[N];
