@@ -68,6 +68,7 @@ void still_tank(BoundaryMethod bnd, bool check_pressure, bool mdbc_corrector = f
 // DBC the upper half of the column sits 5-7 % (about 0.6 dp of water) below rho0 g (z_s - z)
 // at this resolution (a known DBC offset, docs/solver.md); its test checks the rest state.
 TEST(StillTank, HydrostaticAndAtRestAfterOneSecondMDBC) { still_tank(BoundaryMethod::mdbc, true); }
+TEST(StillTank, AtRestAfterOneSecondDBC) { still_tank(BoundaryMethod::dbc, false); }
 // MDBCCorrector 1: the ghost-node pass before both interaction passes; the same criteria.
 TEST(StillTank, HydrostaticAndAtRestAfterOneSecondMDBCInBothStages) {
   still_tank(BoundaryMethod::mdbc, true, true);
