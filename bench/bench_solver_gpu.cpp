@@ -355,6 +355,11 @@ int main(int argc, char** argv) {
         with("mdbc_lanes 16", [](CudaOptions& o) { o.mdbc_lanes = 16; });
         with("gauge_lanes 8", [](CudaOptions& o) { o.gauge_lanes = 8; });
         with("gauge_lanes 16", [](CudaOptions& o) { o.gauge_lanes = 16; });
+        // Smaller cells searched deeper (CudaOptions::cell_reach; the CPU's cells: reach 2):
+        // fewer candidates outside the support, more ranges; and two threads per particle.
+        with("cell_reach 3", [](CudaOptions& o) { o.cell_reach = 3; });
+        with("cell_reach 4", [](CudaOptions& o) { o.cell_reach = 4; });
+        with("lanes 2", [](CudaOptions& o) { o.lanes = 2; });
         const std::string picked = arg_after(argc, argv, "--variants", "");
         for (std::size_t b = 0; !picked.empty() && b <= picked.size();) {
           const std::size_t e = std::min(picked.find(',', b), picked.size());

@@ -93,14 +93,16 @@ auto fluid_only(const ParticleState& s, std::size_t i, std::array<double, 3> v) 
 }
 
 void compare_one_step(bool two_d, BoundaryMethod bnd, unsigned seed, int lanes, bool fast,
-                      bool mdbc_corrector = false) {
+                      bool mdbc_corrector = false, int cell_reach = 0) {
   // The fast-math runs also use the trimmed candidate ranges: the variant predicted fastest.
   Case c = random_block(two_d, bnd, seed);
   c.parameters.mdbc_corrector = mdbc_corrector;  // MDBCCorrector 1: mDBC in both stages
   SCOPED_TRACE(std::string(two_d ? "2D" : "3D") + (bnd == BoundaryMethod::mdbc ? " mDBC" : " DBC") +
                (mdbc_corrector ? " (both stages)" : "") + " lanes " + std::to_string(lanes) +
-               (fast ? " fast-math trimmed" : " exact"));
+               (fast ? " fast-math trimmed" : " exact") + " cell_reach " +
+               std::to_string(cell_reach));
   CudaOptions opt;
+  opt.cell_reach = cell_reach;
   opt.lanes = lanes;
   opt.fast_math = fast;
   opt.trim_ranges = fast;
@@ -161,6 +163,17 @@ TEST(CpuVsGpu, OneStepOfARandomBlock) {
     }
   compare_one_step(true, BoundaryMethod::mdbc, 15, 8, true, true);
   compare_one_step(false, BoundaryMethod::mdbc, 16, 8, true, true);
+}
+
+// Smaller cells searched deeper (CudaOptions::cell_reach 3, 4): the same neighbours, so the
+// CPU's rates and step within the same tolerances (the candidates come in another order).
+TEST(CpuVsGpu, OneStepWithSmallerCells) {
+  WT_REQUIRE_CUDA();
+  for (int reach : {3, 4}) {
+    compare_one_step(true, BoundaryMethod::mdbc, 17, 4, true, false, reach);
+    compare_one_step(false, BoundaryMethod::dbc, 18, 1, true, false, reach);
+    compare_one_step(false, BoundaryMethod::mdbc, 19, 1, false, false, reach);
+  }
 }
 
 // The trimmed candidate ranges (CudaOptions::trim_ranges) drop only candidates outside the

@@ -33,18 +33,23 @@ struct Outcome {
   long long neighbours = 0, missed = 0, trimmed = 0, whole = 0;
 };
 
-Outcome run(bool two_d, unsigned seed, bool periodic = false) {
+// reach: cells of 2.2 h / reach searched reach deep (CudaOptions::cell_reach), the same
+// physical block at every reach.
+Outcome run(bool two_d, unsigned seed, bool periodic = false, int reach = 2) {
   const float h = 0.0052f;  // the 3D flume's h at dp = 0.002 [m]
   // Periodic y: 10 cells of 1.07 times the x and z side tile the period exactly.
-  const double cs = 2.2 * double(h) / 2.0, cy = periodic ? 1.07 * cs : cs;
-  const TestGrid g{24, two_d ? 1 : 10, 12, cs, cy, periodic ? 10 * cy : 0.0, 2};
+  const double cs = 2.2 * double(h) / double(reach), cy = periodic ? 1.07 * cs : cs;
+  const int ny = 5 * reach;
+  const TestGrid g{12 * reach, two_d ? 1 : ny, 6 * reach, cs, cy, periodic ? ny * cy : 0.0, reach};
   const int n = two_d ? 6000 : 9000;
   std::mt19937 rng(seed);
   const float s = float(g.size);
-  std::uniform_real_distribution<float> ux(-0.4f * s, float(g.nx) * s * 1.02f),
-      uy(periodic ? -0.1f * float(cy) : -0.4f * s,
-         periodic ? float(g.period_y) + 0.1f * float(cy) : float(g.ny) * s * 1.02f),
-      uz(-0.4f * s, float(g.nz) * s * 1.02f);
+  // The particles of reach 2's cells at every reach (the same points, the same pairs).
+  const float s2 = float(2.2 * double(h) / 2.0), cy2 = periodic ? 1.07f * s2 : s2;
+  std::uniform_real_distribution<float> ux(-0.4f * s2, float(g.nx) * s * 1.02f),
+      uy(periodic ? -0.1f * cy2 : -0.4f * s2,
+         periodic ? float(g.period_y) + 0.1f * cy2 : float(g.ny) * s * 1.02f),
+      uz(-0.4f * s2, float(g.nz) * s * 1.02f);
   auto axis = [&](float p, int cells, double side) {
     return std::clamp(int(std::floor(double(p) / side)), 0, cells - 1);
   };
@@ -88,13 +93,14 @@ Outcome run(bool two_d, unsigned seed, bool periodic = false) {
                                                   o.trimmed += e - b;
                                                 });
     // The whole block of (2 reach + 1)^D cells, counted directly.
-    for (int z = std::max(0, c.z - 2); z <= std::min(g.nz - 1, c.z + 2); ++z)
-      for (int y = periodic ? c.y - 2 : std::max(0, c.y - 2);
-           y <= (periodic ? c.y + 2 : std::min(g.ny - 1, c.y + 2)); ++y) {
+    const int r = g.reach;
+    for (int z = std::max(0, c.z - r); z <= std::min(g.nz - 1, c.z + r); ++z)
+      for (int y = periodic ? c.y - r : std::max(0, c.y - r);
+           y <= (periodic ? c.y + r : std::min(g.ny - 1, c.y + r)); ++y) {
         const int yw = (y + g.ny) % g.ny;
         const std::uint32_t row = std::uint32_t(g.nx * (yw + g.ny * z));
-        o.whole += start[row + std::uint32_t(std::min(g.nx - 1, c.x + 2)) + 1] -
-                   start[row + std::uint32_t(std::max(0, c.x - 2))];
+        o.whole += start[row + std::uint32_t(std::min(g.nx - 1, c.x + r)) + 1] -
+                   start[row + std::uint32_t(std::max(0, c.x - r))];
       }
     for (std::size_t j = 0; j < p.size(); ++j) {
       // Brute force; periodic y: the minimum image (Allen & Tildesley 2017, sec. 1.6).
@@ -136,4 +142,31 @@ TEST(RangeTrim, EveryNeighbourInTheTrimmedRangesPeriodicY) {
   EXPECT_GT(o.neighbours, 10000);
   EXPECT_EQ(o.missed, 0);
   EXPECT_LT(double(o.trimmed) / double(o.whole), 0.65);
+}
+
+// Smaller cells (CudaOptions::cell_reach 3 and 4: 0.73 h and 0.55 h): still no neighbour
+// missed, and fewer candidates than at reach 2. Expected from the volume of the trimmed rows
+// around a point of a uniform density (the sum over rows of the cells that reach into the
+// row's chord of the support sphere, averaged over the point's place in its cell): 90.8,
+// 68.0 and 58.0 h^3 for reach 2, 3 and 4, ratios 0.75 and 0.64 to reach 2 (the grid's edge
+// cells, which hold the clamped particles, move the measured ratios a little).
+TEST(RangeTrim, SmallerCellsKeepEveryNeighbourWithFewerCandidates3D) {
+  const Outcome two = run(false, 10, false, 2);
+  EXPECT_EQ(two.missed, 0);
+  for (int reach : {3, 4}) {
+    SCOPED_TRACE("reach " + std::to_string(reach));
+    const Outcome o = run(false, 10, false, reach);
+    EXPECT_EQ(o.neighbours, two.neighbours);  // the same particles: the same pairs
+    EXPECT_EQ(o.missed, 0);
+    const double ratio = double(o.trimmed) / double(two.trimmed);
+    RecordProperty("candidates_vs_reach2_" + std::to_string(reach), std::to_string(ratio));
+    EXPECT_LT(ratio, reach == 3 ? 0.82 : 0.71);
+    EXPECT_GT(ratio, reach == 3 ? 0.68 : 0.57);
+  }
+}
+
+TEST(RangeTrim, SmallerCellsKeepEveryNeighbourPeriodicY) {
+  const Outcome o = run(false, 11, true, 4);
+  EXPECT_GT(o.neighbours, 10000);
+  EXPECT_EQ(o.missed, 0);
 }

@@ -39,7 +39,9 @@ struct CudaOptions {
   int batch_max = 64;     ///< at most this many steps launched between host reads
   /// Neighbour cells per search radius 2.2h: 0 = as the CPU's cell list, 1 = cells of 2.2h
   /// (3x3(x3) block), 2 = cells of 1.1h (5x5(x5) block: fewer candidates outside the
-  /// support, more ranges), 3 = cells of 0.73h.
+  /// support, more ranges), 3 = cells of 0.73h, 4 = cells of 0.55h (with trim_ranges, the
+  /// candidates per particle in 3D: 91, 68 and 58 h^3 for reach 2, 3, 4 against the
+  /// support's 33.5 h^3; 19, 35 and 57 ranges: a host estimate over random positions).
   int cell_reach = 0;
   // The defaults below are the fastest configuration measured on an H100 (bench/RESULTS.md,
   // "CUDA backend, second session", commit 2a1632e): 2D flume at 80k particles 5.47 -> 4.56
