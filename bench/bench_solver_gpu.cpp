@@ -7,7 +7,8 @@
 //    coefh 1.5) with three boundary layers on each side wall (the seed's 3D case is
 //    y-periodic, which this solver does not implement); and a 5 cm extrusion for the block
 //    size sweep and the CPU figure.
-//  - a full run (--run FILE.xml --out DIR [--tmax S] [--resume] [--no-floating-bodies]:
+//  - a full run (--run FILE.xml --out DIR [--tmax S] [--resume] [--no-floating-bodies]
+//  [--cell-reach N]:
 //    CudaOptions::floating_bodies false): run_case_cuda with the
 //    options `wavetank run FILE.xml -o DIR --device cuda --tmax S --no-snapshots` passes it
 //    (the same library call, without building the CLI), its JSON summary on stdout;
@@ -248,6 +249,7 @@ int main(int argc, char** argv) {
       CudaOptions co;
       // On by default (CudaOptions); --floating-bodies is accepted for the older scripts.
       if (has(argc, argv, "--no-floating-bodies")) co.floating_bodies = false;
+      co.cell_reach = std::atoi(arg_after(argc, argv, "--cell-reach", "0").c_str());
       const RunResult r = run_case_cuda(c, ro, co);
       const double process = seconds(a);
       std::printf(
@@ -355,8 +357,9 @@ int main(int argc, char** argv) {
         with("mdbc_lanes 16", [](CudaOptions& o) { o.mdbc_lanes = 16; });
         with("gauge_lanes 8", [](CudaOptions& o) { o.gauge_lanes = 8; });
         with("gauge_lanes 16", [](CudaOptions& o) { o.gauge_lanes = 16; });
-        // Smaller cells searched deeper (CudaOptions::cell_reach; the CPU's cells: reach 2):
+        // Cells of other sizes (CudaOptions::cell_reach; automatic: 4 in 3D, the CPU's 2 in 2D):
         // fewer candidates outside the support, more ranges; and two threads per particle.
+        with("cell_reach 2", [](CudaOptions& o) { o.cell_reach = 2; });
         with("cell_reach 3", [](CudaOptions& o) { o.cell_reach = 3; });
         with("cell_reach 4", [](CudaOptions& o) { o.cell_reach = 4; });
         with("lanes 2", [](CudaOptions& o) { o.lanes = 2; });

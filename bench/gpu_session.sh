@@ -4,6 +4,8 @@
 #   bench   bench_solver_gpu --quick (2D flume from data/flume2d at dp 0.002 and the 3D
 #           extrusions; lanes x exact/fast-math sweep)
 #   leak3d  the floor-leak check case to LEAK3D_TMAX (4 s): how many fluid particles it loses
+#   leakvar the leak check case in the variants LEAKVAR (corr1 dbc reach2), to LEAK3D_TMAX
+#   phases2d  the 2D flume's phase table over PHASES2D_VARIANTS (cells of other sizes)
 #   phases3d  the phase table of the 3D flume (bench_solver_gpu --phases --variants)
 #   case3d  bench_solver_gpu --case-only --case bench/cases/flume3d_seed_nofloat_dp0.002.xml
 #   tests   the gpu test binary (CPU-vs-GPU comparisons)
@@ -125,6 +127,39 @@ for step in "$@"; do
     tee -a "$S" <$d.json
     echo "leak3d: $(($(wc -l <$d/excluded.csv) - 1)) fluid particles excluded" | tee -a "$S"
     cp $d/excluded.csv "$OUT/leak3d_excluded.csv" 2>/dev/null
+    ;;
+  leakvar)
+    # The leak check case in variants (LEAKVAR: names from corr1 = MDBCCorrector 1, dbc =
+    # Boundary 1, reach2 = the CPU's cells), each to LEAK3D_TMAX (4 s) within LEAKVAR_LIMIT s:
+    # what the floor leak depends on. Their excluded.csv come back as leak_NAME_excluded.csv.
+    for v in ${LEAKVAR:-corr1 dbc}; do
+      d=$RUNS/leak_$v
+      cs=/tmp/leak_$v.xml
+      extra=
+      case $v in
+      corr1) sed 's#<parameter key="Boundary" value="2"#<parameter key="MDBCCorrector" value="1" /><parameter key="Boundary" value="2"#' \
+        bench/cases/leak3d_waveC_dp0.0065.xml >$cs ;;
+      dbc) sed 's#<parameter key="Boundary" value="2"#<parameter key="Boundary" value="1"#' \
+        bench/cases/leak3d_waveC_dp0.0065.xml >$cs ;;
+      reach2) cp bench/cases/leak3d_waveC_dp0.0065.xml $cs && extra="--cell-reach 2" ;;
+      *) echo "leakvar: unknown variant $v" | tee -a "$S" && continue ;;
+      esac
+      timeout "$(limit ${LEAKVAR_LIMIT:-100})" $B/bench/bench_solver_gpu --run $cs --out $d \
+        --tmax ${LEAK3D_TMAX:-4} $extra >$d.json 2>$d.err
+      echo "rc=$?" >>$d.json
+      tee -a "$S" <$d.json
+      tail -c 400 $d.err | tee -a "$S"
+      echo "leak_$v: $(($(wc -l <$d/excluded.csv) - 1)) fluid particles excluded" | tee -a "$S"
+      cp $d/excluded.csv "$OUT/leak_${v}_excluded.csv" 2>/dev/null
+    done
+    ;;
+  phases2d)
+    # The 2D flume's phase table over PHASES2D_VARIANTS (default and cells of other sizes).
+    timeout "$(limit 120)" $B/bench/bench_solver_gpu --case-only --phases ${PHASES2D_STEPS:-300} \
+      --warmup 50 --variants "${PHASES2D_VARIANTS:-default,cell_reach 3,cell_reach 4}" \
+      --case data/flume2d/flume2d_waveC_dp0.002.xml >"$OUT/phases2d.log" 2>&1
+    echo "rc=$?" >>"$OUT/phases2d.log"
+    grep -v '^json' "$OUT/phases2d.log" | tee -a "$S"
     ;;
   phases3d)
     # The phase table of the 3D flume (PHASES3D_VARIANTS: default and CUB's radix sort),

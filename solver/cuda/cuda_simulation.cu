@@ -681,7 +681,14 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   // The CPU's grid, or the same span and search radius (2h x 1.1) in cells of radius/reach.
   // The CPU's cells per radius, from its cell side (cell_list.hpp: side = radius / reach).
   const int cpu_reach = std::max(1, int(std::lround(2.2 * k.h / cg.size)));
-  const int reach = options.cell_reach > 0 ? options.cell_reach : cpu_reach;
+  // Automatic (0): in 3D cells of 0.55 h searched four deep, where the pass is
+  // candidate-bound (bench/RESULTS.md, 2026-12-14: the seed's 3D flume 100.1 -> 71.2 ms a
+  // step on an H100), unless a periodic y is too narrow for nine such cells; in 2D the CPU's.
+  int reach = options.cell_reach > 0 ? options.cell_reach : cpu_reach;
+  if (options.cell_reach == 0 && !c.two_d) {
+    const double side = cg.size * double(cpu_reach) / 4.0;
+    if (!(cg.period_y > 0.0) || std::floor(cg.period_y / side) >= 9.0) reach = 4;
+  }
   CellGrid gg = cg;
   if (reach != cpu_reach) {
     const double radius = cg.size * double(cpu_reach);
