@@ -357,8 +357,8 @@ int main(int argc, char** argv) {
         with("mdbc_lanes 16", [](CudaOptions& o) { o.mdbc_lanes = 16; });
         with("gauge_lanes 8", [](CudaOptions& o) { o.gauge_lanes = 8; });
         with("gauge_lanes 16", [](CudaOptions& o) { o.gauge_lanes = 16; });
-        // Cells of other sizes (CudaOptions::cell_reach; automatic: 4 in 3D, the CPU's 2 in 2D):
-        // fewer candidates outside the support, more ranges; and two threads per particle.
+        // Cells of other sizes (CudaOptions::cell_reach; automatic: 4 in 3D, 3 in 2D; the CPU's:
+        // 2): fewer candidates outside the support, more ranges; and two threads per particle.
         with("cell_reach 2", [](CudaOptions& o) { o.cell_reach = 2; });
         with("cell_reach 3", [](CudaOptions& o) { o.cell_reach = 3; });
         with("cell_reach 4", [](CudaOptions& o) { o.cell_reach = 4; });

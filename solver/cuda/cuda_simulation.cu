@@ -681,13 +681,17 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   // The CPU's grid, or the same span and search radius (2h x 1.1) in cells of radius/reach.
   // The CPU's cells per radius, from its cell side (cell_list.hpp: side = radius / reach).
   const int cpu_reach = std::max(1, int(std::lround(2.2 * k.h / cg.size)));
-  // Automatic (0): in 3D cells of 0.55 h searched four deep, where the pass is
-  // candidate-bound (bench/RESULTS.md, 2026-12-14: the seed's 3D flume 100.1 -> 71.2 ms a
-  // step on an H100), unless a periodic y is too narrow for nine such cells; in 2D the CPU's.
+  // Automatic (0): smaller cells, searched deeper, where the pass is bound by its candidates
+  // (bench/RESULTS.md, 2026-12-14, H100): in 3D cells of 0.55 h (reach 4; the seed's 3D flume
+  // 100.1 -> 71.4 ms a step), unless a periodic y is too narrow for nine of them; in 2D cells
+  // of 0.73 h (reach 3; the 2D flume's interaction passes 5 % faster, its step 184.8 -> 181.9
+  // us, where reach 4's extra ranges cost what its candidates save).
   int reach = options.cell_reach > 0 ? options.cell_reach : cpu_reach;
-  if (options.cell_reach == 0 && !c.two_d) {
-    const double side = cg.size * double(cpu_reach) / 4.0;
-    if (!(cg.period_y > 0.0) || std::floor(cg.period_y / side) >= 9.0) reach = 4;
+  if (options.cell_reach == 0) {
+    const int want = c.two_d ? 3 : 4;
+    const double side = cg.size * double(cpu_reach) / double(want);
+    if (!(cg.period_y > 0.0) || std::floor(cg.period_y / side) >= double(2 * want + 1))
+      reach = std::max(cpu_reach, want);
   }
   CellGrid gg = cg;
   if (reach != cpu_reach) {

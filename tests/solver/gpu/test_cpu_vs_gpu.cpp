@@ -296,8 +296,8 @@ void expect_same_run(BoundaryMethod bnd, const CudaOptions& other) {
 // ascending old index) against std::stable_sort on the host: after steps that carry particles
 // across cells (random velocities of up to 2 m/s), the order of the next sort is that of a
 // stable sort of the previous order by cell index (the CPU's CellGrid, which the device uses
-// by default). CudaSimulation::interact() sorts the current positions (a tank: nothing moves
-// before the sort). Both sorts: the counting sort and CUB's radix sort
+// with cell_reach set to the CPU's reach). CudaSimulation::interact() sorts the current positions
+// (a tank: nothing moves before the sort). Both sorts: the counting sort and CUB's radix sort
 // (CudaOptions::counting_sort).
 TEST(CpuVsGpu, CellSortIsAStableSortByCell) {
   WT_REQUIRE_CUDA();
@@ -314,6 +314,7 @@ TEST(CpuVsGpu, CellSortIsAStableSortByCell) {
       const CellGrid grid = Simulation(c, SimulationOptions{1}).cells().grid;
       CudaOptions o;
       o.counting_sort = counting;
+      o.cell_reach = grid.reach;  // the CPU's cells (3D's automatic choice is smaller ones)
       CudaSimulation g(c, o);
       g.advance(3);
       const ParticleState before = g.state();

@@ -37,8 +37,8 @@ struct CudaOptions {
   int block_size = 128;   ///< threads per block of the interaction kernel (32..1024)
   bool use_graph = true;  ///< capture one step in a CUDA Graph and replay it
   int batch_max = 64;     ///< at most this many steps launched between host reads
-  /// Neighbour cells per search radius 2.2h: 0 = automatic (4 in 3D, unless a periodic y
-  /// holds fewer than 9 such cells; the CPU's cell list in 2D), 1 = cells of 2.2h
+  /// Neighbour cells per search radius 2.2h: 0 = automatic (4 in 3D, 3 in 2D, unless a
+  /// periodic y holds fewer than 2 reach + 1 such cells: then the CPU's), 1 = cells of 2.2h
   /// (3x3(x3) block), 2 = cells of 1.1h (5x5(x5) block: fewer candidates outside the
   /// support, more ranges), 3 = cells of 0.73h, 4 = cells of 0.55h (with trim_ranges, the
   /// candidates per particle in 3D: 91, 68 and 58 h^3 for reach 2, 3, 4 against the
