@@ -62,6 +62,14 @@ bodies_passed() {
   grep -q "^\[       OK \] GpuBodies" "$OUT/tests.log" 2>/dev/null &&
     ! grep -q "^\[  FAILED  \] GpuBodies" "$OUT/tests.log"
 }
+# phase_table NAME CASE LIMIT STEPS WARMUP VARIANTS: bench_solver_gpu's phase table of CASE
+# over the named variants into $OUT/NAME.log, echoed to the summary.
+phase_table() {
+  timeout "$(limit $3)" $B/bench/bench_solver_gpu --case-only --phases $4 --warmup $5 \
+    --variants "$6" --case $2 >"$OUT/$1.log" 2>&1
+  echo "rc=$?" >>"$OUT/$1.log"
+  grep -v '^json' "$OUT/$1.log" | tee -a "$S"
+}
 S=$OUT/summary.txt
 {
   date -u +"date %Y-%m-%dT%H:%M:%SZ"
@@ -155,20 +163,14 @@ for step in "$@"; do
     ;;
   phases2d)
     # The 2D flume's phase table over PHASES2D_VARIANTS (default and cells of other sizes).
-    timeout "$(limit 120)" $B/bench/bench_solver_gpu --case-only --phases ${PHASES2D_STEPS:-300} \
-      --warmup 50 --variants "${PHASES2D_VARIANTS:-default,cell_reach 3,cell_reach 4}" \
-      --case data/flume2d/flume2d_waveC_dp0.002.xml >"$OUT/phases2d.log" 2>&1
-    echo "rc=$?" >>"$OUT/phases2d.log"
-    grep -v '^json' "$OUT/phases2d.log" | tee -a "$S"
+    phase_table phases2d data/flume2d/flume2d_waveC_dp0.002.xml 120 ${PHASES2D_STEPS:-300} 50 \
+      "${PHASES2D_VARIANTS:-default,cell_reach 2,cell_reach 4}"
     ;;
   phases3d)
     # The phase table of the 3D flume (PHASES3D_VARIANTS: default and CUB's radix sort),
-    # few steps: a step takes about 100 ms and each variant's set-up several seconds.
-    timeout "$(limit 200)" $B/bench/bench_solver_gpu --case-only --phases ${PHASES3D_STEPS:-10} \
-      --warmup 3 --variants "${PHASES3D_VARIANTS:-default,radix sort,mdbc_lanes 2}" \
-      --case bench/cases/flume3d_seed_nofloat_dp0.002.xml >"$OUT/phases3d.log" 2>&1
-    echo "rc=$?" >>"$OUT/phases3d.log"
-    grep -v '^json' "$OUT/phases3d.log" | tee -a "$S"
+    # few steps: a step takes about 70 ms and each variant's set-up several seconds.
+    phase_table phases3d bench/cases/flume3d_seed_nofloat_dp0.002.xml 200 ${PHASES3D_STEPS:-10} 3 \
+      "${PHASES3D_VARIANTS:-default,radix sort,mdbc_lanes 2}"
     ;;
   case3d)
     timeout "$(limit 150)" $B/bench/bench_solver_gpu --case-only --steps 20 --warmup 3 \
