@@ -677,7 +677,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   p.damping = m.upload(prof);
 
   if (options.cell_reach < 0 || options.cell_reach > 4)
-    throw std::invalid_argument("CUDA backend: cell_reach must be 0 (as the CPU), 1, 2, 3 or 4");
+    throw std::invalid_argument("CUDA backend: cell_reach must be 0 (automatic), 1, 2, 3 or 4");
   // The CPU's grid, or the same span and search radius (2h x 1.1) in cells of radius/reach.
   // The CPU's cells per radius, from its cell side (cell_list.hpp: side = radius / reach).
   const int cpu_reach = std::max(1, int(std::lround(2.2 * k.h / cg.size)));

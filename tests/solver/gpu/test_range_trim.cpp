@@ -1,6 +1,7 @@
 // The trimmed candidate ranges of the CUDA interaction pass (solver/cuda/range_trim.hpp,
 // CudaOptions::trim_ranges), run on the host (label unit, no GPU needed): for random
-// particles in 2D and 3D grids of cells of 1.1 h searched two deep, some of them outside the
+// particles in 2D and 3D grids of cells of 1.1 h searched two deep (and of 0.73 h and 0.55 h
+// searched three and four deep, CudaOptions::cell_reach), some of them outside the
 // grid (clamped into its edge cells, as the cell sort does), every neighbour within the
 // support found by brute force over all pairs must lie in the ranges; and the ranges must
 // hold fewer candidates than the whole cell block (the point of trimming; on a uniform
@@ -37,7 +38,7 @@ struct Outcome {
 // physical block at every reach.
 Outcome run(bool two_d, unsigned seed, bool periodic = false, int reach = 2) {
   const float h = 0.0052f;  // the 3D flume's h at dp = 0.002 [m]
-  // Periodic y: 10 cells of 1.07 times the x and z side tile the period exactly.
+  // Periodic y: 5 reach cells of 1.07 times the x and z side tile the period exactly.
   const double cs = 2.2 * double(h) / double(reach), cy = periodic ? 1.07 * cs : cs;
   const int ny = 5 * reach;
   const TestGrid g{12 * reach, two_d ? 1 : ny, 6 * reach, cs, cy, periodic ? ny * cy : 0.0, reach};
