@@ -70,6 +70,20 @@ phase_table() {
   echo "rc=$?" >>"$OUT/$1.log"
   grep -v '^json' "$OUT/$1.log" | tee -a "$S"
 }
+# leak_run NAME CASE LIMIT [EXTRA...]: CASE through bench_solver_gpu --run to LEAK3D_TMAX (4 s);
+# the JSON summary, how many fluid particles it excluded, and its excluded.csv as
+# $OUT/NAME_excluded.csv.
+leak_run() {
+  local d=$RUNS/$1 name=$1 cs=$2 lim=$3
+  shift 3
+  timeout "$(limit $lim)" $B/bench/bench_solver_gpu --run $cs --out $d \
+    --tmax ${LEAK3D_TMAX:-4} "$@" >$d.json 2>$d.err
+  echo "rc=$?" >>$d.json
+  tee -a "$S" <$d.json
+  tail -c 400 $d.err | tee -a "$S"
+  echo "$name: $(($(wc -l <$d/excluded.csv) - 1)) fluid particles excluded" | tee -a "$S"
+  cp $d/excluded.csv "$OUT/${name}_excluded.csv" 2>/dev/null
+}
 S=$OUT/summary.txt
 {
   date -u +"date %Y-%m-%dT%H:%M:%SZ"
@@ -128,20 +142,13 @@ for step in "$@"; do
   leak3d)
     # The floor-leak check (bench/cases/leak3d_waveC_dp0.0065.xml, 127k particles) to
     # LEAK3D_TMAX (4 s): the excluded particles' count and their rows (excluded.csv).
-    d=$RUNS/leak3d
-    timeout "$(limit ${LEAK3D_LIMIT:-200})" $B/bench/bench_solver_gpu --run \
-      bench/cases/leak3d_waveC_dp0.0065.xml --out $d --tmax ${LEAK3D_TMAX:-4} >$d.json 2>$d.err
-    echo "rc=$?" >>$d.json
-    tee -a "$S" <$d.json
-    echo "leak3d: $(($(wc -l <$d/excluded.csv) - 1)) fluid particles excluded" | tee -a "$S"
-    cp $d/excluded.csv "$OUT/leak3d_excluded.csv" 2>/dev/null
+    leak_run leak3d bench/cases/leak3d_waveC_dp0.0065.xml ${LEAK3D_LIMIT:-200}
     ;;
   leakvar)
     # The leak check case in variants (LEAKVAR: names from corr1 = MDBCCorrector 1, dbc =
     # Boundary 1, reach2 = the CPU's cells), each to LEAK3D_TMAX (4 s) within LEAKVAR_LIMIT s:
     # what the floor leak depends on. Their excluded.csv come back as leak_NAME_excluded.csv.
     for v in ${LEAKVAR:-corr1 dbc}; do
-      d=$RUNS/leak_$v
       cs=/tmp/leak_$v.xml
       extra=
       case $v in
@@ -152,13 +159,7 @@ for step in "$@"; do
       reach2) cp bench/cases/leak3d_waveC_dp0.0065.xml $cs && extra="--cell-reach 2" ;;
       *) echo "leakvar: unknown variant $v" | tee -a "$S" && continue ;;
       esac
-      timeout "$(limit ${LEAKVAR_LIMIT:-100})" $B/bench/bench_solver_gpu --run $cs --out $d \
-        --tmax ${LEAK3D_TMAX:-4} $extra >$d.json 2>$d.err
-      echo "rc=$?" >>$d.json
-      tee -a "$S" <$d.json
-      tail -c 400 $d.err | tee -a "$S"
-      echo "leak_$v: $(($(wc -l <$d/excluded.csv) - 1)) fluid particles excluded" | tee -a "$S"
-      cp $d/excluded.csv "$OUT/leak_${v}_excluded.csv" 2>/dev/null
+      leak_run leak_$v $cs ${LEAKVAR_LIMIT:-100} $extra
     done
     ;;
   phases2d)
