@@ -3,7 +3,8 @@
 # then, each under the time left of a fixed budget, the steps named on the command line:
 #   bench   bench_solver_gpu --quick (2D flume from data/flume2d at dp 0.002 and the 3D
 #           extrusions; lanes x exact/fast-math sweep)
-#   leak3d  the floor-leak check case to LEAK3D_TMAX (4 s): how many fluid particles it loses
+#   leak3d  the floor-leak check case (LEAK3D_CASE, default bench/cases/leak3d_waveC_dp0.0065.xml)
+#           to LEAK3D_TMAX (4 s): how many fluid particles it loses
 #   leakvar the leak check case in the variants LEAKVAR (corr1 dbc reach2), to LEAK3D_TMAX
 #   phases2d  the 2D flume's phase table over PHASES2D_VARIANTS (cells of other sizes)
 #   phases3d  the phase table of the 3D flume (bench_solver_gpu --phases --variants)
@@ -27,9 +28,10 @@
 #           (0.05 s; without YPeriodicIncZ if the build refuses periodic y); its mooring.csv and
 #           bodies.csv come back as $OUT/moored_*.csv; MOORED_BASELINE=1 also runs it without
 #           <moorings> (the per-step wall difference: the lines' host node)
-#   run3d   RUN3D_CASE (default data/buoy3d/nanociem_moored_waveC_dp0.005.xml) through
-#           bench_solver_gpu (or RUN3D_BIN) --run to RUN3D_TMAX (1 s) within RUN3D_LIMIT s (450); its
-#           bodies.csv, mooring.csv, gauges.csv and run_status.json come back in csv.tgz
+#   run3d   RUN3D_CASE (default data/buoy3d/nanociem_moored_waveC_dp0.005.xml; several, space-
+#           separated, run in turn) through bench_solver_gpu (or RUN3D_BIN) --run to RUN3D_TMAX
+#           (1 s) within RUN3D_LIMIT s (450) each; their bodies.csv, mooring.csv, gauges.csv and
+#           run_status.json come back in csv.tgz
 #   phasesbase  the phase table of BASE_BIN (another carried bench_solver_gpu) for ratios
 #   ncu     Nsight Compute's time per kernel on the 2D flume (bench/ncu_table.py's table)
 #   profile the 2D flume at dp 0.002: bench_solver_gpu --phases (GPU time per operator group,
@@ -140,9 +142,10 @@ for step in "$@"; do
     grep -v '^json' "$OUT/bench.log" | tee -a "$S"
     ;;
   leak3d)
-    # The floor-leak check (bench/cases/leak3d_waveC_dp0.0065.xml, 127k particles) to
-    # LEAK3D_TMAX (4 s): the excluded particles' count and their rows (excluded.csv).
-    leak_run leak3d bench/cases/leak3d_waveC_dp0.0065.xml ${LEAK3D_LIMIT:-200}
+    # The floor-leak check (LEAK3D_CASE: bench/cases/leak3d_waveC_dp0.0065.xml, 127k
+    # particles, or its dp 0.005 copy) to LEAK3D_TMAX (4 s): the excluded particles' count and
+    # their rows (excluded.csv).
+    leak_run leak3d ${LEAK3D_CASE:-bench/cases/leak3d_waveC_dp0.0065.xml} ${LEAK3D_LIMIT:-200}
     ;;
   leakvar)
     # The leak check case in variants (LEAKVAR: names from corr1 = MDBCCorrector 1, dbc =
@@ -311,22 +314,30 @@ EOF
     fi
     ;;
   run3d)
-    rc3=${RUN3D_CASE:-data/buoy3d/nanociem_moored_waveC_dp0.005.xml}
-    d=$RUNS/run3d
-    # RUN3D_BIN: another carried bench_solver_gpu (e.g. the last commit's whose GPU tests
-    # passed, for a long run, while this call tests a newer one).
-    timeout "$(limit ${RUN3D_LIMIT:-450})" ${RUN3D_BIN:+$ROOT/}${RUN3D_BIN:-$B/bench/bench_solver_gpu} --run "$rc3" --out $d \
-      --tmax ${RUN3D_TMAX:-1} >$d.json 2>$d.err
-    rc=$?
-    if [ $rc = 124 ]; then
-      echo "rc=124 (cut at the limit: checkpoint and outputs so far kept, run_status interrupted)" >>$d.json
-    else
-      echo "rc=$rc" >>$d.json
-    fi
-    tee -a "$S" <$d.json
-    tail -c 600 $d.err | tee -a "$S"
-    for f in bodies mooring gauges probes excluded; do cp $d/$f.csv "$OUT/run3d_$f.csv" 2>/dev/null; done
-    cp $d/run_status.json "$OUT/run3d_run_status.csv" 2>/dev/null
+    # RUN3D_CASE: one case or several (space-separated), run in turn, each to RUN3D_TMAX within
+    # RUN3D_LIMIT s; a case's outputs come back as run3d_NAME_*.csv (NAME: its file name
+    # without .xml; run3d_*.csv when there is one case).
+    set -- ${RUN3D_CASE:-data/buoy3d/nanociem_moored_waveC_dp0.005.xml}
+    for rc3 in "$@"; do
+      tag=run3d
+      [ $# -gt 1 ] && tag=run3d_$(basename "$rc3" .xml)
+      d=$RUNS/$tag
+      # RUN3D_BIN: another carried bench_solver_gpu (e.g. the last commit's whose GPU tests
+      # passed, for a long run, while this call tests a newer one).
+      timeout "$(limit ${RUN3D_LIMIT:-450})" ${RUN3D_BIN:+$ROOT/}${RUN3D_BIN:-$B/bench/bench_solver_gpu} --run "$rc3" --out $d \
+        --tmax ${RUN3D_TMAX:-1} >$d.json 2>$d.err
+      rc=$?
+      if [ $rc = 124 ]; then
+        echo "rc=124 (cut at the limit: checkpoint and outputs so far kept, run_status interrupted)" >>$d.json
+      else
+        echo "rc=$rc" >>$d.json
+      fi
+      echo "$tag: $rc3" | tee -a "$S"
+      tee -a "$S" <$d.json
+      tail -c 600 $d.err | tee -a "$S"
+      for f in bodies mooring gauges probes excluded; do cp $d/$f.csv "$OUT/${tag}_$f.csv" 2>/dev/null; done
+      cp $d/run_status.json "$OUT/${tag}_run_status.csv" 2>/dev/null
+    done
     ;;
   profile)
     # The phase table (CUDA events per operator group, no profiler needed) first, then the
