@@ -1,2 +1,3 @@
 wavetank_test(test_solver_validation validation test_still_tank.cpp test_flume.cpp
+              test_wall_impact.cpp
               LIBS wavetank::solver)
