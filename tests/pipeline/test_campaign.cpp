@@ -52,14 +52,22 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
   EXPECT_EQ(c.decay->mk, 50);
   EXPECT_NEAR(c.decay->release, 0.02, 1e-12);  // seed sec. 6.3: 2 cm above equilibrium
   EXPECT_TRUE(std::filesystem::exists(c.decay->sph_bodies)) << c.decay->sph_bodies;
-  // Wave C's moored buoy: our 3D GPU run (mk 15, the seed's), a synthetic experiment.
-  ASSERT_TRUE(c.waves[2].moored_buoy.has_value());
-  EXPECT_FALSE(c.waves[2].moored_buoy->synthetic);
-  EXPECT_TRUE(c.waves[2].moored_buoy->experiment_synthetic);
-  EXPECT_EQ(c.waves[2].moored_buoy->mk, 15);
+  // The moored buoy under every wave: our 3D GPU runs (mk 15, the seed's), synthetic
+  // experiments; the free buoy under wave C: our run, no experiment record.
+  for (const auto& w : c.waves) {
+    ASSERT_TRUE(w.moored_buoy.has_value()) << w.name;
+    EXPECT_FALSE(w.moored_buoy->synthetic) << w.name;
+    EXPECT_TRUE(w.moored_buoy->experiment_synthetic) << w.name;
+    EXPECT_EQ(w.moored_buoy->mk, 15) << w.name;
+    EXPECT_NE(w.moored_buoy->sph_about.find("DBC"), std::string::npos) << w.name;
+    EXPECT_TRUE(std::filesystem::exists(w.moored_buoy->sph_bodies)) << w.moored_buoy->sph_bodies;
+    EXPECT_TRUE(std::filesystem::exists(w.moored_buoy->sph_mooring)) << w.moored_buoy->sph_mooring;
+  }
   EXPECT_NEAR(c.buoy.moored_x, 0.925, 1e-12);  // over the anchor, REFERENCE.md sec. 6.5
-  EXPECT_NE(c.waves[2].moored_buoy->sph_about.find("9.04 s"), std::string::npos);
-  EXPECT_TRUE(std::filesystem::exists(c.waves[2].moored_buoy->sph_mooring));
+  ASSERT_TRUE(c.waves[2].free_buoy.has_value());
+  EXPECT_FALSE(c.waves[2].free_buoy->synthetic);
+  EXPECT_EQ(c.waves[2].free_buoy->mk, 15);
+  EXPECT_TRUE(std::filesystem::exists(c.waves[2].free_buoy->sph_bodies));
   pl::Campaign r = c;
   pl::resolve_profile(r, pl::find_profile(r, "quick"));
   // quick runs only wave C's SPH; A and B say why they have none.
