@@ -150,6 +150,14 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     t.header = {"line end", "max of samples [N]", "max of interval peaks [N]", "mean [N]"};
     for (std::size_t i = 0; i < mt.names.size(); ++i) {
       fig.add(curve(mt.names[i], mt.tension[i]));
+      // A slack line's snap loads last less than an output interval, so the samples miss
+      // them: our mooring.csv's peak over each interval (at the line's own time step) is drawn
+      // as points beside the samples.
+      if (!mt.peak[i].x.empty()) {
+        analysis::Curve pc = curve(mt.names[i] + ", interval peaks", mt.peak[i]);
+        pc.style = "points";
+        fig.add(std::move(pc));
+      }
       const auto& v = mt.tension[i].x;
       const double mx = *std::max_element(v.begin(), v.end());
       const double pk = mt.peak[i].x.empty()

@@ -142,7 +142,8 @@ std::string write_inputs(const fs::path& d, bool broken_sph) {
       write_body_row(o, t, 0.32, 0.015 + z);
     }
   }
-  {  // Moored buoy and its line: a peak of kTension once a period.
+  {  // Moored buoy and its line: a peak of kTension once a period in the samples, and the
+     // peaks over each output interval half as high again (a snap between two samples).
     std::ofstream b(d / "moored_bodies.csv"), m(d / "mooring.csv");
     write_bodies_header(b, 61);
     m << "t [s],line0_fairlead_tension [N],line0_anchor_tension [N],line0_fairlead_peak [N],"
@@ -151,7 +152,7 @@ std::string write_inputs(const fs::path& d, bool broken_sph) {
       const double t = i * 0.02;
       write_body_row(b, t, 0.925 + 0.3 * w.eta_exp(0.925, t), 0.015 + 0.9 * w.eta_exp(0.925, t));
       const double ten = 0.02 + kTension * std::pow(std::max(0.0, std::sin(lw.omega * t)), 8);
-      m << t << ',' << ten << ',' << ten << ',' << ten << ',' << ten << '\n';
+      m << t << ',' << ten << ',' << ten << ',' << 1.5 * ten << ',' << 1.5 * ten << '\n';
     }
   }
   return R"(title = "Trimmed test campaign"
@@ -272,6 +273,12 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   // Moored: the line's peak.
   EXPECT_NEAR(js["waves"]["C"]["moored_buoy"]["tension"]["line0 fairlead"]["max"].get<double>(),
               0.02 + kTension, 0.01);
+  EXPECT_NEAR(js["waves"]["C"]["moored_buoy"]["tension"]["line0 fairlead"]["peak"].get<double>(),
+              1.5 * (0.02 + kTension), 0.015);
+  // The interval peaks are drawn beside the samples.
+  EXPECT_NE(
+      slurp(d / "out" / "figures" / "tension_waveC.csv").find("line0 fairlead, interval peaks"),
+      std::string::npos);
 
   // Headless Chromium: the page's figures render (coloured curves), the page with the same
   // figures hidden does not.
