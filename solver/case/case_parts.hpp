@@ -28,6 +28,7 @@ struct ReaderContext {
   Case& out;
   std::vector<FloatingSpec> floatings = {};
   pugi::xml_node moorings = {};  ///< <special><moorings>, read once the bodies are resolved
+  pugi::xml_node boundary = {};  ///< the Boundary <parameter>, named by the 3D mDBC warning
 };
 
 /// An mk list such as "10" or "5-7,10" (DualSPHysics's JRangeFilter syntax).

@@ -110,6 +110,7 @@ void read_parameters(ReaderContext& ctx, pugi::xml_node n) {
       src.fail(e, "value", fmt::format("{}: {}", key, what));
     };
     if (key == "Boundary") {
+      ctx.boundary = e;
       const int v = code();
       if (v == 1)
         p.boundary = BoundaryMethod::dbc;
@@ -493,6 +494,16 @@ Case read_case_text(const std::string& xml, const std::string& name,
         fmt::format("periodic boundaries along {}{}{} (DualSPHysics's *PeriodicInc* keys)",
                     out.parameters.periodic[0] ? "x" : "", out.parameters.periodic[1] ? "y" : "",
                     out.parameters.periodic[2] ? "z" : ""));
+  // A known problem (docs/solver.md, "Known problems"; tests/solver/validation/
+  // test_wall_impact.cpp): mDBC walls give a fluid particle that reaches the windows of their
+  // top layer the fluid's own pressure, so in 3D nothing pushes it back, and under a dry wall it
+  // sinks through. Said before a run that may lose particles that way.
+  if (!out.two_d && out.parameters.boundary == BoundaryMethod::mdbc)
+    out.warnings.push_back(
+        (ctx.boundary ? src.where(ctx.boundary) + ": " : std::string()) +
+        "Boundary 2 (mDBC) in 3D lets fluid particles into the windows of a wall's top layer, "
+        "and through a dry wall (docs/solver.md, \"Known problems\"); excluded.csv lists any "
+        "it loses; Boundary 1 (DBC) does not let them in");
   return out;
 }
 

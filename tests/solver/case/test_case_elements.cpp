@@ -1,10 +1,13 @@
 // Each supported non-geometry element: motion, wavepaddles, damping, gauges, normals and
 // initialize, parameters and the simulation domain.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -256,6 +259,49 @@ TEST(CaseElements, ParametersMapToEnums) {
   EXPECT_NEAR(dt.dt_sound, c.constants.h / c.constants.c0, 1e-15);
   EXPECT_NEAR(dt.dt, 0.2 * std::min(std::sqrt(c.constants.h / 9.81), dt.dt_sound), 1e-15);
   EXPECT_NEAR(dt.dt_ini, 1e-5, 1e-20);
+}
+
+/// The warnings of `c` that name the 3D mDBC problem (docs/solver.md, "Known problems").
+int mdbc3d_warnings(const Case& c) {
+  int n = 0;
+  for (const std::string& w : c.warnings)
+    if (w.find("Boundary 2 (mDBC) in 3D") != std::string::npos) ++n;
+  return n;
+}
+
+std::string slurp_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// mDBC in 3D lets fluid into a dry wall (tests/solver/validation/test_wall_impact.cpp): a 3D
+// mDBC case says so once, naming its Boundary parameter's line; the same case with DBC and a 2D
+// mDBC case do not.
+TEST(CaseElements, MdbcIn3DIsWarnedAbout) {
+  const std::string file = std::string(WAVETANK_SOURCE_DIR) + "/data/decay/decay_ci.xml";
+  const std::string text = slurp_file(file);
+  const Case mdbc = read_case_text(text, "decay_ci.xml");
+  ASSERT_FALSE(mdbc.two_d);
+  ASSERT_EQ(mdbc.parameters.boundary, BoundaryMethod::mdbc);
+  EXPECT_EQ(mdbc3d_warnings(mdbc), 1);
+  const auto line = std::to_string(
+      1 +
+      std::count(text.begin(), text.begin() + std::ptrdiff_t(text.find("key=\"Boundary\"")), '\n'));
+  for (const std::string& w : mdbc.warnings)
+    if (w.find("Boundary 2 (mDBC) in 3D") != std::string::npos)
+      EXPECT_NE(w.find("decay_ci.xml:" + line + ":"), std::string::npos) << w;
+
+  std::string dbc_text = text;
+  const std::string key = "<parameter key=\"Boundary\" value=\"2\"";
+  ASSERT_NE(dbc_text.find(key), std::string::npos);
+  dbc_text.replace(dbc_text.find(key), key.size(), "<parameter key=\"Boundary\" value=\"1\"");
+  EXPECT_EQ(mdbc3d_warnings(read_case_text(dbc_text, "decay_ci_dbc.xml")), 0);
+
+  const Case flat =
+      read_case(std::string(WAVETANK_SOURCE_DIR) + "/data/flume2d/flume2d_waveC_dp0.01.xml");
+  ASSERT_TRUE(flat.two_d);
+  ASSERT_EQ(flat.parameters.boundary, BoundaryMethod::mdbc);
+  EXPECT_EQ(mdbc3d_warnings(flat), 0);
 }
 
 }  // namespace
