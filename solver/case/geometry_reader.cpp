@@ -457,7 +457,7 @@ Geometry read_geometry(const XmlSource& src, pugi::xml_node geometry, Expression
   for (const Op& op : in.ops) {
     const std::int64_t n = g.lattice->draw(op.shape, op.code);
     // A fill that fills nothing, or whose fluid rests on nothing, is a mistake in the case (a
-    // seed outside the tank): refused rather than warned (issue 8).
+    // seed outside the tank): refused rather than warned (docs/bad-inputs.md).
     if (n < 0 && std::holds_alternative<FillBox>(op.shape))
       throw std::invalid_argument(
           op.where +

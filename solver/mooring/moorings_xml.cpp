@@ -222,7 +222,7 @@ LineConfig read_line(const XmlWhere& x, const pugi::xml_node& ln, const RawProps
                            "<vesselconnection> (fairlead); found {} and {}",
                            fixes, vessels));
   // A line shorter than its span starts stretched: the first step sees EA * strain at once, an
-  // impulse no tank experiment has (issue 8's catalogue: refused, not warned).
+  // impulse no tank experiment has: refused, not warned (docs/bad-inputs.md).
   const double dx = lc.fairlead[0] - lc.anchor[0], dy = lc.fairlead[1] - lc.anchor[1],
                dz = lc.fairlead[2] - lc.anchor[2];
   const double span = std::sqrt(dx * dx + dy * dy + dz * dz);
