@@ -1,8 +1,6 @@
 // read_case(): the document structure, <constantsdef>, <mkconfig>, <parameters>, the particles
-// from the geometry and the resolved constants. Sources for the resolved constants (GenCase /
-// DualSPHysics, JSpaceCtes): h = coefh sqrt(D dp^2) (D = 2 or 3; hdp gives coefh = hdp/sqrt(D)),
-// hswl auto = zmax - zmin of the fluid particles, speedsystem auto = sqrt(|g| hswl),
-// c0 auto = coefsound * speedsystem, B = c0^2 rho0 / gamma, masses rho0 dp^D.
+// from the geometry and the resolved constants (constants.hpp; hswl auto = zmax - zmin of the
+// fluid particles, as GenCase / DualSPHysics's JSpaceCtes).
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -14,8 +12,10 @@
 #include <fmt/core.h>
 
 #include "case_parts.hpp"
+#include "constants.hpp"
 #include "motion_travel.hpp"
 #include "wavetank/solver/case/read_case.hpp"
+#include "wavetank/solver/physics/eos.hpp"
 
 namespace wavetank::solver {
 
@@ -416,14 +416,14 @@ Case read_case_text(const std::string& xml, const std::string& name,
       out.warnings.push_back(fmt::format("motion of mkbound {} moves no particles", mo.mkbound));
   }
 
-  // 3. Constants (JSpaceCtes; see the file comment).
+  // 3. Constants (constants.hpp).
   Constants& K = out.constants;
   K.gravity = rc.gravity;
   K.rho0 = rc.rho0;
   K.gamma = rc.gamma;
   K.coefsound = rc.coefsound;
   K.cflnumber = rc.cfl;
-  const double dim = out.two_d ? 2.0 : 3.0;
+  K.coefh = rc.coefh;
   const double g_abs = std::sqrt(K.gravity[0] * K.gravity[0] + K.gravity[1] * K.gravity[1] +
                                  K.gravity[2] * K.gravity[2]);
   double zmin = std::numeric_limits<double>::max(), zmax = -zmin;
@@ -441,21 +441,23 @@ Case read_case_text(const std::string& xml, const std::string& name,
       src.fail(constants_node.child("hswl"), "auto needs fluid particles, and there are none");
     K.hswl = zmax - zmin;
   }
-  K.coefh = rc.coefh != 0 ? rc.coefh : rc.hdp / std::sqrt(dim);
-  K.h = rc.h ? *rc.h : K.coefh * std::sqrt(dim * out.dp * out.dp);
-  const double speedsystem = rc.speedsystem ? *rc.speedsystem : std::sqrt(g_abs * K.hswl);
-  K.c0 = rc.speedsound ? *rc.speedsound : K.coefsound * speedsystem;
+  const GivenConstants given{
+      .hdp = rc.coefh == 0 ? std::optional<double>(rc.hdp) : std::nullopt,  // no coefh given
+      .h = rc.h,
+      .speedsystem = rc.speedsystem,
+      .speedsound = rc.speedsound,
+      .b = rc.b,
+      .massbound = rc.massbound,
+      .massfluid = rc.massfluid};
+  resolve_constants(out, given);
   if (!(K.c0 > 0))
     src.fail(constants_node, "the speed of sound resolves to 0 (hswl or gravity is 0)");
-  K.b = rc.b ? *rc.b : K.c0 * K.c0 * K.rho0 / K.gamma;
-  const double vol = out.two_d ? out.dp * out.dp : out.dp * out.dp * out.dp;
-  K.massbound = rc.massbound ? *rc.massbound : K.rho0 * vol;
-  K.massfluid = rc.massfluid ? *rc.massfluid : K.rho0 * vol;
 
   // 4. Initial density: hydrostatic through the Tait equation (p = B((rho/rho0)^gamma - 1),
   // Monaghan 1994), p = rho0 |g| (zsurf - z); zsurf = top of each water column (rhopgradient 2,
   // GenCase's default) or of all the fluid (3); rho0 everywhere with 1.
   if (rc.rhopgradient != 1 && nfluid > 0) {
+    const physics::TaitEos<double> eos(K.rho0, K.c0, K.gamma, K.b);
     std::unordered_map<std::int64_t, double> top;
     auto column = [&](const Vec3& x) {
       const auto ix = static_cast<std::int64_t>(std::llround((x[0] - out.point_min[0]) / out.dp));
@@ -472,7 +474,7 @@ Case read_case_text(const std::string& xml, const std::string& name,
       if (P.kind[i] != ParticleKind::fluid) continue;
       const double zs = rc.rhopgradient == 2 ? top[column(P.position[i])] : zmax;
       const double pr = K.rho0 * g_abs * (zs - P.position[i][2]);
-      P.density[i] = K.rho0 * std::pow(1.0 + pr / K.b, 1.0 / K.gamma);
+      P.density[i] = eos.density(pr);
     }
   }
 

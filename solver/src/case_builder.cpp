@@ -5,19 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "case/constants.hpp"
+#include "wavetank/solver/physics/eos.hpp"
+
 namespace wavetank::solver {
 
-void resolve_constants(Case& c) {
-  auto& k = c.constants;
-  const int dim = c.two_d ? 2 : 3;
-  const double g = std::sqrt(k.gravity[0] * k.gravity[0] + k.gravity[1] * k.gravity[1] +
-                             k.gravity[2] * k.gravity[2]);
-  k.h = k.coefh * std::sqrt(double(dim) * c.dp * c.dp);
-  k.c0 = k.coefsound * std::sqrt(g * k.hswl);
-  k.b = k.c0 * k.c0 * k.rho0 / k.gamma;
-  k.massfluid = k.rho0 * std::pow(c.dp, dim);
-  k.massbound = k.massfluid;
-}
+// The XML reader's resolution (case/constants.cpp) with nothing given.
+void resolve_constants(Case& c) { detail::resolve_constants(c, {}); }
 
 namespace {
 void add(Case& c, const Vec3& p, ParticleKind kind, std::uint32_t mk, const Vec3& normal,
@@ -31,10 +25,10 @@ void add(Case& c, const Vec3& p, ParticleKind kind, std::uint32_t mk, const Vec3
   q.normal.push_back(normal);
 }
 
-/// Hydrostatic density at depth d [m] below the surface from the Tait EOS.
+/// Hydrostatic density [kg/m^3] at depth [m] below the surface from the Tait EOS.
 double hydro_rho(const Constants& k, double depth) {
   const double p = k.rho0 * std::abs(k.gravity[2]) * std::max(depth, 0.0);
-  return k.rho0 * std::pow(p / k.b + 1.0, 1.0 / k.gamma);
+  return physics::TaitEos<double>(k.rho0, k.c0, k.gamma, k.b).density(p);
 }
 }  // namespace
 
