@@ -2,12 +2,15 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "geometry_reader.hpp"
+#include "parameter_table.hpp"
 #include "xml_source.hpp"
 
 namespace wavetank::solver::detail {
@@ -27,11 +30,36 @@ struct ReaderContext {
   std::filesystem::path base_dir;
   Case& out;
   std::vector<FloatingSpec> floatings = {};
-  pugi::xml_node moorings = {};        ///< <special><moorings>, read once the bodies are resolved
-  pugi::xml_node boundary = {};        ///< the Boundary <parameter>, named by the 3D mDBC warning
-  pugi::xml_node slip = {};            ///< the SlipMode <parameter>, named by its checks
-  pugi::xml_node no_penetration = {};  ///< the NoPenetration <parameter>
+  pugi::xml_node moorings = {};  ///< <special><moorings>, read once the bodies are resolved
+  /// The <parameter> element of each key read (by its table key), for checks that name it.
+  std::map<std::string, pugi::xml_node, std::less<>> parameter_nodes = {};
+  bool density_dt_given = false;  ///< a DensityDT key was read (DeltaSPH then does nothing)
+
+  /// The <parameter> of a key, or a null node when the case does not give it.
+  pugi::xml_node parameter_node(std::string_view key) const {
+    const auto it = parameter_nodes.find(key);
+    return it == parameter_nodes.end() ? pugi::xml_node() : it->second;
+  }
 };
+
+/// One <parameter> as its table entry's custom step sees it: parsed, checked and stored.
+struct ParameterInput {
+  ReaderContext& ctx;
+  pugi::xml_node node;
+  const ParameterSpec& spec;
+  std::string key;   ///< as written (a prefix or alias entry matches several)
+  double value = 0;  ///< real and code values
+  /// An error at the value attribute: "KEY: what".
+  [[noreturn]] void bad(const std::string& what) const {
+    ctx.src.fail(node, "value", key + ": " + what);
+  }
+};
+
+/// <parameters>: every <parameter> through its table entry (parameter_table.hpp), then the
+/// checks of the whole block.
+void read_parameters(ReaderContext& ctx, pugi::xml_node parameters);
+/// <simulationdomain>, once the particles' extent [lo, hi] is known.
+void read_domain(ReaderContext& ctx, pugi::xml_node parameters, const Vec3& lo, const Vec3& hi);
 
 /// An mk list such as "10" or "5-7,10" (DualSPHysics's JRangeFilter syntax).
 std::vector<std::uint32_t> parse_mk_list(const XmlSource& src, pugi::xml_node n, const char* attr);

@@ -1,6 +1,6 @@
-// read_case(): the document structure, <constantsdef>, <mkconfig>, <parameters>, the particles
-// from the geometry and the resolved constants (constants.hpp; hswl auto = zmax - zmin of the
-// fluid particles, as GenCase / DualSPHysics's JSpaceCtes).
+// read_case(): the document structure, <constantsdef>, <mkconfig>, the particles from the
+// geometry and the resolved constants (constants.hpp; hswl auto = zmax - zmin of the fluid
+// particles, as GenCase / DualSPHysics's JSpaceCtes); <parameters> in case_parameters.cpp.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -93,190 +93,6 @@ RawConstants read_constants(ReaderContext& ctx, pugi::xml_node n) {
   return r;
 }
 
-void read_parameters(ReaderContext& ctx, pugi::xml_node n) {
-  const XmlSource& src = ctx.src;
-  Parameters& p = ctx.out.parameters;
-  bool has_ddt = false;
-  for (pugi::xml_node e : n.children()) {
-    if (is_comment(e)) continue;
-    const std::string tag = e.name();
-    if (tag == "simulationdomain") continue;  // read after the particles exist
-    if (tag != "parameter") src.fail(e, "expected <parameter> or <simulationdomain>");
-    const std::string key = src.text(e, "key");
-    if (!key.empty() && key[0] == '#') continue;  // commented-out key
-    auto num = [&] { return src.number(e, "value", ctx.vars); };
-    auto code = [&] { return src.integer(e, "value", ctx.vars); };
-    auto bad = [&](const std::string& what) {
-      src.fail(e, "value", fmt::format("{}: {}", key, what));
-    };
-    if (key == "Boundary") {
-      ctx.boundary = e;
-      const int v = code();
-      if (v == 1)
-        p.boundary = BoundaryMethod::dbc;
-      else if (v == 2)
-        p.boundary = BoundaryMethod::mdbc;
-      else
-        bad("expected 1 (DBC) or 2 (mDBC)");
-    } else if (key == "MDBCCorrector") {
-      const int v = code();
-      if (v != 0 && v != 1) bad("expected 0 (mDBC before the predictor only) or 1 (both stages)");
-      p.mdbc_corrector = v == 1;
-    } else if (key == "SlipMode") {
-      ctx.slip = e;
-      const int v = code();
-      if (v < 1 || v > 3) bad("expected 1 (wall velocity), 2 (no-slip) or 3 (free-slip)");
-      p.slip = static_cast<SlipMode>(v);
-    } else if (key == "NoPenetration") {
-      ctx.no_penetration = e;
-      if (!e.attribute("value")) bad("expected a value, true/false/1/0");
-      p.no_penetration = src.boolean(e, "value", false);
-    } else if (key == "StepAlgorithm") {
-      const int v = code();
-      if (v == 2)
-        p.step = StepAlgorithm::symplectic;
-      else if (v == 1)
-        bad("Verlet is not implemented (use 2, symplectic)");
-      else
-        bad("expected 2 (symplectic)");
-    } else if (key == "Kernel") {
-      const int v = code();
-      if (v == 1)
-        p.kernel = KernelType::cubic_spline;
-      else if (v == 2)
-        p.kernel = KernelType::wendland;
-      else
-        bad("expected 1 (cubic spline) or 2 (Wendland)");
-    } else if (key == "ViscoTreatment") {
-      const int v = code();
-      if (v == 2) bad("laminar + SPS viscosity (2) is not implemented");
-      if (v != 1) bad("expected 1 (artificial viscosity)");
-    } else if (key == "Visco") {
-      p.visco = num();
-    } else if (key == "ViscoBoundFactor") {
-      p.visco_bound_factor = num();
-    } else if (key == "DensityDT") {
-      const int v = code();
-      if (v < 0 || v > 3) bad("expected 0 (none), 1 (Molteni), 2 (Fourtakas), 3 (Fourtakas full)");
-      p.density_dt = static_cast<DensityDiffusion>(v);
-      has_ddt = true;
-    } else if (key == "DensityDTvalue") {
-      p.density_dt_value = num();
-    } else if (key == "DeltaSPH") {  // older spelling of Molteni's term
-      const double v = num();
-      if (v > 0 && !has_ddt) {
-        p.density_dt = DensityDiffusion::molteni;
-        p.density_dt_value = v;
-      }
-    } else if (key == "Shifting") {
-      if (code() != 0) bad("shifting is not implemented (use 0)");
-    } else if (key == "RigidAlgorithm") {
-      // 0: bodies interact with the fluid only; 1 (SPH) adds body-wall and body-body SPH
-      // contact, which is not modelled here (only the fluid acts on bodies): said as a warning.
-      const int v = code();
-      if (v == 2) bad("DEM (2) is not supported (use 0 or 1)");
-      if (v == 3) bad("Chrono (3) is not supported (use 0 or 1)");
-      if (v != 0 && v != 1) bad("expected 0 (free) or 1 (SPH)");
-      if (v == 1)
-        ctx.out.warnings.push_back(
-            src.where(e) +
-            ": RigidAlgorithm 1: floating bodies feel the fluid only; contact of a body with walls "
-            "or other bodies is not modelled");
-    } else if (key == "FtPause") {
-      p.ft_pause = num();
-      if (p.ft_pause < 0) bad("must be >= 0 s");
-    } else if (key == "CoefDtMin") {
-      p.coef_dt_min = num();
-    } else if (key == "DtIni") {
-      p.dt_ini = num();
-    } else if (key == "DtMin") {
-      p.dt_min = num();
-    } else if (key == "DtFixed") {
-      p.dt_fixed = num();
-    } else if (key == "DtFixedFile") {
-      if (src.text(e, "value") != "NONE") bad("dt from a file is not supported (use NONE)");
-    } else if (key == "DtAllParticles") {
-      if (code() != 0) bad("dt from all particles (1) is not supported (use 0)");
-    } else if (key == "TimeMax") {
-      p.time_max = num();
-    } else if (key == "TimeOut") {
-      p.time_out = num();
-    } else if (key == "PartsOutMax") {
-      p.parts_out_max = num();
-    } else if (key == "RhopOutMin" || key == "RhoOutMin") {
-      p.rho_out_min = num();
-    } else if (key == "RhopOutMax" || key == "RhoOutMax") {
-      p.rho_out_max = num();
-    } else if (key.size() == 13 && key.find("PeriodicInc") == 1) {
-      // XPeriodicIncY ...: the key's presence makes the axis periodic (JSph::LoadCaseConfig).
-      const int axis = key[0] - 'X', other = key[12] - 'X';
-      if (axis < 0 || axis > 2 || other < 0 || other > 2 || axis == other)
-        src.fail(e, "key", "unknown key");
-      p.periodic[static_cast<std::size_t>(axis)] = true;
-      p.periodic_increment[static_cast<std::size_t>(axis)][static_cast<std::size_t>(other)] = num();
-    } else if (key == "XYPeriodic" || key == "XZPeriodic" || key == "YZPeriodic" ||
-               key == "Symmetry" || key == "IncZ") {
-      if (num() != 0) bad("not supported");
-    } else if (key.rfind("DomainFixed", 0) == 0) {
-      bad("deprecated; use <simulationdomain>");
-    } else if (key == "SavePosDouble" || key == "PosDouble" || key == "VerletSteps" ||
-               key == "ShiftCoef" || key == "ShiftTFS" || key == "FtIgnoreRadius" ||
-               key == "WrnPartsOut") {
-      // Output precision, or options of features that are off (Verlet, shifting, floatings).
-    } else {
-      src.fail(e, "key", fmt::format("parameter \"{}\" is not supported", key));
-    }
-  }
-  if (p.time_max <= 0) src.fail(n, "TimeMax must be > 0");
-  if (p.time_out <= 0) src.fail(n, "TimeOut must be > 0");
-}
-
-/// <simulationdomain>: "default", "default +- v", "default +- v%" or a number, per component.
-void read_domain(ReaderContext& ctx, pugi::xml_node params, const Vec3& lo, const Vec3& hi) {
-  const XmlSource& src = ctx.src;
-  Parameters& p = ctx.out.parameters;
-  p.domain_min = lo;
-  p.domain_max = hi;
-  const pugi::xml_node d = params.child("simulationdomain");
-  if (!d || is_comment(d)) return;
-  for (int which = 0; which < 2; ++which) {
-    const pugi::xml_node e = d.child(which == 0 ? "posmin" : "posmax");
-    if (!e) continue;
-    Vec3& out = which == 0 ? p.domain_min : p.domain_max;
-    const char* names[3] = {"x", "y", "z"};
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (!e.attribute(names[i])) continue;
-      std::string v = e.attribute(names[i]).value();
-      v.erase(std::remove_if(v.begin(), v.end(),
-                             [](char c) { return std::isspace(static_cast<unsigned char>(c)); }),
-              v.end());
-      const double size = hi[i] - lo[i];
-      const double def = which == 0 ? lo[i] : hi[i];
-      if (v.rfind("default", 0) == 0) {
-        std::string rest = v.substr(7);
-        if (rest.empty()) {
-          out[i] = def;
-          continue;
-        }
-        const char sign = rest[0];
-        if (sign != '+' && sign != '-')
-          src.fail(e, names[i], "expected default, default+V, default-V or default+V%");
-        rest = rest.substr(1);
-        const bool pct = !rest.empty() && rest.back() == '%';
-        if (pct) rest.pop_back();
-        double amount = src.eval(e, names[i], rest, ctx.vars);
-        if (pct) amount = amount / 100.0 * size;
-        out[i] = def + (sign == '+' ? amount : -amount);
-      } else {
-        out[i] = src.eval(e, names[i], v, ctx.vars);
-      }
-    }
-  }
-  for (std::size_t i = 0; i < 3; ++i)
-    if (p.domain_max[i] < p.domain_min[i])
-      src.fail(d, fmt::format("the domain's {} limits are inverted", "xyz"[i]));
-}
-
 }  // namespace
 }  // namespace detail
 
@@ -285,6 +101,7 @@ Case read_case_text(const std::string& xml, const std::string& name,
   using namespace detail;
   const XmlSource src(xml, name);
   Case out;
+  apply_parameter_defaults(out.parameters);  // the table's defaults (parameter_table.cpp)
   out.source = name;
   out.name = std::filesystem::path(name).stem().string();
   ReaderContext ctx{src, {}, base_dir, out};
@@ -505,17 +322,19 @@ Case read_case_text(const std::string& xml, const std::string& name,
   // SlipMode 2 or 3): asked for where they would do nothing, they are refused.
   const Parameters& pr = out.parameters;
   if (pr.slip != SlipMode::vel0 && pr.boundary != BoundaryMethod::mdbc)
-    src.fail(ctx.slip, "value", "SlipMode: 2 and 3 apply to mDBC only (Boundary 2)");
+    src.fail(ctx.parameter_node("SlipMode"), "value",
+             "SlipMode: 2 and 3 apply to mDBC only (Boundary 2)");
   if (pr.no_penetration && pr.slip == SlipMode::vel0)
-    src.fail(ctx.no_penetration, "value",
+    src.fail(ctx.parameter_node("NoPenetration"), "value",
              "NoPenetration: applies with SlipMode 2 (no-slip) or 3 (free-slip) only");
   // A known problem (docs/solver.md, "Known problems"; tests/solver/validation/
   // test_wall_impact.cpp): mDBC walls with SlipMode 1 give a fluid particle that reaches the
   // windows of their top layer the fluid's own pressure, so in 3D nothing pushes it back, and
   // under a dry wall it sinks through. Said before a run that may lose particles that way.
+  const pugi::xml_node boundary = ctx.parameter_node("Boundary");
   if (!out.two_d && pr.boundary == BoundaryMethod::mdbc && !pr.no_penetration)
     out.warnings.push_back(
-        (ctx.boundary ? src.where(ctx.boundary) + ": " : std::string()) +
+        (boundary ? src.where(boundary) + ": " : std::string()) +
         "Boundary 2 (mDBC) in 3D without NoPenetration lets fluid particles into the windows "
         "of a wall's top layer, and through a dry wall (docs/solver.md, \"Known problems\"); "
         "excluded.csv lists any it loses; SlipMode 3 with NoPenetration 1, or Boundary 1 "

@@ -4,3 +4,10 @@ wavetank_test(test_solver_case unit
   test_expression.cpp test_case_geometry.cpp test_case_elements.cpp test_case_errors.cpp
   test_case_seed.cpp test_flume2d_data.cpp test_vtu_writer.cpp
   LIBS wavetank::solver pugixml::pugixml)
+
+# The reader's <parameter> table (solver/case/parameter_table.hpp, private to the solver, hence
+# the include folder) against Parameters' defaults and the reader's errors.
+wavetank_test(test_solver_case_parameters unit
+  test_parameter_table.cpp
+  LIBS wavetank::solver pugixml::pugixml)
+target_include_directories(test_solver_case_parameters PRIVATE ${PROJECT_SOURCE_DIR}/solver)
