@@ -6,8 +6,9 @@ wavetank_test(test_solver_case unit
   LIBS wavetank::solver pugixml::pugixml)
 
 # The reader's <parameter> table (solver/case/parameter_table.hpp, private to the solver, hence
-# the include folder) against Parameters' defaults and the reader's errors.
+# the include folder) against Parameters' defaults, the reader's errors and the table of
+# docs/case-format.md.
 wavetank_test(test_solver_case_parameters unit
-  test_parameter_table.cpp
+  test_parameter_table.cpp test_parameter_doc.cpp
   LIBS wavetank::solver pugixml::pugixml)
 target_include_directories(test_solver_case_parameters PRIVATE ${PROJECT_SOURCE_DIR}/solver)
