@@ -2,6 +2,7 @@
 // units, an optional overlay video and a trajectory figure.
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,24 @@ struct Job {
   std::string roi, colour, colour_from, rest, rest_xz;
   bool pitch = false, scale_per_frame = false;
   long max_frames = 0;
+};
+
+/// TrackOptions's fields as this command's flags (a batch file's keys are the flags' names
+/// with '_'): the library's messages and warnings name the fields.
+constexpr FieldFlag kTrackFlags[] = {
+    {"TrackOptions::method", "--method"},
+    {"TrackOptions::diameter", "--diameter"},
+    {"TrackOptions::scale_per_frame", "--scale-per-frame"},
+    {"TrackOptions::roi", "--roi"},
+    {"TrackOptions::colour_region", "--colour-from"},
+    {"TrackOptions::colour", "--colour"},
+    {"TrackOptions::pitch", "--pitch"},
+    {"TrackOptions::calibration", "--calibration"},
+    {"TrackOptions::rest_window", "--rest"},
+    {"TrackOptions::rest_position", "--rest-xz"},
+    {"TrackOptions::capture_fps", "--capture-fps"},
+    {"TrackOptions::max_frames", "--max-frames"},
+    {"TrackOptions::overlay", "--overlay"},
 };
 
 cv::Rect parse_rect(const std::string& text, const std::string& flag) {
@@ -119,10 +138,15 @@ nlohmann::json run_job(const Job& j, bool quiet) {
         fmt::print(stderr, "\rtrack {}: frame {}/{}", j.video, done, total);
     });
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw UsageError(with_flags(e.what(), kTrackFlags));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(with_flags(e.what(), kTrackFlags));
   }
   if (!quiet) fmt::print(stderr, "\n");
-  for (const auto& w : r.warnings) warn(j.video + ": " + w);
+  for (auto& w : r.warnings) {
+    w = with_flags(w, kTrackFlags);
+    warn(j.video + ": " + w);
+  }
   if (!j.output.empty()) tk::write_trajectory_csv(j.output, r);
   if (!j.figure.empty())
     tk::write_trajectory_png(j.figure, r, std::filesystem::path(j.video).filename().string());

@@ -20,6 +20,25 @@ std::ofstream open_csv(const std::filesystem::path& file) {
   return out;
 }
 
+std::string with_flags(std::string message, std::span<const FieldFlag> fields) {
+  auto name_char = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  };
+  for (const auto& [field, flag] : fields) {
+    std::size_t at = 0;
+    while ((at = message.find(field, at)) != std::string::npos) {
+      const std::size_t end = at + field.size();
+      if (end < message.size() && name_char(message[end])) {
+        at = end;  // the start of a longer name
+        continue;
+      }
+      message.replace(at, field.size(), flag);
+      at += flag.size();
+    }
+  }
+  return message;
+}
+
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag) {
   std::vector<double> values;
   std::size_t start = 0;

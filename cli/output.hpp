@@ -1,12 +1,15 @@
 // Shared output helpers of the CLI: the JSON document printer, CSV writing with a header of
-// names and units, warnings on stderr, and the usage-error type.
+// names and units, warnings on stderr, the usage-error type, and library field names as flags.
 #pragma once
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +29,15 @@ void warn(const std::string& msg);
 
 /// Opens FILE for writing a CSV, creating parent folders; throws with the path on failure.
 std::ofstream open_csv(const std::filesystem::path& file);
+
+/// A library field (or argument) and the flag that sets it: {"TrackOptions::roi", "--roi"}.
+using FieldFlag = std::pair<std::string_view, std::string_view>;
+
+/// `message` with every field of `fields` replaced by its flag, where it is not the start of a
+/// longer name ("TrackOptions::colour" is not replaced inside "TrackOptions::colour_region").
+/// Library messages name the option field that holds a value; the command's user knows it by
+/// its flag.
+std::string with_flags(std::string message, std::span<const FieldFlag> fields);
 
 /// Parses "a,b[,c...]" into exactly `n` numbers (n = 0: any count >= 1); the flag's name is
 /// used in the error message.

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -17,6 +18,19 @@ namespace wavetank::tracking {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A value as a message shows it (shortest of fixed and scientific, as %g).
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+/// A box as TrackOptions::roi is given: x,y,w,h [px].
+std::string box(const cv::Rect& r) {
+  return std::to_string(r.x) + "," + std::to_string(r.y) + "," + std::to_string(r.width) + "," +
+         std::to_string(r.height);
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;
@@ -309,20 +323,31 @@ std::string method_name(Method m) {
   return "auto";
 }
 
+// Messages and warnings name the option field (TrackOptions::colour) and its value: a library
+// caller has no command line. `wavetank track` turns the fields into its flags.
 TrackResult track_video(const std::filesystem::path& video, const TrackOptions& o,
                         const std::function<void(long, long)>& progress) {
   if (o.diameter && !(*o.diameter > 0.0))
-    throw std::invalid_argument("diameter: expected a length > 0 [m]");
+    throw std::invalid_argument("TrackOptions::diameter " + num(*o.diameter) +
+                                ": expected a length > 0 [m]");
   if (o.method == Method::colour && !o.colour && !o.colour_region)
-    throw std::invalid_argument("method colour: give the marker colour (--colour)");
+    throw std::invalid_argument(
+        "TrackOptions::method colour needs the marker colour: TrackOptions::colour or "
+        "TrackOptions::colour_region");
   if (o.pitch && !o.colour && !o.colour_region)
-    throw std::invalid_argument("pitch: give the off-centre marker's colour (--colour)");
+    throw std::invalid_argument(
+        "TrackOptions::pitch needs the off-centre marker's colour: TrackOptions::colour or "
+        "TrackOptions::colour_region");
   if (o.pitch && o.method == Method::colour)
-    throw std::invalid_argument("pitch: needs the outline (or auto) method for the centre");
+    throw std::invalid_argument(
+        "TrackOptions::pitch needs the outline (or auto) method for the centre, not "
+        "TrackOptions::method colour");
   if (o.rest_window && !(o.rest_window->second > o.rest_window->first))
-    throw std::invalid_argument("rest: expected t0 < t1 [s]");
+    throw std::invalid_argument("TrackOptions::rest_window " + num(o.rest_window->first) + "," +
+                                num(o.rest_window->second) + ": expected t0 < t1 [s]");
   if (o.method == Method::template_match && !o.roi)
-    throw std::invalid_argument("method template: give the key template's box (--roi)");
+    throw std::invalid_argument(
+        "TrackOptions::method template needs the key template's box: TrackOptions::roi");
 
   const auto t_start = std::chrono::steady_clock::now();
   VideoReader reader(video);
@@ -330,8 +355,9 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
   res.video = reader.info();
   const cv::Size size(res.video.width, res.video.height);
   if (o.roi && (*o.roi & cv::Rect(0, 0, size.width, size.height)).area() <= 0)
-    throw std::invalid_argument("roi: the box lies outside the " + std::to_string(size.width) +
-                                "x" + std::to_string(size.height) + " frame");
+    throw std::invalid_argument("TrackOptions::roi " + box(*o.roi) + ": the box lies outside the " +
+                                std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                " frame");
   std::optional<PixelToWorld> map;
   if (o.calibration) map.emplace(*o.calibration, size);
 
@@ -402,7 +428,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
   if (res.tracked == 0) {
     throw std::runtime_error("video '" + video.string() + "': the buoy was found in no frame (" +
                              method_name(o.method) + " method" +
-                             (o.roi ? ", in the --roi box" : "") + ")");
+                             (o.roi ? ", in the TrackOptions::roi box " + box(*o.roi) : "") + ")");
   }
   auto in_rest = [&](double t) {
     return o.rest_window && t >= o.rest_window->first && t <= o.rest_window->second;
@@ -433,8 +459,9 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
       for (double v : used) dev.push_back(std::abs(v - *res.diameter_scale));
       res.diameter_scale_spread = median(dev) / *res.diameter_scale;
     } else {
-      res.warnings.push_back("diameter: no outline fit in any frame, so no scale from it (the " +
-                             method_name(o.method) + " method gives no radius)");
+      res.warnings.push_back(
+          "TrackOptions::diameter: no outline fit in any frame, so no scale from it (the " +
+          method_name(o.method) + " method gives no radius)");
     }
   }
 
@@ -447,8 +474,8 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
   if (res.scale_source == "diameter" && !o.scale_per_frame) res.metres_per_px = *res.diameter_scale;
   if (res.scale_source == "none") {
     res.warnings.push_back(
-        "no scale: give --diameter (outline) or a calibration with a reference; "
-        "x, z, surge and heave are NaN");
+        "no scale: give TrackOptions::diameter (outline) or TrackOptions::calibration with a "
+        "reference; x, z, surge and heave are NaN");
   }
   for (std::size_t i = 0; i < dets.size(); ++i) {
     Sample& s = res.samples[i];
@@ -500,9 +527,9 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
           ++n;
         }
       if (n == 0)
-        throw std::runtime_error("rest " + std::to_string(o.rest_window->first) + "," +
-                                 std::to_string(o.rest_window->second) +
-                                 ": no tracked frame in this time window");
+        throw std::runtime_error("TrackOptions::rest_window " + num(o.rest_window->first) + "," +
+                                 num(o.rest_window->second) +
+                                 " [s]: no tracked frame in this time window");
       res.rest = {sx / n, sz / n};
     } else {
       for (const auto& s : res.samples)
@@ -511,8 +538,8 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
           break;
         }
       res.warnings.push_back(
-          "rest: no --rest window or position given; surge and heave are "
-          "relative to the first tracked frame");
+          "rest: no TrackOptions::rest_window or TrackOptions::rest_position given; surge and "
+          "heave are relative to the first tracked frame");
     }
   }
   for (auto& s : res.samples) {

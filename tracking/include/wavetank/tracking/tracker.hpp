@@ -87,8 +87,9 @@ struct TrackResult {
 };
 
 /// Tracks the buoy through `video`. `progress` (optional) gets (frames done, frames announced).
-/// Throws std::invalid_argument for inconsistent options (named), std::runtime_error for an
-/// unreadable video or a first frame where nothing can be found.
+/// Throws std::invalid_argument for inconsistent options, std::runtime_error for an
+/// unreadable video or a video where nothing can be found. Messages and warnings name the
+/// option by its field and value ("TrackOptions::rest_window 1,0.5: expected t0 < t1 [s]").
 TrackResult track_video(const std::filesystem::path& video, const TrackOptions& options,
                         const std::function<void(long, long)>& progress = {});
 
