@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct MooringOptions {
   std::string body_centre;
   bool json = false;
 };
+
+/// read_mooring_case's argument as this command's flag (the library's messages name it).
+constexpr FieldFlag kMooringFlags[] = {{"read_mooring_case(centre)", "--body-centre"}};
 
 mr::PrescribedMotion read_motion(const std::string& path) {
   const analysis::TimeSeries ts = analysis::read_csv(path);
@@ -75,7 +79,13 @@ void run_mooring(const MooringOptions& o) {
     throw UsageError(fmt::format("--tmax must be > 0 s, got {}", *o.tmax));
   if (o.dt_out && !(*o.dt_out > 0.0))
     throw UsageError(fmt::format("--dt-out must be > 0 s, got {}", *o.dt_out));
-  const mr::MooringCase mc = mr::read_mooring_case(o.case_file, centre);
+  mr::MooringCase mc;
+  try {
+    mc = mr::read_mooring_case(o.case_file, centre);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(with_flags(e.what(), kMooringFlags));
+  }
+  for (auto& note : mc.notes) note = with_flags(note, kMooringFlags);
   const mr::PrescribedMotion motion = read_motion(o.motion);
   std::vector<std::string> warnings;
 

@@ -109,22 +109,28 @@ MooringCase read_mooring_case(const std::string& path, const std::optional<Vec3>
   MooringCase mc;
   std::vector<std::uint32_t> refs;
   collect_refs(x, moorings, refs);
+  // Messages name the argument (read_mooring_case(centre)); `wavetank mooring` turns it into
+  // its flag.
   if (centre && refs.size() != 1)
-    throw std::invalid_argument(
-        fmt::format("{}: a body centre was given but {} bodies are moored (it needs exactly one)",
-                    path, refs.size()));
+    throw std::invalid_argument(fmt::format(
+        "{}: a body centre ({}, {}, {}) was given (read_mooring_case(centre)) but {} bodies are "
+        "moored (it needs exactly one)",
+        path, (*centre)[0], (*centre)[1], (*centre)[2], refs.size()));
   for (const std::uint32_t ref : refs) {
     if (centre) {
       ctx.bodies.push_back(MooringBody{ref, *centre, -1.0});
-      mc.notes.push_back(fmt::format("body {}: centre from the command line", ref));
+      mc.notes.push_back(
+          fmt::format("body {}: centre ({}, {}, {}) from the caller "
+                      "(read_mooring_case(centre))",
+                      ref, (*centre)[0], (*centre)[1], (*centre)[2]));
       continue;
     }
     std::string note, why;
     const auto c = centre_from_case(x, casedef, ref, note, why);
     if (!c)
       throw std::invalid_argument(fmt::format(
-          "{}: the centre of moored body {} cannot be read from the case ({}): give it with "
-          "--body-centre X,Y,Z",
+          "{}: the centre of moored body {} cannot be read from the case ({}): give it (X, Y, "
+          "Z [m]) with read_mooring_case(centre)",
           path, ref, why));
     ctx.bodies.push_back(MooringBody{ref, *c, -1.0});
     mc.notes.push_back(note);

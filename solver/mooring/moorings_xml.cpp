@@ -287,8 +287,8 @@ MooringConfig read_moorings(const pugi::xml_node& moorings, const MooringReadCon
       for (const MooringBody& kb : ctx.bodies)
         if (kb.ref == ref) known = &kb;
       if (!known)
-        xm.fail(b, fmt::format("the centre of body {} is not known (it must be a floating of "
-                               "the case; the command line takes --body-centre)",
+        xm.fail(b, fmt::format("the centre of body {0} is not known: it must be a <floating> of "
+                               "the case (MooringReadContext::bodies holds no body {0})",
                                ref));
       MooringBody mb = *known;
       if (auto d = xm.child_value(b, "depth")) mb.water_depth = *d;

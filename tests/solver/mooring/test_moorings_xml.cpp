@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -146,7 +148,41 @@ TEST(MooringXml, UnknownBodyCentreIsAnError) {
   ASSERT_TRUE(doc.load_string(text.c_str()));
   mr::MooringReadContext ctx;
   ctx.source = "test.xml";
-  EXPECT_THROW(mr::read_moorings(doc.child("moorings"), ctx), std::invalid_argument);
+  try {
+    (void)mr::read_moorings(doc.child("moorings"), ctx);
+    ADD_FAILURE() << "no error for a body of unknown centre";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("body 7"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("MooringReadContext::bodies"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("--"), std::string::npos) << msg;  // no command-line flag
+  }
+}
+
+// read_mooring_case's messages and notes name its argument, not `wavetank mooring`'s flag.
+TEST(MooringXml, CaseWithoutTheBodyCentreNamesTheCentreArgument) {
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "mooring_no_centre.xml";
+  {
+    std::ofstream out(file);
+    out << "<case><casedef/><execution><special>\n"
+        << block("") << "</special></execution></case>\n";
+  }
+  try {
+    (void)mr::read_mooring_case(file.string());
+    ADD_FAILURE() << "no error for a body whose centre the case does not give";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("moored body 7"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("read_mooring_case(centre)"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("--"), std::string::npos) << msg;
+  }
+  const mr::MooringCase mc =
+      mr::read_mooring_case(file.string(), wavetank::solver::Vec3{0.5, 0, 0});
+  ASSERT_EQ(mc.notes.size(), 1u);
+  EXPECT_NE(mc.notes[0].find("read_mooring_case(centre)"), std::string::npos) << mc.notes[0];
+  EXPECT_NE(mc.notes[0].find("0.5"), std::string::npos) << mc.notes[0];
+  std::filesystem::remove(file);
 }
 
 }  // namespace

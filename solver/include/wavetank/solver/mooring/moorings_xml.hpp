@@ -47,10 +47,10 @@ struct MooringCase {
 };
 
 /// Reads a case file: rho0 and gravity from <constantsdef>, TimeMax and TimeOut, the
-/// <execution><special><moorings> block, and each moored body's centre: `centre` (the command
-/// line's --body-centre, allowed only when one body is moored), else the floating's <center>,
-/// else the one <drawsphere> drawn with that <setmkbound> in <mainlist>; otherwise an error
-/// asking for the centre.
+/// <execution><special><moorings> block, and each moored body's centre: `centre` (allowed only
+/// when one body is moored), else the floating's <center>, else the one <drawsphere> drawn
+/// with that <setmkbound> in <mainlist>; otherwise an error asking for the centre. Messages
+/// and notes name the argument as `read_mooring_case(centre)`.
 MooringCase read_mooring_case(const std::string& path, const std::optional<Vec3>& centre = {});
 
 }  // namespace wavetank::solver::mooring
