@@ -56,7 +56,9 @@ struct Constants {
   double massbound = 0.0;         ///< boundary particle mass [kg] (resolved)
 };
 
-/// The run parameters (the <parameters> element), DualSPHysics codes mapped to enums.
+/// The run parameters (the <parameters> element), DualSPHysics codes mapped to enums. The keys,
+/// their defaults and ranges are declared in solver/case/parameter_table.cpp, from which the
+/// reader starts; tests/solver/case/test_parameter_table.cpp holds these defaults to it.
 struct Parameters {
   StepAlgorithm step = StepAlgorithm::symplectic;
   KernelType kernel = KernelType::wendland;
