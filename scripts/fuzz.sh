@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz with clang (-fsanitize=fuzzer,address,undefined)
 # in build-fuzz and runs each for SECONDS, one after the other, from its seed corpus
-# (tests/fuzz/corpus/NAME, copied to build-fuzz/corpus/NAME, which keeps what the fuzzer adds).
+# (tests/fuzz/corpus/NAME, copied to build-fuzz/corpus/NAME, which keeps what the fuzzer adds),
+# with the dictionary build-fuzz/tests/fuzz/NAME.dict where the build writes one (fuzz_case_xml:
+# tests/fuzz/fuzz_case_xml.dict and the case reader's parameter keys, tests/fuzz/CMakeLists.txt).
 # Exits non-zero when a target finds a crash, a leak, a timeout or an out-of-memory; the
 # reproducer is left in build-fuzz/findings/NAME/.
 #
@@ -45,6 +47,8 @@ for t in "${targets[@]}"; do
   rc=0
   extra=()
   [ "${FUZZ_KEEP_GOING:-0}" = "1" ] && extra=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+  dict="$build/tests/fuzz/$t.dict"
+  [ -f "$dict" ] && extra+=(-dict="$dict")
   # -timeout: one input over 10 s is a hang; -rss_limit_mb: a 2 GB allocation is a finding.
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
     nice -n "${FUZZ_NICE:-0}" "$build/tests/fuzz/$t" -max_total_time="$seconds" -timeout=10 \
