@@ -9,7 +9,7 @@
 //    size sweep and the CPU figure.
 //  - a full run (--run FILE.xml --out DIR [--tmax S] [--resume] [--no-floating-bodies]
 //  [--cell-reach N]:
-//    CudaOptions::floating_bodies false): run_case_cuda with the
+//    CudaOptions::floating_bodies false): run_case on the CUDA backend with the
 //    options `wavetank run FILE.xml -o DIR --device cuda --tmax S --no-snapshots` passes it
 //    (the same library call, without building the CLI), its JSON summary on stdout;
 //  - any case file (--case FILE.xml, e.g. bench/cases/flume3d_seed_nofloat_dp0.002.xml, the
@@ -250,7 +250,8 @@ int main(int argc, char** argv) {
       // On by default (CudaOptions); --floating-bodies is accepted for the older scripts.
       if (has(argc, argv, "--no-floating-bodies")) co.floating_bodies = false;
       co.cell_reach = std::atoi(arg_after(argc, argv, "--cell-reach", "0").c_str());
-      const RunResult r = run_case_cuda(c, ro, co);
+      CudaSimulation sim(c, co);
+      const RunResult r = run_case(c, ro, sim);
       const double process = seconds(a);
       std::printf(
           "json: {\"run\": \"%s\", \"t_end\": %.6f, \"steps\": %llu, \"wall_seconds\": %.3f, "

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "wavetank/solver/backend.hpp"
 #include "wavetank/solver/case/read_case.hpp"
 #include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/run.hpp"
@@ -67,6 +68,7 @@ void run_run(const RunCliOptions& o) {
   ro.resume = !o.resume.empty();
   ro.t_max = o.tmax;
   ro.threads = o.threads;
+  ro.device = sv::parse_device(o.device);
   ro.snapshots = !o.no_snapshots;
   ro.checkpoint_minutes = o.checkpoint_minutes;
   for (const auto& g : o.gauges) {
@@ -86,10 +88,11 @@ void run_run(const RunCliOptions& o) {
   sv::RunResult r;
   sv::install_stop_handlers();
   try {
-    r = o.device == "cuda" ? sv::run_case_cuda(c, ro) : sv::run_case(c, ro);
+    r = sv::run_case(c, ro);
   } catch (const sv::RunInterrupted& e) {
     // Not an error: the user stopped it; the shell's convention 128 + signal for the exit code.
-    fmt::print(stderr, "\nwavetank: interrupted: {}\n", e.what());
+    fmt::print(stderr, "\nwavetank: interrupted: {}: continue with --resume {}\n", e.what(),
+               ro.out.string());
     std::exit(128 + e.signal);
   } catch (...) {
     fmt::print(stderr, "\n");

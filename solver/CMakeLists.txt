@@ -40,8 +40,7 @@ endif()
 if(TARGET wavetank_solver AND NOT WAVETANK_SOLVER_SOURCES STREQUAL "")
   if(WAVETANK_HAVE_CUDA)
     file(GLOB WAVETANK_SOLVER_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cu)
-    target_sources(wavetank_solver PRIVATE ${WAVETANK_SOLVER_CUDA_SOURCES}
-                   ${CMAKE_CURRENT_SOURCE_DIR}/cuda/run_cuda.cpp)
+    target_sources(wavetank_solver PRIVATE ${WAVETANK_SOLVER_CUDA_SOURCES})
     target_link_libraries(wavetank_solver PRIVATE CUDA::cudart)
     target_compile_definitions(wavetank_solver PUBLIC WAVETANK_HAVE_CUDA=1)
     target_compile_options(wavetank_solver PRIVATE
@@ -54,8 +53,7 @@ if(TARGET wavetank_solver AND NOT WAVETANK_SOLVER_SOURCES STREQUAL "")
       set_target_properties(wavetank_solver PROPERTIES CUDA_STANDARD 17)
     endif()
   else()
-    target_sources(wavetank_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cuda/cuda_unavailable.cpp
-                   ${CMAKE_CURRENT_SOURCE_DIR}/cuda/run_cuda.cpp)
+    target_sources(wavetank_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cuda/cuda_unavailable.cpp)
   endif()
   # The host node of the GPU's mooring lines: plain C++ with the project's warnings, built
   # with or without CUDA so that its host test (test_moorings_host.cpp) runs everywhere.

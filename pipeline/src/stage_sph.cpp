@@ -9,7 +9,6 @@
 #include "wavetank/analysis/readers.hpp"
 #include "wavetank/pipeline/stamp.hpp"
 #include "wavetank/solver/case/read_case.hpp"
-#include "wavetank/solver/cuda_backend.hpp"
 #include "wavetank/solver/run.hpp"
 
 namespace wavetank::pipeline {
@@ -181,6 +180,7 @@ std::string stage_sph(Context& ctx, WaveState& w,
       ro.out = dir;
       ro.t_max = tmax;
       ro.threads = ctx.options->threads;
+      ro.device = solver::parse_device(ctx.options->device);
       ro.snapshots = false;
       ro.progress_seconds = 5.0;
       ro.on_progress = [&](const solver::RunProgress& p) {
@@ -190,8 +190,7 @@ std::string stage_sph(Context& ctx, WaveState& w,
       };
       // The GPU backend takes the same options (threads aside); a case it refuses fails this
       // stage with its message, as any run error does.
-      const solver::RunResult r =
-          ctx.options->device == "cuda" ? solver::run_case_cuda(c, ro) : solver::run_case(c, ro);
+      const solver::RunResult r = solver::run_case(c, ro);
       s.particles = r.particles;
       s.wall_seconds = r.wall_seconds;
       s.t_end = r.t_end;

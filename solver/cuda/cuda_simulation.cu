@@ -79,6 +79,7 @@ struct CudaSimulation::Impl {
   ExcludedParticle last{};                 ///< the latest one recorded
   cudaGraphExec_t exec[2] = {nullptr, nullptr};
   std::vector<void*> allocs;
+  mutable ParticleState host_state;  ///< state()'s copy
 
   template <typename T>
   T* alloc(std::size_t n) {
@@ -946,7 +947,14 @@ bool CudaSimulation::stopped_on_nan() const {
   return impl_->h_ctl->nan_flag != 0;
 }
 
-ParticleState CudaSimulation::state() const { return impl_->download_state(); }
+const ParticleState& CudaSimulation::state() const {
+  impl_->host_state = impl_->download_state();
+  return impl_->host_state;
+}
+
+std::uint64_t CudaSimulation::batch_steps() const {
+  return std::uint64_t(std::max(1, impl_->o.batch_max));
+}
 
 }  // namespace wavetank::solver
 
@@ -981,7 +989,6 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
       type.push_back(0);
       limit.push_back(swl_mass_limit(m.c, g));
       line.insert(line.end(), {dir[2], g.point0[2], g.point2[2]});
-      peak.push_back(-1e300);
     } else {
       points.insert(points.end(), g.point0.begin(), g.point0.end());
       const bool vel = g.type == Gauge::Type::velocity;
@@ -989,10 +996,10 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
       const double r = maxz_radius(m.c, g);
       limit.push_back(r * r);  // maxz: the squared radius (velocity: not used)
       line.insert(line.end(), {0.0, g.point0[2], g.point0[2]});
-      peak.push_back(vel ? 0.0 : -1e300);
       if (!vel) ++n_maxz;
     }
     first.push_back(int(points.size() / 3));
+    peak.push_back(initial_peak(g));
   }
   auto up = [&](const auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
@@ -1024,13 +1031,13 @@ void CudaSimulation::measure_gauges() {
   WT_CUDA(cudaStreamSynchronize(m.stream));
 }
 
-std::vector<CudaGaugeReading> CudaSimulation::readings() const {
+std::vector<GaugeReading> CudaSimulation::readings() const {
   const Impl& m = *impl_;
   WT_CUDA(cudaStreamSynchronize(m.stream));
   const std::size_t n = std::size_t(m.gs.n);
   const auto v = m.down(m.gs.value, 3 * n);
   const auto pk = m.down(m.gs.peak, n);
-  std::vector<CudaGaugeReading> r(n);
+  std::vector<GaugeReading> r(n);
   for (std::size_t k = 0; k < n; ++k) {
     r[k].value = {v[3 * k], v[3 * k + 1], v[3 * k + 2]};
     r[k].peak = pk[k];
@@ -1045,13 +1052,19 @@ void CudaSimulation::reset_mooring_peaks() {
 }
 
 void CudaSimulation::reset_peaks() {
-  Impl& m = *impl_;
   std::vector<double> peak;
-  for (const Gauge& g : m.gauge_defs)
-    peak.push_back(g.type == Gauge::Type::velocity ? 0.0 : -1e300);
-  if (!peak.empty())
+  for (const Gauge& g : impl_->gauge_defs) peak.push_back(initial_peak(g));
+  set_peaks(peak);
+}
+
+void CudaSimulation::set_peaks(const std::vector<double>& peaks) {
+  Impl& m = *impl_;
+  if (peaks.size() != m.gauge_defs.size())
+    throw std::invalid_argument("set_peaks: " + std::to_string(peaks.size()) + " peaks for " +
+                                std::to_string(m.gauge_defs.size()) + " gauges");
+  if (!peaks.empty())
     WT_CUDA(
-        cudaMemcpy(m.gs.peak, peak.data(), peak.size() * sizeof(double), cudaMemcpyHostToDevice));
+        cudaMemcpy(m.gs.peak, peaks.data(), peaks.size() * sizeof(double), cudaMemcpyHostToDevice));
 }
 
 std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) const {
@@ -1103,179 +1116,185 @@ std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) co
 
 }  // namespace wavetank::solver
 
-// Checkpoints of the device state (cuda_backend.hpp):
-//   "WTGPUCK1" | u32 version | u64 payload bytes | payload | u64 FNV-1a 64 (payload)
-// payload: u64 case particles, dp [m], h [m], u64 sizeof(Control), the control block as it
-// is on the device (t, dt, counters), u64 n, then x, y, z (double), vx, vy, vz, rho (float),
-// id (u32), kind (u8) of the current buffer in its current order; version 2 adds u64 bodies,
-// their device records (BodyDev: state, step-start state, last loads) and, with bodies, the
-// mDBC normals by id (rotated with the bodies); version 3 adds u64 k and k doubles of the
-// mooring lines (k = 0 without lines; MooringHost::checkpoint: the loads on the bodies and
-// MooringSystem::state(), nodes, tensions and peaks). Older versions are refused (they hold
-// no line state to continue from). The same format idea as the CPU's io/checkpoint.cpp; the
-// arrays differ (float velocities, excluded particles kept).
+// Checkpoint state (io/checkpoint.hpp, both backends' format): the live particles of the
+// current buffer in their current order (float velocities and densities widen to double and
+// narrow back exactly), the control block's time, dt and counters, the bodies' rigid states
+// and the mooring loads at the present pose, the body particles' normals, the lines' state.
 namespace wavetank::solver {
 
 namespace {
-constexpr char kGpuMagic[8] = {'W', 'T', 'G', 'P', 'U', 'C', 'K', '1'};
-constexpr std::uint32_t kGpuVersion = 3;
-
-std::uint64_t fnv1a64(const std::string& s) {  // FNV-1a, 64 bit (Fowler, Noll, Vo)
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : s) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+constexpr std::size_t kBodyNumbers = 19;  // FloatingBodies::checkpoint per body
+constexpr std::size_t kLoadNumbers = 12;  // MooringHost::checkpoint per body
 }  // namespace
 
-void CudaSimulation::save(std::ostream& out) const {
+CheckpointState CudaSimulation::export_state() const {
   Impl& m = *impl_;
   m.read_control();
-  std::string buf;
-  auto put = [&buf](const void* p, std::size_t bytes) {
-    buf.append(static_cast<const char*>(p), bytes);
-  };
-  auto put64 = [&put](std::uint64_t v) { put(&v, sizeof v); };
-  put64(m.c.particles.size());
-  put(&m.c.dp, sizeof(double));
-  put(&m.c.constants.h, sizeof(double));
-  put64(sizeof(Control));
-  put(m.h_ctl, sizeof(Control));
+  const Control& k = *m.h_ctl;
+  CheckpointState c;
+  c.t = k.t;
+  c.next_dt = k.dt;
+  c.diagnostics = m.diag();
   const std::size_t n = std::size_t(m.p.n);
-  put64(n);
   const Fields& f = m.f[m.cur];
-  auto arr = [&](const auto* d) {
-    const auto v = m.down(d, n);
-    put(v.data(), v.size() * sizeof(v[0]));
-  };
-  arr(f.x);
-  arr(f.y);
-  arr(f.z);
-  arr(f.vx);
-  arr(f.vy);
-  arr(f.vz);
-  arr(f.rho);
-  arr(f.id);
-  arr(f.kind);
+  const auto x = m.down(f.x, n), y = m.down(f.y, n), z = m.down(f.z, n);
+  const auto vx = m.down(f.vx, n), vy = m.down(f.vy, n), vz = m.down(f.vz, n);
+  const auto rho = m.down(f.rho, n);
+  const auto id = m.down(f.id, n);
+  const auto kind = m.down(f.kind, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] == kExcluded) continue;
+    c.id.push_back(id[i]);
+    c.x.push_back(x[i]);
+    c.y.push_back(y[i]);
+    c.z.push_back(z[i]);
+    c.vx.push_back(double(vx[i]));
+    c.vy.push_back(double(vy[i]));
+    c.vz.push_back(double(vz[i]));
+    c.rho.push_back(double(rho[i]));
+  }
   const std::size_t nb = m.bodies.size();
-  put64(nb);
+  c.bodies.push_back(double(nb));
   if (nb > 0) {
     WT_CUDA(cudaStreamSynchronize(m.stream));
     const auto dev = m.down(m.bd.body, nb);
-    put(dev.data(), nb * sizeof(BodyDev));
+    const std::vector<double> moor = m.moor.checkpoint();  // empty without lines
+    for (std::size_t b = 0; b < nb; ++b) {
+      const physics::RigidState& r = dev[b].s;
+      c.bodies.insert(c.bodies.end(),
+                      {r.centre.x, r.centre.y, r.centre.z, r.velocity.x, r.velocity.y, r.velocity.z,
+                       r.omega.x, r.omega.y, r.omega.z, r.q.w, r.q.x, r.q.y, r.q.z});
+      for (std::size_t q = 0; q < 6; ++q)  // force[0], moment[0]: the loads at this pose
+        c.bodies.push_back(moor.empty() ? 0.0 : moor[1 + kLoadNumbers * b + q]);
+    }
+    if (!moor.empty()) c.lines.assign(moor.begin() + long(1 + kLoadNumbers * nb), moor.end());
     const std::size_t np = m.c.particles.size();
-    for (const double* d : {m.st.nx, m.st.ny, m.st.nz}) {
-      const auto v = m.down(d, np);
-      put(v.data(), np * sizeof(double));
+    const auto nx = m.down(m.st.nx, np), ny = m.down(m.st.ny, np), nz = m.down(m.st.nz, np);
+    for (std::size_t i = 0; i < np; ++i) {
+      if (m.c.particles.kind[i] != ParticleKind::floating) continue;
+      c.body_normal_id.push_back(std::uint32_t(i));
+      c.body_nx.push_back(nx[i]);
+      c.body_ny.push_back(ny[i]);
+      c.body_nz.push_back(nz[i]);
     }
   }
-  const std::vector<double> lines = m.moor.checkpoint();
-  put64(lines.size());
-  if (!lines.empty()) put(lines.data(), lines.size() * sizeof(double));
-  out.write(kGpuMagic, sizeof kGpuMagic);
-  out.write(reinterpret_cast<const char*>(&kGpuVersion), sizeof kGpuVersion);
-  const std::uint64_t bytes = buf.size(), sum = fnv1a64(buf);
-  out.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-  out.write(buf.data(), std::streamsize(bytes));
-  out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
-  if (!out) throw std::runtime_error("checkpoint: write failed");
+  return c;
 }
 
-void CudaSimulation::load(std::istream& in) {
+void CudaSimulation::import_state(const CheckpointState& c) {
   Impl& m = *impl_;
-  char magic[8];
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kGpuMagic, sizeof magic) != 0)
-    throw std::runtime_error(
-        "checkpoint: not a CUDA-backend checkpoint (bad magic; a CPU checkpoint resumes only "
-        "with --device cpu)");
-  std::uint32_t ver = 0;
-  in.read(reinterpret_cast<char*>(&ver), sizeof ver);
-  if (!in || ver != kGpuVersion)
-    throw std::runtime_error("checkpoint: version " + std::to_string(ver) +
-                             " of the CUDA backend's format; this build reads version " +
-                             std::to_string(kGpuVersion) +
-                             " only (version 3 added the mooring lines' state): resume with the "
-                             "build that wrote it, or run the case again from its start");
-  std::uint64_t bytes = 0;
-  in.read(reinterpret_cast<char*>(&bytes), sizeof bytes);
-  if (!in || bytes > (std::uint64_t(1) << 40)) throw std::runtime_error("checkpoint: bad size");
-  std::string buf(bytes, '\0');
-  in.read(buf.data(), std::streamsize(bytes));
-  std::uint64_t sum = 0;
-  in.read(reinterpret_cast<char*>(&sum), sizeof sum);
-  if (!in) throw std::runtime_error("checkpoint: file is truncated");
-  if (sum != fnv1a64(buf)) throw std::runtime_error("checkpoint: checksum mismatch (corrupt)");
-  std::size_t pos = 0;
-  auto get = [&](void* p, std::size_t nb) {
-    if (pos + nb > buf.size()) throw std::runtime_error("checkpoint: payload ends early");
-    std::memcpy(p, buf.data() + pos, nb);
-    pos += nb;
-  };
-  std::uint64_t np = 0, ctl_bytes = 0, n = 0;
-  double dp = 0.0, h = 0.0;
-  get(&np, sizeof np);
-  get(&dp, sizeof dp);
-  get(&h, sizeof h);
-  if (np != m.c.particles.size() || dp != m.c.dp || h != m.c.constants.h)
-    throw std::runtime_error(
-        "checkpoint: written for another case (particle count, dp or h differ from this "
-        "case's)");
-  get(&ctl_bytes, sizeof ctl_bytes);
-  if (ctl_bytes != sizeof(Control))
-    throw std::runtime_error("checkpoint: written by another build of the CUDA backend");
-  Control ctl{};
-  get(&ctl, sizeof ctl);
-  get(&n, sizeof n);
-  if (n != std::uint64_t(m.p.n)) throw std::runtime_error("checkpoint: particle count differs");
+  check_checkpoint(c, m.c);
+  const std::size_t n = std::size_t(m.p.n), np = m.c.particles.size();
+  if (n != np) throw std::runtime_error("checkpoint: the device holds another particle count");
+  const std::size_t nb = m.bodies.size();
+  if (c.bodies.empty() || std::size_t(c.bodies[0]) != nb ||
+      c.bodies.size() != 1 + kBodyNumbers * nb)
+    throw std::runtime_error("checkpoint: written for another set of floating bodies");
+  WT_CUDA(cudaStreamSynchronize(m.stream));
+  // The live particles in the checkpoint's order, then the excluded ones (marked so, at
+  // their initial place: the sort keeps them after every cell and no pass reads them).
+  std::vector<double> x(n), y(n), z(n);
+  std::vector<float> vx(n), vy(n), vz(n), rho(n);
+  std::vector<std::uint32_t> id(n);
+  std::vector<std::uint8_t> kind(n);
+  std::vector<std::uint8_t> live(np, 0);
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < c.id.size(); ++k, ++j) {
+    const std::uint32_t i = c.id[k];
+    live[i] = 1;
+    x[j] = c.x[k];
+    y[j] = c.y[k];
+    z[j] = c.z[k];
+    vx[j] = float(c.vx[k]);
+    vy[j] = float(c.vy[k]);
+    vz[j] = float(c.vz[k]);
+    rho[j] = float(c.rho[k]);
+    id[j] = i;
+    kind[j] = std::uint8_t(m.c.particles.kind[i]);
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    if (live[i]) continue;
+    const Vec3& q = m.c.particles.position[i];
+    x[j] = q[0];
+    y[j] = q[1];
+    z[j] = q[2];
+    vx[j] = vy[j] = vz[j] = 0.0f;
+    rho[j] = float(m.c.constants.rho0);
+    id[j] = std::uint32_t(i);
+    kind[j] = kExcluded;
+    ++j;
+  }
   const Fields& f = m.f[0];
-  auto arr = [&](auto* d) {
-    using T = std::remove_pointer_t<decltype(d)>;
-    std::vector<T> v(n);
-    get(v.data(), n * sizeof(T));
-    WT_CUDA(cudaMemcpy(d, v.data(), n * sizeof(T), cudaMemcpyHostToDevice));
+  auto up = [](auto* d, const auto& v) {
+    WT_CUDA(cudaMemcpy(d, v.data(), v.size() * sizeof(v[0]), cudaMemcpyHostToDevice));
   };
-  arr(f.x);
-  arr(f.y);
-  arr(f.z);
-  arr(f.vx);
-  arr(f.vy);
-  arr(f.vz);
-  arr(f.rho);
-  arr(f.id);
-  arr(f.kind);
-  std::uint64_t nb = 0;
-  get(&nb, sizeof nb);
-  if (nb != m.bodies.size())
-    throw std::runtime_error("checkpoint: written for " + std::to_string(nb) +
-                             " floating bodies, this case has " + std::to_string(m.bodies.size()));
+  up(f.x, x);
+  up(f.y, y);
+  up(f.z, z);
+  up(f.vx, vx);
+  up(f.vy, vy);
+  up(f.vz, vz);
+  up(f.rho, rho);
+  up(f.id, id);
+  up(f.kind, kind);
   if (nb > 0) {
-    std::vector<BodyDev> dev(nb);
-    get(dev.data(), nb * sizeof(BodyDev));
-    WT_CUDA(cudaMemcpy(m.bd.body, dev.data(), nb * sizeof(BodyDev), cudaMemcpyHostToDevice));
-    for (double* d : {m.bd.nx, m.bd.ny, m.bd.nz}) {
-      std::vector<double> v(np);
-      get(v.data(), np * sizeof(double));
-      WT_CUDA(cudaMemcpy(d, v.data(), np * sizeof(double), cudaMemcpyHostToDevice));
+    std::vector<BodyDev> dev = m.down(m.bd.body, nb);
+    std::vector<double> moor{double(nb)};
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double* p = c.bodies.data() + 1 + kBodyNumbers * b;
+      physics::RigidState r;
+      r.centre = {p[0], p[1], p[2]};
+      r.velocity = {p[3], p[4], p[5]};
+      r.omega = {p[6], p[7], p[8]};
+      r.q = {p[9], p[10], p[11], p[12]};
+      dev[b].s = dev[b].s0 = r;
+      dev[b].force = dev[b].moment = physics::V3{0.0, 0.0, 0.0};
+      // force[1], moment[1] (the corrector's mean) are set by the next step's line node.
+      for (int rep = 0; rep < 2; ++rep) moor.insert(moor.end(), p + 13, p + 19);
+    }
+    up(m.bd.body, dev);
+    std::vector<double> nx = m.down(m.st.nx, np), ny = m.down(m.st.ny, np),
+                        nz = m.down(m.st.nz, np);
+    for (std::size_t k = 0; k < c.body_normal_id.size(); ++k) {
+      const std::uint32_t i = c.body_normal_id[k];
+      nx[i] = c.body_nx[k];
+      ny[i] = c.body_ny[k];
+      nz[i] = c.body_nz[k];
+    }
+    up(m.bd.nx, nx);  // Static's arrays, writable through BodyData
+    up(m.bd.ny, ny);
+    up(m.bd.nz, nz);
+    if (m.bodies.moorings()) {
+      moor.insert(moor.end(), c.lines.begin(), c.lines.end());
+      m.moor.restore(moor);
+    } else if (!c.lines.empty()) {
+      throw std::runtime_error("checkpoint: has mooring lines, this case has none");
     }
   }
-  std::uint64_t nl = 0;
-  get(&nl, sizeof nl);
-  if (nl > (buf.size() - pos) / sizeof(double))
-    throw std::runtime_error("checkpoint: payload ends early");
-  std::vector<double> lines(nl);
-  if (nl > 0) get(lines.data(), nl * sizeof(double));
-  m.moor.restore(lines);
-  if (pos != buf.size()) throw std::runtime_error("checkpoint: trailing bytes in the payload");
+  if (m.bodies.moorings() && nb > 0 && c.lines.empty())
+    throw std::runtime_error("checkpoint: has no mooring lines, this case has");
   m.cur = 0;
-  *m.h_ctl = ctl;
+  m.read_control();
+  Control& k = *m.h_ctl;
+  const Diagnostics& d = c.diagnostics;
+  k.t = c.t;
+  k.dt = c.next_dt;
+  k.last_dt = d.last_dt;
+  k.max_speed = d.max_fluid_speed;
+  k.steps = d.steps;
+  k.dt_min_hits = d.dt_min_hits;
+  k.dt_min_streak = d.dt_min_streak;
+  k.excl_pos = d.excluded_position;
+  k.excl_rho = d.excluded_density;
+  k.excl_nan = d.excluded_nan;
+  k.nan_flag = 0;
+  k.dt_collapse = 0;
+  k.table_overrun = 0;
   WT_CUDA(cudaMemcpy(m.d_ctl, m.h_ctl, sizeof(Control), cudaMemcpyHostToDevice));
   WT_CUDA(cudaDeviceSynchronize());
   // The exclusions before the checkpoint are in its excluded.csv rows, not to be recorded
-  // again; the record count goes on from the checkpoint's.
-  m.records_base = ctl.records;
+  // again; the record count goes on from the present one.
+  m.records_base = k.records;
   m.excluded.clear();
   m.has_last = false;
   m.mark_recorded_from_device();

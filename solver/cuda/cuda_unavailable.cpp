@@ -1,6 +1,6 @@
 // The CUDA backend's entry points in a build without CUDA (WAVETANK_HAVE_CUDA off): no
 // device is ever reported and constructing a CudaSimulation is a clear error, never a
-// silent CPU run.
+// silent CPU run. No object can exist, so the members below are never reached.
 #include <stdexcept>
 
 #include "wavetank/solver/cuda_backend.hpp"
@@ -16,36 +16,38 @@ bool cuda_backend_built() { return false; }
 
 struct CudaSimulation::Impl {};
 
+namespace {
+[[noreturn]] void not_built() { throw std::runtime_error("CUDA backend: not built"); }
+}  // namespace
+
 CudaSimulation::CudaSimulation(const Case&, CudaOptions) {
   throw std::runtime_error(
       "CUDA backend: this build of wavetank has no CUDA backend (configure with "
-      "-DWAVETANK_REQUIRE_CUDA=ON on a machine with nvcc)");
+      "WAVETANK_REQUIRE_CUDA=ON on a machine with nvcc)");
 }
 CudaSimulation::~CudaSimulation() = default;
-double CudaSimulation::step() { return 0.0; }
-std::uint64_t CudaSimulation::advance(std::uint64_t, double) { return 0; }
-PassExtrema CudaSimulation::interact() { return {}; }
-std::vector<CudaPhaseTime> CudaSimulation::profile_phases(int) { return {}; }
-double CudaSimulation::time() const { return 0.0; }
-double CudaSimulation::next_dt() const { return 0.0; }
-ParticleState CudaSimulation::state() const { return {}; }
-Diagnostics CudaSimulation::diagnostics() const { return {}; }
-std::vector<ExcludedParticle> CudaSimulation::take_excluded() { return {}; }
-bool CudaSimulation::stopped_on_nan() const { return false; }
-const Case& CudaSimulation::case_def() const {
-  throw std::runtime_error("CUDA backend: not built");
-}
-const FloatingBodies& CudaSimulation::bodies() const {
-  throw std::runtime_error("CUDA backend: not built");
-}
-std::string CudaSimulation::device_name() const { return {}; }
-void CudaSimulation::save(std::ostream&) const {}
-void CudaSimulation::load(std::istream&) {}
-void CudaSimulation::set_gauges(const std::vector<Gauge>&) {}
-void CudaSimulation::measure_gauges() {}
-std::vector<CudaGaugeReading> CudaSimulation::readings() const { return {}; }
-void CudaSimulation::reset_peaks() {}
-void CudaSimulation::reset_mooring_peaks() {}
-std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>&) const { return {}; }
+double CudaSimulation::step() { not_built(); }
+std::uint64_t CudaSimulation::advance(std::uint64_t, double) { not_built(); }
+std::uint64_t CudaSimulation::batch_steps() const { not_built(); }
+PassExtrema CudaSimulation::interact() { not_built(); }
+std::vector<CudaPhaseTime> CudaSimulation::profile_phases(int) { not_built(); }
+double CudaSimulation::time() const { not_built(); }
+double CudaSimulation::next_dt() const { not_built(); }
+const ParticleState& CudaSimulation::state() const { not_built(); }
+Diagnostics CudaSimulation::diagnostics() const { not_built(); }
+std::vector<ExcludedParticle> CudaSimulation::take_excluded() { not_built(); }
+bool CudaSimulation::stopped_on_nan() const { not_built(); }
+const Case& CudaSimulation::case_def() const { not_built(); }
+const FloatingBodies& CudaSimulation::bodies() const { not_built(); }
+std::string CudaSimulation::device_name() const { not_built(); }
+CheckpointState CudaSimulation::export_state() const { not_built(); }
+void CudaSimulation::import_state(const CheckpointState&) { not_built(); }
+void CudaSimulation::set_gauges(const std::vector<Gauge>&) { not_built(); }
+void CudaSimulation::measure_gauges() { not_built(); }
+std::vector<GaugeReading> CudaSimulation::readings() const { not_built(); }
+void CudaSimulation::reset_peaks() { not_built(); }
+void CudaSimulation::set_peaks(const std::vector<double>&) { not_built(); }
+void CudaSimulation::reset_mooring_peaks() { not_built(); }
+std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>&) const { not_built(); }
 
 }  // namespace wavetank::solver

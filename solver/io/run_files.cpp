@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 void truncate_rows_after(const fs::path& file, double t_keep) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error("--resume: no " + file.string() + " to continue");
+  if (!in) throw std::runtime_error("resume: no " + file.string() + " to continue");
   std::vector<std::string> keep;
   std::string line;
   while (std::getline(in, line)) {
@@ -31,7 +31,7 @@ void truncate_rows_after(const fs::path& file, double t_keep) {
   in.close();
   std::ofstream out(file, std::ios::trunc);
   for (const auto& l : keep) out << l << '\n';
-  if (!out) throw std::runtime_error("--resume: cannot rewrite " + file.string());
+  if (!out) throw std::runtime_error("resume: cannot rewrite " + file.string());
 }
 
 std::ofstream open_excluded_log(const fs::path& out, bool resume, double t_checkpoint) {

@@ -1,19 +1,16 @@
-// The time loop of `wavetank run`: steps the simulation and writes series, snapshots and
-// checkpoints on their schedules.
+// The time loop of `wavetank run`, for both backends: advances the backend in batches and
+// writes series, snapshots and checkpoints on their schedules (DESIGN.md step 8).
 #include "wavetank/solver/run.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <limits>
 #include <string>
-#include <system_error>
 
-#include "wavetank/solver/gauges.hpp"
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/io/excluded_series.hpp"
 #include "wavetank/solver/io/run_files.hpp"
@@ -34,12 +31,55 @@ std::string num(double v) {
   return b;
 }
 
+/// The gauges of a run: the case's and the options' elevation gauges, then the velocity
+/// probes, in this order in Backend::readings().
 struct Series {
   std::vector<Gauge> elevation;  ///< swl and maxz gauges
-  std::vector<Vec3> probes;
-  std::vector<double> eta_peak;    ///< per elevation gauge, max in the interval [m]
-  std::vector<double> speed_peak;  ///< per probe [m/s]
+  std::vector<Gauge> probes;     ///< velocity
+  std::vector<Gauge> all() const {
+    std::vector<Gauge> a = elevation;
+    a.insert(a.end(), probes.begin(), probes.end());
+    return a;
+  }
 };
+
+/// A vertical swl line through the whole domain at (x, y) of p (a command-line gauge).
+Gauge vertical_gauge(const Case& c, const Vec3& p) {
+  Gauge g;
+  g.type = Gauge::Type::swl;
+  g.name = "gauge_x" + num(p[0]);
+  double zlo = c.parameters.domain_min[2], zhi = c.parameters.domain_max[2];
+  if (zlo == zhi) {
+    zlo = c.point_min[2];
+    zhi = c.point_max[2];
+  }
+  if (zlo == zhi) {
+    zlo = 1e300;
+    zhi = -1e300;
+    for (const auto& q : c.particles.position) {
+      zlo = std::min(zlo, q[2]);
+      zhi = std::max(zhi, q[2]);
+    }
+  }
+  g.point0 = {p[0], c.two_d ? 0.0 : p[1], zlo};
+  g.point2 = {p[0], c.two_d ? 0.0 : p[1], zhi};
+  g.dp_search = 0.5 * c.dp;
+  return g;
+}
+
+Series make_series(const Case& c, const RunOptions& o) {
+  Series se;
+  for (const Gauge& g : c.gauges)
+    (g.type == Gauge::Type::velocity ? se.probes : se.elevation).push_back(g);
+  for (const Vec3& p : o.extra_gauges) se.elevation.push_back(vertical_gauge(c, p));
+  for (const Vec3& p : o.extra_probes) {
+    Gauge g;
+    g.type = Gauge::Type::velocity;
+    g.point0 = p;
+    se.probes.push_back(g);
+  }
+  return se;
+}
 
 /// "x=1.035 z=-0.05": spaces, not commas, so that a CSV reader keeps the name in one column.
 std::string where(const Vec3& p, bool two_d, bool with_z) {
@@ -61,8 +101,8 @@ std::string gauge_header(const Series& se, bool two_d) {
 
 std::string probe_header(const Series& se, bool two_d) {
   std::string h = "t [s]";
-  for (const Vec3& p : se.probes) {
-    const std::string w = where(p, two_d, true);
+  for (const Gauge& g : se.probes) {
+    const std::string w = where(g.point0, two_d, true);
     h += ",u(" + w + ") [m/s]";
     if (!two_d) h += ",v(" + w + ") [m/s]";
     h += ",w(" + w + ") [m/s],speed_peak(" + w + ") [m/s]";
@@ -70,43 +110,40 @@ std::string probe_header(const Series& se, bool two_d) {
   return h;
 }
 
-double elevation(const Simulation& sim, const Gauge& g) {
-  return g.type == Gauge::Type::maxz ? measure_maxz(sim, g) : measure_swl(sim, g)[2];
-}
-
-constexpr char kRunMagic[8] = {'W', 'T', 'R', 'U', 'N', 'C', 'K', '1'};
-
+/// The run's block of checkpoint.bin, after the backend's: the output schedule and the
+/// gauges' peaks of the interval in progress.
 struct Schedule {
-  double next_out = 0.0;
-  std::uint64_t snapshot = 0;
+  double next_out = 0.0;       ///< [s]
+  std::uint64_t snapshot = 0;  ///< index of the next snapshot
 };
 
-void write_checkpoint(const fs::path& out, const Simulation& sim, const Schedule& sch,
-                      const Series& se) {
+constexpr char kRunMagic[8] = {'W', 'T', 'R', 'U', 'N', 'C', 'K', '2'};
+
+void write_checkpoint_file(const fs::path& out, const Backend& b, const Schedule& sch) {
   const fs::path tmp = out / "checkpoint.bin.tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error("checkpoint: cannot write " + tmp.string());
-    sim.save(f);
+    b.save(f);
+    std::vector<double> peaks;
+    for (const GaugeReading& r : b.readings()) peaks.push_back(r.peak);
+    const std::uint64_t np = peaks.size();
     f.write(kRunMagic, sizeof kRunMagic);
     f.write(reinterpret_cast<const char*>(&sch.next_out), sizeof sch.next_out);
     f.write(reinterpret_cast<const char*>(&sch.snapshot), sizeof sch.snapshot);
-    const std::uint64_t ne = se.eta_peak.size(), npr = se.speed_peak.size();
-    f.write(reinterpret_cast<const char*>(&ne), sizeof ne);
-    f.write(reinterpret_cast<const char*>(se.eta_peak.data()), std::streamsize(ne * 8));
-    f.write(reinterpret_cast<const char*>(&npr), sizeof npr);
-    f.write(reinterpret_cast<const char*>(se.speed_peak.data()), std::streamsize(npr * 8));
+    f.write(reinterpret_cast<const char*>(&np), sizeof np);
+    f.write(reinterpret_cast<const char*>(peaks.data()), std::streamsize(np * sizeof(double)));
     if (!f) throw std::runtime_error("checkpoint: write failed: " + tmp.string());
   }
   fs::rename(tmp, out / "checkpoint.bin");
 }
 
-void read_checkpoint(const fs::path& out, Simulation& sim, Schedule& sch, Series& se) {
+Schedule read_checkpoint_file(const fs::path& out, Backend& b) {
   const fs::path file = out / "checkpoint.bin";
   std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error("--resume: no checkpoint at " + file.string());
+  if (!f) throw std::runtime_error("resume: no checkpoint at " + file.string());
   try {
-    sim.load(f);
+    b.load(f);
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }
@@ -114,27 +151,29 @@ void read_checkpoint(const fs::path& out, Simulation& sim, Schedule& sch, Series
   f.read(magic, sizeof magic);
   if (!f || std::memcmp(magic, kRunMagic, sizeof magic) != 0)
     throw std::runtime_error(file.string() + ": the run block of the checkpoint is missing");
+  Schedule sch;
+  std::uint64_t np = 0;
   f.read(reinterpret_cast<char*>(&sch.next_out), sizeof sch.next_out);
   f.read(reinterpret_cast<char*>(&sch.snapshot), sizeof sch.snapshot);
-  std::uint64_t ne = 0, npr = 0;
-  f.read(reinterpret_cast<char*>(&ne), sizeof ne);
-  if (ne != se.eta_peak.size())
-    throw std::runtime_error(file.string() + ": written with another set of gauges");
-  f.read(reinterpret_cast<char*>(se.eta_peak.data()), std::streamsize(ne * 8));
-  f.read(reinterpret_cast<char*>(&npr), sizeof npr);
-  if (npr != se.speed_peak.size())
-    throw std::runtime_error(file.string() + ": written with another set of probes");
-  f.read(reinterpret_cast<char*>(se.speed_peak.data()), std::streamsize(npr * 8));
+  f.read(reinterpret_cast<char*>(&np), sizeof np);
+  const std::size_t ng = b.readings().size();
+  if (!f || np != ng)
+    throw std::runtime_error(file.string() + ": written with " + std::to_string(np) +
+                             " gauges and probes, this run has " + std::to_string(ng));
+  std::vector<double> peaks(np);
+  f.read(reinterpret_cast<char*>(peaks.data()), std::streamsize(np * sizeof(double)));
   if (!f) throw std::runtime_error(file.string() + ": the run block is truncated");
+  b.set_peaks(peaks);
+  return sch;
 }
 
-void write_snapshot(const fs::path& out, const Simulation& sim, std::uint64_t index) {
-  const ParticleState& s = sim.state();
+void write_snapshot(const fs::path& out, const Backend& b, std::uint64_t index) {
+  const ParticleState& s = b.state();
   const std::size_t n = s.size();
   std::vector<Vec3> pos(n), vel(n);
   std::vector<double> press(n);
   std::vector<std::uint8_t> kind(n);
-  const auto& k = sim.case_def().constants;
+  const auto& k = b.case_def().constants;
   const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma);
   for (std::size_t i = 0; i < n; ++i) {
     pos[i] = {s.x[i], s.y[i], s.z[i]};
@@ -157,168 +196,141 @@ void write_snapshot(const fs::path& out, const Simulation& sim, std::uint64_t in
   fs::rename(tmp, file);
 }
 
+/// The run's CSV files, opened for a new run (headers) or a resumed one (rows after the
+/// checkpoint's time dropped).
+struct Outputs {
+  std::ofstream gauges, probes, bodies, lines, excluded;
+  Outputs(const fs::path& out, const Series& se, const Backend& b, bool resume, double t) {
+    const bool two_d = b.case_def().two_d;
+    const FloatingBodies& fb = b.bodies();
+    const bool with_bodies = !fb.empty(), with_lines = fb.moorings() != nullptr;
+    const fs::path gfile = out / "gauges.csv", pfile = out / "probes.csv";
+    const fs::path bfile = out / "bodies.csv", mfile = out / "mooring.csv";
+    if (resume) {
+      io::truncate_rows_after(gfile, t);
+      io::truncate_rows_after(pfile, t);
+      if (with_bodies) io::truncate_rows_after(bfile, t);
+      if (with_lines) io::truncate_rows_after(mfile, t);
+    } else {
+      std::ofstream(gfile, std::ios::trunc) << gauge_header(se, two_d) << '\n';
+      std::ofstream(pfile, std::ios::trunc) << probe_header(se, two_d) << '\n';
+      if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(fb) << '\n';
+      if (with_lines)
+        std::ofstream(mfile, std::ios::trunc) << io::tensions_header(*fb.moorings()) << '\n';
+    }
+    gauges.open(gfile, std::ios::app);
+    probes.open(pfile, std::ios::app);
+    if (!gauges || !probes) throw std::runtime_error("run: cannot write " + gfile.string());
+    if (with_bodies) bodies.open(bfile, std::ios::app);
+    if (with_lines) lines.open(mfile, std::ios::app);
+    if ((with_bodies && !bodies) || (with_lines && !lines))
+      throw std::runtime_error("run: cannot write " + bfile.string());
+    // Rows up to the checkpoint are the particles it no longer holds: kept, as gauges.csv's.
+    excluded = io::open_excluded_log(out, resume, t);
+    for (std::ofstream* f : {&gauges, &probes, &bodies, &lines}) f->precision(9);
+  }
+  /// io::check_series after a batch of steps: a stream that failed stops the run.
+  void check(const fs::path& out, double t, double t_end, std::uint64_t steps) const {
+    io::check_series(out, {&gauges, &probes, &bodies, &lines, &excluded}, t, t_end, steps);
+  }
+  void flush() {
+    for (std::ofstream* f : {&gauges, &probes, &bodies, &lines, &excluded}) f->flush();
+  }
+};
+
 }  // namespace
 
-RunResult run_case(const Case& c, const RunOptions& o) {
+RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   using clock = std::chrono::steady_clock;
   RunResult res;
   io::check_output_folder(o.out);
-  Simulation sim(c, SimulationOptions{o.threads});
   const bool two_d = c.two_d;
-  Series se;
-  for (const Gauge& g : c.gauges) {
-    if (g.type == Gauge::Type::velocity)
-      se.probes.push_back(g.point0);
-    else
-      se.elevation.push_back(g);
-  }
-  // Command-line gauges: a vertical line through the whole domain at (x, y).
-  for (const Vec3& p : o.extra_gauges) {
-    Gauge g;
-    g.type = Gauge::Type::swl;
-    g.name = "gauge_x" + num(p[0]);
-    double zlo = c.parameters.domain_min[2], zhi = c.parameters.domain_max[2];
-    if (zlo == zhi) {
-      zlo = c.point_min[2];
-      zhi = c.point_max[2];
-    }
-    if (zlo == zhi) {
-      zlo = 1e300;
-      zhi = -1e300;
-      for (const auto& q : c.particles.position) {
-        zlo = std::min(zlo, q[2]);
-        zhi = std::max(zhi, q[2]);
-      }
-    }
-    g.point0 = {p[0], two_d ? 0.0 : p[1], zlo};
-    g.point2 = {p[0], two_d ? 0.0 : p[1], zhi};
-    g.dp_search = 0.5 * c.dp;
-    se.elevation.push_back(g);
-  }
-  for (const Vec3& p : o.extra_probes) se.probes.push_back(p);
-  se.eta_peak.assign(se.elevation.size(), -1e300);
-  se.speed_peak.assign(se.probes.size(), 0.0);
+  const Series se = make_series(c, o);
+  b.set_gauges(se.all());
+  const double t_end = o.t_max >= 0.0 ? o.t_max : c.parameters.time_max;
+  const double t_out = c.parameters.time_out;
+  if (!(t_out > 0.0)) throw std::invalid_argument("parameter TimeOut: must be > 0");
 
   fs::create_directories(o.out);
-  const fs::path gfile = o.out / "gauges.csv", pfile = o.out / "probes.csv";
-  const fs::path bfile = o.out / "bodies.csv", mfile = o.out / "mooring.csv";
-  const fs::path xfile = o.out / "excluded.csv";
-  const FloatingBodies& bodies = sim.bodies();
-  const bool with_bodies = !bodies.empty(), with_lines = bodies.moorings() != nullptr;
   Schedule sch;
-  if (o.resume) {
-    read_checkpoint(o.out, sim, sch, se);
-    io::truncate_rows_after(gfile, sim.time());
-    io::truncate_rows_after(pfile, sim.time());
-    if (with_bodies) io::truncate_rows_after(bfile, sim.time());
-    if (with_lines) io::truncate_rows_after(mfile, sim.time());
-  } else {
-    std::ofstream(gfile, std::ios::trunc) << gauge_header(se, two_d) << '\n';
-    std::ofstream(pfile, std::ios::trunc) << probe_header(se, two_d) << '\n';
-    if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(bodies) << '\n';
-    if (with_lines)
-      std::ofstream(mfile, std::ios::trunc) << io::tensions_header(*bodies.moorings()) << '\n';
-  }
-  std::ofstream gout(gfile, std::ios::app), pout(pfile, std::ios::app);
-  if (!gout || !pout) throw std::runtime_error("run: cannot write " + gfile.string());
-  std::ofstream bout, mout;
-  if (with_bodies) bout.open(bfile, std::ios::app);
-  if (with_lines) mout.open(mfile, std::ios::app);
-  if ((with_bodies && !bout) || (with_lines && !mout))
-    throw std::runtime_error("run: cannot write " + bfile.string());
-  // Rows up to the checkpoint are the particles it no longer holds: kept, as gauges.csv's.
-  std::ofstream xout = io::open_excluded_log(o.out, o.resume, sim.time());
-  // Excluded particles after every step, flushed at once: they are few, and a run that stops
-  // or is killed then keeps every one it excluded.
-  auto record_excluded = [&] {
-    const auto rows = sim.take_excluded();
-    if (rows.empty()) return;
-    io::write_excluded_rows(xout, rows);
-    xout.flush();
-  };
-  gout.precision(9);
-  pout.precision(9);
-  bout.precision(9);
-  mout.precision(9);
+  if (o.resume) sch = read_checkpoint_file(o.out, b);
+  Outputs out(o.out, se, b, o.resume, b.time());
+  const FloatingBodies& bodies = b.bodies();
+  const bool with_bodies = !bodies.empty(), with_lines = bodies.moorings() != nullptr;
+  const fs::path xfile = o.out / "excluded.csv";
   if (with_lines) {
     const auto& rel = bodies.relaxation();
     if (rel.ran && !rel.converged)
       res.warnings.push_back(
           "the mooring lines' dynamic relaxation did not converge within tmaxIC");
   }
-
-  const double t_end = o.t_max >= 0.0 ? o.t_max : c.parameters.time_max;
-  const double t_out = c.parameters.time_out;
-  if (!(t_out > 0.0)) throw std::invalid_argument("parameter TimeOut: must be > 0");
-
-  // Measures every step (for the interval peaks) and writes a row at each output time.
-  auto measure = [&](bool write) {
-    std::vector<double> eta(se.elevation.size());
-    for (std::size_t g = 0; g < se.elevation.size(); ++g) {
-      eta[g] = elevation(sim, se.elevation[g]);
-      se.eta_peak[g] = std::max(se.eta_peak[g], eta[g]);
-    }
-    std::vector<Vec3> vel(se.probes.size());
+  // Excluded particles after every batch, flushed at once: they are few, and a run that stops
+  // or is killed then keeps every one it excluded.
+  auto record_excluded = [&] {
+    const auto rows = b.take_excluded();
+    if (rows.empty()) return;
+    io::write_excluded_rows(out.excluded, rows);
+    out.excluded.flush();
+  };
+  // The row of an output time: the gauges' values and interval peaks, the bodies, the
+  // lines' tensions; then new intervals, the snapshot, the next output time.
+  auto write_row = [&] {
+    const double t = b.time();
+    const std::vector<GaugeReading> r = b.readings();
+    out.gauges << t;
+    for (std::size_t g = 0; g < se.elevation.size(); ++g)
+      out.gauges << ',' << r[g].value[2] << ',' << r[g].peak;
+    out.gauges << '\n';
+    out.probes << t;
     for (std::size_t p = 0; p < se.probes.size(); ++p) {
-      vel[p] = measure_velocity(sim, se.probes[p]);
-      const double sp =
-          std::sqrt(vel[p][0] * vel[p][0] + vel[p][1] * vel[p][1] + vel[p][2] * vel[p][2]);
-      se.speed_peak[p] = std::max(se.speed_peak[p], sp);
+      const GaugeReading& q = r[se.elevation.size() + p];
+      out.probes << ',' << q.value[0];
+      if (!two_d) out.probes << ',' << q.value[1];
+      out.probes << ',' << q.value[2] << ',' << q.peak;
     }
-    if (!write) return;
-    gout << sim.time();
-    for (std::size_t g = 0; g < eta.size(); ++g) gout << ',' << eta[g] << ',' << se.eta_peak[g];
-    gout << '\n';
-    pout << sim.time();
-    for (std::size_t p = 0; p < vel.size(); ++p) {
-      pout << ',' << vel[p][0];
-      if (!two_d) pout << ',' << vel[p][1];
-      pout << ',' << vel[p][2] << ',' << se.speed_peak[p];
-    }
-    pout << '\n';
-    if (with_bodies) io::write_bodies_row(bout, sim.time(), bodies);
+    out.probes << '\n';
+    if (with_bodies) io::write_bodies_row(out.bodies, t, b.bodies());
     if (with_lines) {
-      io::write_tensions_row(mout, sim.time(), *bodies.moorings());
-      sim.bodies().moorings()->reset_peaks();
+      io::write_tensions_row(out.lines, t, *b.bodies().moorings());
+      b.reset_mooring_peaks();
     }
-    std::fill(se.eta_peak.begin(), se.eta_peak.end(), -1e300);
-    std::fill(se.speed_peak.begin(), se.speed_peak.end(), 0.0);
-    if (o.snapshots) write_snapshot(o.out, sim, sch.snapshot);
+    b.reset_peaks();
+    if (o.snapshots) write_snapshot(o.out, b, sch.snapshot);
     ++sch.snapshot;
     ++res.outputs;
     // The next output time: the first multiple of TimeOut after t (as JDsOutputTime).
-    const double k = std::floor(sim.time() / t_out + 1e-9);
-    sch.next_out = (k + 1.0) * t_out;
+    sch.next_out = (std::floor(t / t_out + 1e-9) + 1.0) * t_out;
   };
-  if (!o.resume) measure(true);
-  io::write_run_status(o.out, "running", sim.time(), t_end, sim.diagnostics().steps, "");
+  if (!o.resume) {
+    b.measure_gauges();
+    write_row();
+  }
+  auto checkpoint = [&] {
+    out.flush();
+    write_checkpoint_file(o.out, b, sch);
+  };
+  io::write_run_status(o.out, "running", b.time(), t_end, b.diagnostics().steps, "");
 
   const auto start = clock::now();
   auto last_ck = start, last_prog = start;
-  std::uint64_t steps_at_prog = sim.diagnostics().steps;
-  double t_at_prog = sim.time();
-  auto checkpoint = [&] {
-    gout.flush();
-    pout.flush();
-    bout.flush();
-    mout.flush();
-    write_checkpoint(o.out, sim, sch, se);
-  };
+  std::uint64_t steps_at_prog = b.diagnostics().steps;
+  double t_at_prog = b.time();
+  const std::uint64_t batch = std::max<std::uint64_t>(1, b.batch_steps());
   try {
-    while (sim.time() < t_end - 1e-12) {
-      sim.step();
+    while (b.time() < t_end - 1e-12) {
+      b.advance(batch, std::min(sch.next_out, t_end));
       record_excluded();
-      measure(sim.time() >= sch.next_out - 1e-12);
-      io::check_series(o.out, {&gout, &pout, &bout, &mout, &xout}, sim.time(), t_end,
-                       sim.diagnostics().steps);
+      const double t = b.time();
+      if (t >= sch.next_out - 1e-12) write_row();
+      const Diagnostics d = b.diagnostics();
+      out.check(o.out, t, t_end, d.steps);
       if (const int sig = stop_requested()) {
         checkpoint();
-        const std::string why = "stopped by signal " + std::to_string(sig) +
-                                " at t = " + num(sim.time()) + " s, step " +
-                                std::to_string(sim.diagnostics().steps) +
+        const std::string why = "stopped by signal " + std::to_string(sig) + " at t = " + num(t) +
+                                " s, step " + std::to_string(d.steps) +
                                 "; outputs and checkpoint written in " + o.out.string() +
-                                ": continue with --resume " + o.out.string();
-        io::write_run_status(o.out, "interrupted", sim.time(), t_end, sim.diagnostics().steps, why);
+                                " (the run resumes from them)";
+        io::write_run_status(o.out, "interrupted", t, t_end, d.steps, why);
         throw RunInterrupted(why, sig);
       }
       const auto now = clock::now();
@@ -326,55 +338,69 @@ RunResult run_case(const Case& c, const RunOptions& o) {
           std::chrono::duration<double>(now - last_ck).count() >= 60.0 * o.checkpoint_minutes) {
         checkpoint();
         // How far the run got, for whoever looks while it runs or after a hard kill.
-        io::write_run_status(o.out, "running", sim.time(), t_end, sim.diagnostics().steps, "");
+        io::write_run_status(o.out, "running", t, t_end, d.steps, "");
         last_ck = now;
       }
       const double since = std::chrono::duration<double>(now - last_prog).count();
       if (o.on_progress && since >= o.progress_seconds) {
         RunProgress p;
-        p.t = sim.time();
+        p.t = t;
         p.t_end = t_end;
-        p.steps = sim.diagnostics().steps;
-        p.steps_per_second = double(p.steps - steps_at_prog) / since;
-        const double rate = (sim.time() - t_at_prog) / since;  // sim s per wall s
-        p.eta_seconds = rate > 0.0 ? (t_end - sim.time()) / rate : 0.0;
-        p.particles = sim.state().size();
-        p.excluded = sim.diagnostics().excluded();
+        p.steps = d.steps;
+        p.steps_per_second = double(d.steps - steps_at_prog) / since;
+        const double rate = (t - t_at_prog) / since;  // sim s per wall s
+        p.eta_seconds = rate > 0.0 ? (t_end - t) / rate : 0.0;
+        p.particles = std::size_t(c.particles.size() - d.excluded());
+        p.excluded = d.excluded();
         o.on_progress(p);
         last_prog = now;
-        steps_at_prog = p.steps;
-        t_at_prog = sim.time();
+        steps_at_prog = d.steps;
+        t_at_prog = t;
       }
     }
   } catch (const SimulationError& e) {
     record_excluded();  // a PartsOutMax stop: the step's exclusions, the last one named
-    checkpoint();
-    const std::string why = std::string(e.what()) + "; outputs written, last checkpoint " +
-                            (o.out / "checkpoint.bin").string() + " at t = " + num(sim.time()) +
-                            " s";
-    io::write_run_status(o.out, "failed", sim.time(), t_end, sim.diagnostics().steps, why);
+    const double t = b.time();
+    std::string why = e.what();
+    if (b.stopped_on_nan()) {
+      out.flush();
+      why += "; outputs up to t = " + num(t) + " s written; the last checkpoint (if any) is " +
+             (o.out / "checkpoint.bin").string() + " (none is written of a non-finite state)";
+    } else {  // the state of the last complete step
+      checkpoint();
+      why += "; outputs written, last checkpoint " + (o.out / "checkpoint.bin").string() +
+             " at t = " + num(t) + " s";
+    }
+    io::write_run_status(o.out, "failed", t, t_end, b.diagnostics().steps, why);
     throw SimulationError(why);
   }
   checkpoint();
+  const Diagnostics d = b.diagnostics();
   // The last rows reach the files only at this flush: a full disk shows here, not "completed".
-  xout.flush();
-  io::check_series(o.out, {&gout, &pout, &bout, &mout, &xout}, sim.time(), t_end,
-                   sim.diagnostics().steps);
-  io::write_run_status(o.out, "completed", sim.time(), t_end, sim.diagnostics().steps, "");
-  res.t_end = sim.time();
-  res.steps = sim.diagnostics().steps;
+  out.check(o.out, b.time(), t_end, d.steps);
+  io::write_run_status(o.out, "completed", b.time(), t_end, d.steps, "");
+  res.t_end = b.time();
+  res.steps = d.steps;
   res.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
-  res.particles = sim.state().size();
-  res.diagnostics = sim.diagnostics();
+  res.particles = std::size_t(c.particles.size() - d.excluded());
+  res.diagnostics = d;
   if (with_lines)
     for (const std::string& w : bodies.moorings()->warnings()) res.warnings.push_back(w);
-  if (res.diagnostics.dt_min_hits > 0)
-    res.warnings.push_back(std::to_string(res.diagnostics.dt_min_hits) +
-                           " steps had their dt raised to DtMin");
-  if (res.diagnostics.excluded() > 0)
-    res.warnings.push_back(std::to_string(res.diagnostics.excluded()) +
+  if (d.dt_min_hits > 0)
+    res.warnings.push_back(std::to_string(d.dt_min_hits) + " steps had their dt raised to DtMin");
+  if (d.excluded() > 0)
+    res.warnings.push_back(std::to_string(d.excluded()) +
                            " fluid particles were excluded (each in " + xfile.string() + ")");
   return res;
+}
+
+RunResult run_case(const Case& c, const RunOptions& o) {
+  io::check_output_folder(o.out);  // before the set-up, which can take long
+  BackendOptions bo;
+  bo.device = o.device;
+  bo.threads = o.threads;
+  const std::unique_ptr<Backend> b = make_backend(c, bo);
+  return run_case(c, o, *b);
 }
 
 }  // namespace wavetank::solver

@@ -42,7 +42,7 @@ inline Case periodic_channel(double v_y) {
 }
 
 /// Runs c (periodic_channel(0.5)) to t = 0.15 s: 0.075 m of travel across the period's end.
-inline void expect_current_through_the_period(Backend& b, const Case& c) {
+inline void expect_current_through_the_period(TestBackend& b, const Case& c) {
   const std::size_t n0 = b.state().fluid_count();
   while (b.time() < 0.15) b.step();
   EXPECT_EQ(b.diagnostics().excluded(), 0u);

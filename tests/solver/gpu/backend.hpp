@@ -1,6 +1,7 @@
-// One test body, every backend (STYLE.md item 5): a small adapter over Simulation (CPU) and
-// CudaSimulation (GPU) with the operations the tests need, and the skip rule of the gpu
-// label (no device: GTEST_SKIP with the reason).
+// One test body, every backend (STYLE.md item 5): a small test adapter over the solver's
+// Backend (backend.hpp), with the one operation the interface does not offer (the first
+// interaction pass alone), the skip rule of the gpu label (no device: GTEST_SKIP with the
+// reason) and the run of a case on the CUDA backend with given options.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -8,8 +9,9 @@
 #include <memory>
 #include <string>
 
+#include "wavetank/solver/backend.hpp"
 #include "wavetank/solver/cuda_backend.hpp"
-#include "wavetank/solver/gauges.hpp"
+#include "wavetank/solver/run.hpp"
 #include "wavetank/solver/simulation.hpp"
 
 namespace wavetank::solver::testing {
@@ -26,22 +28,30 @@ inline std::string cuda_skip_reason() {
     if (!why_.empty()) GTEST_SKIP() << "no CUDA device: " << why_;            \
   } while (0)
 
-class Backend {
+/// A backend under test: the solver's interface, and the first pass of a step.
+class TestBackend {
  public:
-  virtual ~Backend() = default;
+  virtual ~TestBackend() = default;
+  virtual Backend& backend() = 0;
+  /// The start of a step at the current time: boundaries, sort, mDBC, the first pass; the
+  /// rates land in state().ax..ar.
   virtual void interact() = 0;
-  virtual double step() = 0;
-  virtual double time() const = 0;
-  virtual ParticleState state() const = 0;
-  virtual Diagnostics diagnostics() const = 0;
-  /// Free-surface z of a swl gauge [m] at the current state.
-  virtual double swl(const Gauge& g) = 0;
+  double step() { return backend().step(); }
+  double time() { return backend().time(); }
+  ParticleState state() { return backend().state(); }
+  Diagnostics diagnostics() { return backend().diagnostics(); }
+  /// Free-surface z of a swl gauge [m] at the current state, through the backend's gauges.
+  double swl(const Gauge& g) {
+    backend().set_gauges({g});
+    backend().measure_gauges();
+    return backend().readings().at(0).value[2];
+  }
 };
 
-class CpuBackend : public Backend {
+class CpuBackend : public TestBackend {
  public:
   explicit CpuBackend(const Case& c) : sim_(c, SimulationOptions{2}) {}
-  /// The start of a step (simulation.cpp): boundaries at t, sort, mDBC, the first pass.
+  Backend& backend() override { return sim_; }
   void interact() override {
     const StepContext ctx{sim_.time(), sim_.next_dt(), Stage::predictor};
     sim_.move_boundaries(ctx);
@@ -49,38 +59,32 @@ class CpuBackend : public Backend {
     sim_.boundary_state(ctx);
     sim_.interact(ctx);
   }
-  double step() override { return sim_.step(); }
-  double time() const override { return sim_.time(); }
-  ParticleState state() const override { return sim_.state(); }
-  Diagnostics diagnostics() const override { return sim_.diagnostics(); }
-  double swl(const Gauge& g) override { return measure_swl(sim_, g)[2]; }
+  Simulation& sim() { return sim_; }
 
  private:
   Simulation sim_;
 };
 
-class CudaBackend : public Backend {
+class CudaBackend : public TestBackend {
  public:
   explicit CudaBackend(const Case& c, CudaOptions o = {}) : sim_(c, o) {}
+  Backend& backend() override { return sim_; }
   void interact() override { sim_.interact(); }
-  double step() override { return sim_.step(); }
-  double time() const override { return sim_.time(); }
-  ParticleState state() const override { return sim_.state(); }
-  Diagnostics diagnostics() const override { return sim_.diagnostics(); }
-  double swl(const Gauge& g) override {
-    sim_.set_gauges({g});
-    sim_.measure_gauges();
-    return sim_.readings().at(0).value[2];
-  }
   CudaSimulation& sim() { return sim_; }
 
  private:
   CudaSimulation sim_;
 };
 
-inline std::unique_ptr<Backend> make_backend(const std::string& name, const Case& c) {
+inline std::unique_ptr<TestBackend> make_backend(const std::string& name, const Case& c) {
   if (name == "cuda") return std::make_unique<CudaBackend>(c);
   return std::make_unique<CpuBackend>(c);
+}
+
+/// run_case on the CUDA backend with options `co`.
+inline RunResult run_cuda(const Case& c, const RunOptions& o, const CudaOptions& co) {
+  CudaSimulation sim(c, co);
+  return run_case(c, o, sim);
 }
 
 }  // namespace wavetank::solver::testing

@@ -54,9 +54,11 @@ Case blob(bool two_d, double dp, int n_side, KernelType kernel, DensityDiffusion
 
 class BackendTest : public ::testing::TestWithParam<std::string> {
  protected:
-  // Both parametrisations skip without a device: the CPU one is the reference of the GPU one
-  // here (its own copy runs in tests/solver/cpu and validation, label unit/validation).
-  void SetUp() override { WT_REQUIRE_CUDA(); }
+  // The CPU instance always runs (CI has no GPU: a regression in the shared physics shows
+  // there); the CUDA one skips without a device.
+  void SetUp() override {
+    if (GetParam() == "cuda") WT_REQUIRE_CUDA();
+  }
   double force_tolerance() const { return GetParam() == "cuda" ? 1e-5 : 1e-6; }
 };
 

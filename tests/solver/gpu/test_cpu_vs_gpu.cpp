@@ -30,6 +30,7 @@
 #include "wavetank/solver/bodies/motion.hpp"
 #include "wavetank/solver/case_builder.hpp"
 #include "wavetank/solver/cell_list.hpp"
+#include "wavetank/solver/gauges.hpp"
 #include "wavetank/solver/simulation.hpp"
 
 using namespace wavetank::solver;

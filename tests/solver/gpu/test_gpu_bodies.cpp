@@ -14,7 +14,8 @@
 //    moment; released, it stays within a tenth of its draft of its rest height (the CPU test,
 //    tests/solver/bodies/test_buoyancy.cpp, on the device);
 //  - a checkpoint with a body restores bitwise (body state and particles);
-//  - run_case_cuda writes bodies.csv with the CPU run's header and rows (times within 1e-6
+//  - run_case on the CUDA backend writes bodies.csv with the CPU run's header and rows (times
+//  within 1e-6
 //    relative: dt comes from float reductions), its heave within 1e-5 m (1e-3 dp) of the CPU
 //    run's over 0.03 s;
 //  - a case with <floatings> is refused when CudaOptions::floating_bodies is off. (Cases
@@ -215,7 +216,7 @@ TEST(GpuBodies, RunWritesTheCpuRunsBodiesCsv) {
     o.t_max = 0.03;
     o.snapshots = false;
     if (gpu)
-      run_case_cuda(c, o, with_bodies());
+      run_cuda(c, o, with_bodies());
     else
       run_case(c, o);
     std::ifstream in(o.out / "bodies.csv");

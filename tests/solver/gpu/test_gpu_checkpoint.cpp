@@ -72,7 +72,7 @@ TEST(GpuCheckpoint, DamagedOrForeignFilesAreRefused) {
   flipped[good.size() / 2] = char(flipped[good.size() / 2] ^ 0x5a);
   refused(flipped, "checksum");
   refused(good.substr(0, good.size() - 9), "truncated");
-  refused("WTSIMCK1" + good.substr(8), "bad magic");  // a CPU checkpoint's magic
+  refused("WTSIMCK1" + good.substr(8), "bad magic");  // the CPU's format before the common one
   // Another case (other dp): the header names it.
   FlumeSpec f;
   f.dp = 0.025;

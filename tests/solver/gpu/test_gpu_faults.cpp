@@ -1,7 +1,7 @@
 // Numerical faults of a GPU run (label gpu; skipped without a CUDA device): the CPU's fault
 // tests (faults/fault_cases.hpp: the same cases, the same expectations, the same messages)
-// on run_case_cuda, and the exclusion record buffer of the device overflowing without a
-// record lost.
+// on run_case over the CUDA backend, and the exclusion record buffer of the device overflowing
+// without a record lost.
 #include <algorithm>
 #include <fstream>
 #include <string>
@@ -13,13 +13,14 @@
 
 using namespace wavetank::solver;
 using namespace wavetank::solver::test::faults;
+using wavetank::solver::testing::run_cuda;
 
 namespace {
 
 FaultBackend cuda(CudaOptions co = {}, const std::string& name = "cuda") {
   FaultBackend b;
   b.name = name;
-  b.run = [co](const Case& c, const RunOptions& o) { return run_case_cuda(c, o, co); };
+  b.run = [co](const Case& c, const RunOptions& o) { return run_cuda(c, o, co); };
   b.checkpoint = [co](const Case& c, const fs::path& out, std::uint64_t& steps, std::size_t& live) {
     CudaSimulation s(c, co);
     std::ifstream f(out / "checkpoint.bin", std::ios::binary);

@@ -18,7 +18,8 @@
 //    the same tol T;
 //  - a checkpoint with the line restores bitwise (body, tensions and their peaks, nodes);
 //    a checkpoint of the format before the lines (version 2) is refused, naming the version;
-//  - run_case_cuda writes mooring.csv with the CPU run's header and rows over 0.03 s (times
+//  - run_case on the CUDA backend writes mooring.csv with the CPU run's header and rows over 0.03 s
+//  (times
 //    within 1e-6 relative, as bodies.csv), the heave within 1e-5 m as GpuBodies' run test and
 //    the tensions and their interval peaks within EA / l_s x 2e-5 m = 0.36 N (the heave's
 //    1e-5 m, doubled for the pitch arm); a run stopped at 0.02 s and resumed to 0.04 s writes
@@ -200,7 +201,7 @@ TEST(GpuMoorings, RunWritesTheCpuRunsMooringCsv) {
     o.t_max = 0.03;
     o.snapshots = false;
     if (gpu)
-      run_case_cuda(c, o, with_bodies());
+      run_cuda(c, o, with_bodies());
     else
       run_case(c, o);
     return o.out;
@@ -237,15 +238,15 @@ TEST(GpuMoorings, ResumedRunWritesTheSameMooringCsv) {
   o.snapshots = false;
   o.out = base / "split";
   o.t_max = 0.02;
-  run_case_cuda(c, o, with_bodies());
+  run_cuda(c, o, with_bodies());
   o.resume = true;
   o.t_max = 0.04;
-  run_case_cuda(c, o, with_bodies());
+  run_cuda(c, o, with_bodies());
   RunOptions u;
   u.snapshots = false;
   u.out = base / "whole";
   u.t_max = 0.04;
-  run_case_cuda(c, u, with_bodies());
+  run_cuda(c, u, with_bodies());
   const std::string whole = test::slurp(u.out / "mooring.csv");
   EXPECT_GE(std::count(whole.begin(), whole.end(), '\n'), 5);  // header, 0 .. 0.04
   EXPECT_EQ(test::slurp(o.out / "mooring.csv"), whole);

@@ -39,7 +39,7 @@ struct PipelineOptions {
   std::string profile = "quick";  ///< [profile.NAME] of the campaign
   bool force = false;             ///< rerun every stage even when up to date
   int threads = 2;                ///< SPH OpenMP threads
-  std::string device = "cpu";     ///< SPH backend: "cpu" or "cuda" (solver::run_case_cuda)
+  std::string device = "cpu";     ///< SPH backend: "cpu" or "cuda" (solver::make_backend)
   std::string gnuplot;            ///< gnuplot executable ("" : analysis::default_gnuplot())
   std::string tool_version;       ///< printed in the provenance section
   std::function<void(const Progress&)> on_progress;

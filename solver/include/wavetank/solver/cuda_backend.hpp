@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "wavetank/solver/backend.hpp"
 #include "wavetank/solver/case/case.hpp"
 #include "wavetank/solver/particle_state.hpp"
-#include "wavetank/solver/run.hpp"
-#include "wavetank/solver/simulation.hpp"
+#include "wavetank/solver/simulation_types.hpp"
 
 namespace wavetank::solver {
 
@@ -84,37 +84,31 @@ struct CudaOptions {
   std::uint64_t excluded_capacity = 0;
 };
 
-/// One gauge's reading on the device: swl and maxz give value[2] = surface z [m] and the
-/// peak of eta since the last reset [m]; velocity gives value = (u, v, w) [m/s] and the peak
-/// speed [m/s].
-struct CudaGaugeReading {
-  Vec3 value{};
-  double peak = 0.0;
-};
-
 /// One operator group of a step and its GPU time (CudaSimulation::profile_phases).
 struct CudaPhaseTime {
   std::string name;
   double ms_per_step = 0.0;  ///< [ms] mean over the profiled steps
 };
 
-class CudaSimulation {
+class CudaSimulation final : public Backend {
  public:
   /// The same checks as Simulation (throws std::invalid_argument naming the parameter), and
   /// std::runtime_error when no CUDA device can be used.
   explicit CudaSimulation(const Case& c, CudaOptions options = {});
-  ~CudaSimulation();
+  ~CudaSimulation() override;
   CudaSimulation(const CudaSimulation&) = delete;
   CudaSimulation& operator=(const CudaSimulation&) = delete;
 
   /// One symplectic step; returns the dt used [s]. Throws SimulationError.
-  double step();
+  double step() override;
   /// Up to `n` steps, stopping after the first step that reaches t >= t_stop [s]; returns
   /// the steps done. Launches in batches, reads the device's time between batches only.
   /// Throws SimulationError with Simulation's messages (numerical_faults.hpp) after the step
   /// that went non-finite, excluded more than PartsOutMax allows or collapsed dt: the
   /// device runs no step after it.
-  std::uint64_t advance(std::uint64_t n, double t_stop = 1e300);
+  std::uint64_t advance(std::uint64_t n, double t_stop = 1e300) override;
+  /// CudaOptions::batch_max.
+  std::uint64_t batch_steps() const override;
 
   /// Runs `steps` steps without the CUDA Graph, with a CUDA event after each operator group
   /// (sort, mDBC, packing, each interaction pass, integration, gauges), and returns each
@@ -127,50 +121,46 @@ class CudaSimulation {
   /// sort, mDBC, interaction): rates land in state().ax..ar; returns the pass's reductions.
   PassExtrema interact();
 
-  double time() const;     ///< [s]
-  double next_dt() const;  ///< [s]
-  /// The particles (cell order, excluded particles left out), copied from the device.
-  ParticleState state() const;
-  Diagnostics diagnostics() const;
+  double time() const override;     ///< [s]
+  double next_dt() const override;  ///< [s]
+  /// The particles (cell order, excluded particles left out), copied from the device into
+  /// a host copy that the next call replaces.
+  const ParticleState& state() const override;
+  Diagnostics diagnostics() const override;
   /// The fluid particles excluded since the last call, in the order excluded (steps in
   /// order; within one step in the device's order), as Simulation::take_excluded: the
   /// device records each one (numerical_faults.hpp's rule) and the host copies the records
   /// after every batch of steps. Clears the list.
-  std::vector<ExcludedParticle> take_excluded();
+  std::vector<ExcludedParticle> take_excluded() override;
   /// True when the run stopped on a non-finite value: the device state is then that of the
   /// failed step, not a good one to checkpoint (the CPU restores the step's start instead).
   /// The other stops (PartsOutMax, dt collapse) leave the state of the complete step that
   /// triggered them, as on the CPU.
-  bool stopped_on_nan() const;
-  const Case& case_def() const;
+  bool stopped_on_nan() const override;
+  const Case& case_def() const override;
   /// The floating bodies (definitions, and their state and fluid loads after the last
   /// stage, copied from the device; FloatingBodies's accessors, for io/body_series.hpp).
   /// Cases with <floatings> run on the device; their mooring lines (moorings()) are the
   /// host's, stepped once per step from the device's body states as on the CPU.
-  const FloatingBodies& bodies() const;
+  const FloatingBodies& bodies() const override;
+  std::string device_name() const override;
 
-  /// Checkpoint of the device state: time, next dt, counters and the particle arrays in
-  /// their current order, so that a restored run continues bitwise (the same step sequence
-  /// on the same device and build). Its own format ("WTGPUCK1", version, payload, FNV-1a
-  /// 64 checksum): not interchangeable with the CPU backend's; the mooring lines' state
-  /// (nodes, tensions and their peaks) is in it. Gauge peaks are not saved (run_case_cuda
-  /// checkpoints right after an output row, where they start again).
-  /// load() throws std::runtime_error for another case, another build layout, a truncated
-  /// or corrupt file.
-  void save(std::ostream& out) const;
-  void load(std::istream& in);
-  std::string device_name() const;
+  /// Checkpoint state (io/checkpoint.hpp, the format of both backends): the particle arrays
+  /// in their current order, so that a restored run continues bitwise on the same device and
+  /// build; a state of the CPU backend is re-sorted at the first step. import_state throws
+  /// std::runtime_error for another case or a state that does not fit.
+  CheckpointState export_state() const override;
+  void import_state(const CheckpointState& s) override;
 
   /// Gauges measured on the device after every step (swl, maxz and velocity, the
-  /// definitions of gauges.hpp). readings() returns them, measure_gauges() measures now
-  /// (and updates the peaks), reset_peaks() starts a new peak interval.
-  void set_gauges(const std::vector<Gauge>& gauges);
-  void measure_gauges();
-  std::vector<CudaGaugeReading> readings() const;
-  void reset_peaks();
-  /// A new peak interval of the mooring lines' end tensions (run.cpp starts one at each
-  /// output row; unlike the gauge peaks they are in the checkpoint). No-op without lines.
-  void reset_mooring_peaks();
+  /// definitions of gauges.hpp).
+  void set_gauges(const std::vector<Gauge>& gauges) override;
+  void measure_gauges() override;
+  std::vector<GaugeReading> readings() const override;
+  void reset_peaks() override;
+  void set_peaks(const std::vector<double>& peaks) override;
+  /// A new peak interval of the mooring lines' end tensions. No-op without lines.
+  void reset_mooring_peaks() override;
   /// Shepard velocity [m/s] at points, from the current state (gauges.hpp's definition).
   std::vector<Vec3> velocities(const std::vector<Vec3>& points) const;
 
@@ -178,12 +168,5 @@ class CudaSimulation {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// run_case (run.hpp) on the CUDA backend: the same outputs (gauges.csv, probes.csv,
-/// snapshots, checkpoint.bin in the CUDA backend's own format, written after the output row
-/// that follows each `checkpoint_minutes` of wall time and at the end); RunOptions::resume
-/// continues from out/checkpoint.bin (rows after its time are dropped and rewritten);
-/// threads is not used. Throws std::runtime_error without a usable device.
-RunResult run_case_cuda(const Case& c, const RunOptions& options, const CudaOptions& cuda = {});
 
 }  // namespace wavetank::solver

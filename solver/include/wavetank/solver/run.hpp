@@ -8,7 +8,14 @@
 //                which, why, and its state (io/excluded_series.hpp); rows flushed at once
 //   snapshots/part_NNNN.vtu   the particles every TimeOut (ParaView)
 //   checkpoint.bin            restart file (every `checkpoint_minutes` of wall time, at exit
-//                             and before stopping on an error)
+//                             and before stopping on an error): io/checkpoint.hpp's block of
+//                             the backend's state, then the run's own block (the output
+//                             schedule and the gauges' interval peaks). Either backend
+//                             resumes from it.
+//   run_status.json           how the run stands (io/run_files.hpp)
+// One driver for both backends (backend.hpp): the backend advances a batch of steps
+// (Backend::batch_steps) and measures the gauges after each step; the driver writes the rows
+// at output times and checks signals, checkpoints and progress between batches.
 // The library prints nothing: progress goes to the callback.
 #pragma once
 
@@ -17,8 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "wavetank/solver/backend.hpp"
 #include "wavetank/solver/case/case.hpp"
-#include "wavetank/solver/simulation.hpp"
 
 namespace wavetank::solver {
 
@@ -35,7 +42,9 @@ struct RunProgress {
 struct RunOptions {
   std::filesystem::path out;  ///< output folder
   double t_max = -1.0;        ///< [s] (< 0: the case's TimeMax)
-  int threads = 2;
+  /// The backend run_case(c, options) builds (run_case(c, options, backend) ignores it).
+  BackendOptions::Device device = BackendOptions::Device::cpu;
+  int threads = 2;                   ///< CPU backend: OpenMP threads
   bool resume = false;               ///< continue from out/checkpoint.bin
   std::vector<Vec3> extra_gauges;    ///< --gauge: a vertical swl line at (x, y)
   std::vector<Vec3> extra_probes;    ///< --probe: a velocity probe at the point
@@ -55,8 +64,14 @@ struct RunResult {
   std::vector<std::string> warnings;
 };
 
-/// Runs the case; throws SimulationError (message names the cause and the last checkpoint)
-/// after writing every output and a final checkpoint; std::runtime_error for I/O failures.
+/// Runs the case on `backend` (built for `c`, at t = 0 unless options.resume); throws
+/// SimulationError (message names the cause and the last checkpoint) after writing every
+/// output and a final checkpoint (none of a state that went non-finite:
+/// Backend::stopped_on_nan), RunInterrupted after a stop request (stop.hpp), and
+/// std::runtime_error for I/O failures and a checkpoint that does not fit.
+RunResult run_case(const Case& c, const RunOptions& options, Backend& backend);
+
+/// Checks the output folder, builds the backend of options.device (make_backend) and runs.
 RunResult run_case(const Case& c, const RunOptions& options);
 
 }  // namespace wavetank::solver

@@ -12,12 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "wavetank/solver/backend.hpp"
 #include "wavetank/solver/bodies/floating.hpp"
 #include "wavetank/solver/case/case.hpp"
 #include "wavetank/solver/cell_list.hpp"
 #include "wavetank/solver/numerical_faults.hpp"
 #include "wavetank/solver/particle_state.hpp"
 #include "wavetank/solver/physics/mdbc.hpp"
+#include "wavetank/solver/simulation_types.hpp"
 
 namespace wavetank::solver {
 
@@ -34,51 +36,6 @@ struct SimulationOptions {
   int threads = 2;  ///< OpenMP threads (>= 1)
 };
 
-/// Raised when the run cannot go on (NaN, instability, too many excluded particles). The
-/// state is left at the last completed step, so the caller can checkpoint it.
-struct SimulationError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-/// Why a fluid particle was excluded (DualSPHysics keeps each in JPartsOut, JSph::AddParticlesOut:
-/// out of the domain, or density out of [RhopOutMin, RhopOutMax]).
-enum class ExclusionReason : std::uint8_t { position, density };
-const char* to_string(ExclusionReason r);  ///< "position" or "density"
-
-/// One excluded fluid particle as it was when excluded: what OUT/excluded.csv holds.
-struct ExcludedParticle {
-  double t = 0.0;          ///< end of the step that excluded it [s]
-  std::uint64_t step = 0;  ///< that step's number (the first step is 1)
-  std::uint32_t id = 0;    ///< the particle's id (its index in the case)
-  ExclusionReason reason = ExclusionReason::position;
-  Vec3 x{};          ///< position [m]
-  Vec3 v{};          ///< velocity [m/s]
-  double rho = 0.0;  ///< density [kg/m^3]
-};
-
-// The dt-collapse and exclusion rules and kDtCollapseSpan: numerical_faults.hpp (both backends).
-
-/// Counters and extrema of the run so far.
-struct Diagnostics {
-  std::uint64_t steps = 0;
-  std::uint64_t dt_min_hits = 0;        ///< steps whose next dt was raised to DtMin
-  std::uint64_t dt_min_streak = 0;      ///< consecutive steps, up to the last, raised to DtMin
-  std::uint64_t excluded_position = 0;  ///< fluid particles that left the domain
-  std::uint64_t excluded_density = 0;   ///< fluid particles outside [RhopOutMin, RhopOutMax]
-  std::uint64_t excluded_nan = 0;       ///< fluid particles whose state became non-finite
-  std::uint64_t initial_fluid = 0;
-  double last_dt = 0.0;          ///< [s]
-  double max_fluid_speed = 0.0;  ///< after the last step [m/s]
-  std::uint64_t excluded() const { return excluded_position + excluded_density + excluded_nan; }
-};
-
-/// Reductions of one interaction pass, for the time-step control.
-struct PassExtrema {
-  double visc_dt_max = 0.0;  ///< max over pairs of v_ij.r_ij / (r^2 + eta^2) [1/s]
-  double ace_max = 0.0;      ///< max |a| over fluid particles [m/s^2]
-  double vel_max = 0.0;      ///< max |v| over fluid particles [m/s]
-};
-
 /// mDBC with SlipMode 2 or 3: what boundary_state gives each wall particle for the step's
 /// interaction passes (fluid entries unused).
 struct WallSlip {
@@ -92,7 +49,7 @@ struct WallSlip {
   }
 };
 
-class Simulation {
+class Simulation final : public Backend {
  public:
   /// Throws std::invalid_argument naming the parameter when the case asks for something
   /// not implemented (Verlet) or is inconsistent (h, c0 or dp not positive), and what the
@@ -100,25 +57,39 @@ class Simulation {
   explicit Simulation(const Case& c, SimulationOptions options = {});
 
   /// One symplectic step of size next_dt(); returns the dt used [s]. Throws SimulationError.
-  double step();
+  double step() override;
+  /// Backend::advance: step() and the gauges after each step.
+  std::uint64_t advance(std::uint64_t n, double t_stop = 1e300) override;
+  std::uint64_t batch_steps() const override { return 1; }
 
-  double time() const { return t_; }           ///< [s]
-  double next_dt() const { return dt_next_; }  ///< [s]
-  const ParticleState& state() const { return s_; }
+  double time() const override { return t_; }           ///< [s]
+  double next_dt() const override { return dt_next_; }  ///< [s]
+  const ParticleState& state() const override { return s_; }
   const CellList& cells() const;  ///< valid for the current positions (re-sorted if stale)
-  const Case& case_def() const { return case_; }
-  const Diagnostics& diagnostics() const { return diag_; }
-  const FloatingBodies& bodies() const { return bodies_; }
+  const Case& case_def() const override { return case_; }
+  std::string device_name() const override;
+  Diagnostics diagnostics() const override { return diag_; }
+  const FloatingBodies& bodies() const override { return bodies_; }
   FloatingBodies& bodies() { return bodies_; }
   int threads() const { return options_.threads; }
+  bool stopped_on_nan() const override { return false; }  // the step's start is restored
+  void reset_mooring_peaks() override;
 
   /// The fluid particles excluded since the last call, in the order excluded (the run writes
   /// them to excluded.csv after every step); clears the list.
-  std::vector<ExcludedParticle> take_excluded();
+  std::vector<ExcludedParticle> take_excluded() override;
 
-  /// Checkpoint: the complete dynamic state, so that a restored run continues bitwise.
-  void save(std::ostream& out) const;
-  void load(std::istream& in);
+  /// Gauges on the host (gauges.hpp), measured after every step of advance().
+  void set_gauges(const std::vector<Gauge>& gauges) override;
+  void measure_gauges() override;
+  std::vector<GaugeReading> readings() const override { return readings_; }
+  void reset_peaks() override;
+  void set_peaks(const std::vector<double>& peaks) override;
+
+  /// Checkpoint (io/checkpoint.hpp): the complete dynamic state, so that a restored run
+  /// continues bitwise; import_state re-sorts a state written by another backend.
+  CheckpointState export_state() const override;
+  void import_state(const CheckpointState& s) override;
 
   /// Operators of the recipe (public for tests: each reads and writes what it says).
   /// reads t; writes x, y, z, vx, vy, vz of moving boundaries.
@@ -173,6 +144,8 @@ class Simulation {
   WallSlip slip_;                           ///< SlipMode 2 and 3 (boundary_state)
   /// NoPenetration: the corrector pass's sum of corrections per fluid particle (interact).
   std::vector<physics::NoPenetrationSum> nopen_;
+  std::vector<Gauge> gauges_;           ///< set_gauges
+  std::vector<GaugeReading> readings_;  ///< their last values and interval peaks
 };
 
 }  // namespace wavetank::solver
