@@ -75,7 +75,14 @@ Case make_tank_case(const TankSpec& s) {
                      s.two_d ? 0.0 : std::clamp(p[1], 0.0, s.tank[1]),
                      std::clamp(p[2], 0.0, s.tank[2] + 10.0 * dp)};
         const Vec3 n{2.0 * (q[0] - p[0]), 2.0 * (q[1] - p[1]), 2.0 * (q[2] - p[2])};
-        add(c, p, ParticleKind::fixed, mk_bound, n, c.constants.rho0);
+        // DBC: a wall particle holds the water back by its own pressure, so it starts at the
+        // hydrostatic density of its depth, as the water beside it does; at rho0 under a
+        // hydrostatic column the water first sinks into the walls and the column takes
+        // about 2 s to settle (the pressure 5-10 % short of the weight above during it).
+        // mDBC overwrites these densities from the ghost nodes at the first step.
+        const double rho_b =
+            s.hydrostatic_init ? hydro_rho(c.constants, s.fluid[2] - p[2]) : c.constants.rho0;
+        add(c, p, ParticleKind::fixed, mk_bound, n, rho_b);
       }
   c.point_min = {-L * dp, s.two_d ? 0.0 : -L * dp, -L * dp};
   c.point_max = {(nx + L) * dp, s.two_d ? 0.0 : (ny + L) * dp, nz * dp};

@@ -17,8 +17,8 @@
 using namespace wavetank::solver;
 
 namespace {
-void still_tank(BoundaryMethod bnd, bool check_pressure, bool mdbc_corrector = false,
-                SlipMode slip = SlipMode::vel0, bool no_penetration = false) {
+void still_tank(BoundaryMethod bnd, bool mdbc_corrector = false, SlipMode slip = SlipMode::vel0,
+                bool no_penetration = false) {
   TankSpec t;
   t.dp = 0.02;
   t.tank = {1.0, 0.0, 0.6};
@@ -41,7 +41,6 @@ void still_tank(BoundaryMethod bnd, bool check_pressure, bool mdbc_corrector = f
   const double zs = measure_swl(sim, swl)[2];
   EXPECT_NEAR(zs, depth, 0.05 * depth);  // the column settles a little, it does not drain
 
-  if (!check_pressure) return;
   const auto& k = c.constants;
   const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma);
   std::map<int, std::pair<double, int>> layers;  // layer -> (sum p, count)
@@ -67,22 +66,21 @@ void still_tank(BoundaryMethod bnd, bool check_pressure, bool mdbc_corrector = f
 }
 }  // namespace
 
-// mDBC (the seed's boundary condition) meets the 5 % hydrostatic criterion at dp = 0.02. With
-// DBC the upper half of the column sits 5-7 % (about 0.6 dp of water) below rho0 g (z_s - z)
-// at this resolution (a known DBC offset, docs/solver.md); its test checks the rest state.
-TEST(StillTank, HydrostaticAndAtRestAfterOneSecondMDBC) { still_tank(BoundaryMethod::mdbc, true); }
-TEST(StillTank, AtRestAfterOneSecondDBC) { still_tank(BoundaryMethod::dbc, false); }
+// mDBC (the seed's boundary condition) and DBC (its wall particles starting at the hydrostatic
+// density of their depth, case_builder.hpp) meet the 5 % hydrostatic criterion at dp = 0.02.
+TEST(StillTank, HydrostaticAndAtRestAfterOneSecondMDBC) { still_tank(BoundaryMethod::mdbc); }
+TEST(StillTank, HydrostaticAndAtRestAfterOneSecondDBC) { still_tank(BoundaryMethod::dbc); }
 // MDBCCorrector 1: the ghost-node pass before both interaction passes; the same criteria.
 TEST(StillTank, HydrostaticAndAtRestAfterOneSecondMDBCInBothStages) {
-  still_tank(BoundaryMethod::mdbc, true, true);
+  still_tank(BoundaryMethod::mdbc, true);
 }
 // DualSPHysics v5.4's mDBC (SlipMode 2 and 3, the pressure clone, NoPenetration): the same
 // criteria.
 TEST(StillTank, HydrostaticAndAtRestAfterOneSecondMDBCFreeSlipNoPenetration) {
-  still_tank(BoundaryMethod::mdbc, true, false, SlipMode::free_slip, true);
+  still_tank(BoundaryMethod::mdbc, false, SlipMode::free_slip, true);
 }
 TEST(StillTank, HydrostaticAndAtRestAfterOneSecondMDBCNoSlip) {
-  still_tank(BoundaryMethod::mdbc, true, false, SlipMode::no_slip, false);
+  still_tank(BoundaryMethod::mdbc, false, SlipMode::no_slip, false);
 }
 // The option takes effect: 20 steps of the tank with and without the corrector's mDBC pass
 // give different fluid velocities (the corrector's pass reads other boundary densities).

@@ -21,7 +21,9 @@ struct TankSpec {
   BoundaryMethod boundary = BoundaryMethod::dbc;
   DensityDiffusion ddt = DensityDiffusion::fourtakas_full;
   KernelType kernel = KernelType::wendland;
-  bool hydrostatic_init = true;  ///< initial density from the hydrostatic pressure (Tait)
+  /// Initial density of the water and of the wall particles from the hydrostatic pressure
+  /// of their depth below the water surface (Tait); false: rho0 everywhere.
+  bool hydrostatic_init = true;
 };
 
 /// A tank with inner region [0, tank.x] x [0, tank.y] x [0, tank.z] (y ignored in 2D), fluid
