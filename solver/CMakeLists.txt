@@ -40,7 +40,13 @@ endif()
 if(TARGET wavetank_solver AND NOT WAVETANK_SOLVER_SOURCES STREQUAL "")
   if(WAVETANK_HAVE_CUDA)
     file(GLOB WAVETANK_SOLVER_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cu)
-    target_sources(wavetank_solver PRIVATE ${WAVETANK_SOLVER_CUDA_SOURCES})
+    # Kernels and their launchers in .cu files; the host side of the backend (set-up, the
+    # step's launch sequence and graphs, gauges' layout, checkpoints) in .cpp files that the
+    # host compiler builds with the project's warnings.
+    target_sources(wavetank_solver PRIVATE ${WAVETANK_SOLVER_CUDA_SOURCES}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cuda/cuda_simulation.cpp
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cuda/gauges_host.cpp
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cuda/checkpoint_state.cpp)
     target_link_libraries(wavetank_solver PRIVATE CUDA::cudart)
     target_compile_definitions(wavetank_solver PUBLIC WAVETANK_HAVE_CUDA=1)
     target_compile_options(wavetank_solver PRIVATE

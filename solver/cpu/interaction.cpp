@@ -37,7 +37,8 @@ void PassData::fill(const ParticleState& s, const Case& c, const WallSlip* slip,
   std::vector<std::pair<std::uint32_t, float>> ft_mass;
   for (const FloatingDef& f : c.floatings)
     ft_mass.emplace_back(f.mkbound + c.mk_bound_first, float(f.particle_mass));
-  const physics::TaitEos<double> eos(c.constants.rho0, c.constants.c0, c.constants.gamma);
+  const physics::TaitEos<double> eos(c.constants.rho0, c.constants.c0, c.constants.gamma,
+                                     c.constants.b);
   const long nn = long(n);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < nn; ++i) {
@@ -78,13 +79,13 @@ void PassData::fill(const ParticleState& s, const Case& c, const WallSlip* slip,
 namespace {
 
 struct PassConstants {
-  float support2, eta2, h, c0, alpha, alpha_bound;
+  float support2, eta2, h, c0;
   float gx, gy, gz;
   float dp;  ///< particle spacing [m] (NoPenetration's distances)
   DensityDiffusion ddt;
   bool mdbc;
-  bool slip;  ///< SlipMode 2 or 3
-  physics::DensityDiffusionEval<float> diff;
+  bool slip;                  ///< SlipMode 2 or 3
+  physics::PairConstants pc;  ///< StepConstants::pair
 };
 
 /// One thread's list of the neighbours of the particle at hand (grown, never shrunk).
@@ -228,15 +229,7 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
                      const PassConstants& k, const Kernel& kernel, physics::NoPenetrationSum* nopen,
                      int threads) {
   const long n = long(s.size());
-  const physics::MonaghanViscosity<float> visc_f{k.alpha, k.h, k.c0};
-  const physics::MonaghanViscosity<float> visc_b{k.alpha_bound, k.h, k.c0};
-  physics::PairConstants pc{};
-  pc.eta2 = k.eta2;
-  pc.visc_fluid = visc_f;
-  pc.visc_bound = visc_b;
-  pc.diff = k.diff;
-  pc.ddt = physics::DiffusionMode(int(k.ddt));  // same order as DensityDiffusion
-  pc.mdbc = k.mdbc;
+  const physics::PairConstants& pc = k.pc;
   double visc_max = 0.0, ace_max2 = 0.0, vel_max2 = 0.0;
   const float* px = d.px.data();
   const float* py = d.py.data();
@@ -362,7 +355,7 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
     // Fourtakas's hydrostatic term takes pow beyond the series' range (large h or dz):
     // such particles (none in a usual flume) are summed again without the series.
     if (M != physics::DiffusionMode::none && M != physics::DiffusionMode::molteni &&
-        !(float(k.diff.ddtgz) * t.dz_max <
+        !(float(k.pc.diff.ddtgz) * t.dz_max <
           float(physics::DensityDiffusionEval<float>::kSeriesLimit))) {
       sax = say = saz = sarc = sddt = svmax = 0.f;
       cut = 0;
@@ -416,11 +409,9 @@ PassExtrema Simulation::interact(const StepContext& ctx) {
   const float h = float(c.h);
   cpu::PassConstants k{};
   k.support2 = 4.f * h * h;
-  k.eta2 = 0.01f * h * h;
+  k.eta2 = sc_.pair.eta2;
   k.h = h;
   k.c0 = float(c.c0);
-  k.alpha = float(p.visco);
-  k.alpha_bound = float(p.visco * p.visco_bound_factor);
   k.gx = float(c.gravity[0]);
   k.gy = float(c.gravity[1]);
   k.gz = float(c.gravity[2]);
@@ -428,12 +419,7 @@ PassExtrema Simulation::interact(const StepContext& ctx) {
   k.mdbc = p.boundary == BoundaryMethod::mdbc;
   k.slip = slip;
   k.dp = float(case_.dp);
-  k.diff.ddtkh = float(p.density_dt_value * 2.0 * c.h);
-  k.diff.c0 = float(c.c0);
-  k.diff.eta2 = k.eta2;
-  k.diff.ddtgz = float(c.rho0 * std::abs(c.gravity[2]) / c.b);
-  k.diff.rho0 = float(c.rho0);
-  k.diff.inv_gamma = float(1.0 / c.gamma);
+  k.pc = sc_.pair;
   const int th = options_.threads;
   physics::NoPenetrationSum* np = nopen ? nopen_.data() : nullptr;
   auto by_mode = [&](auto dims, const auto& kernel) {

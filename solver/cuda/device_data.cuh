@@ -1,7 +1,7 @@
 // Private to the CUDA backend: the device-side data of a simulation (raw pointers, plain
 // structs), the control block that keeps t and dt on the device, the argument structs of the
-// kernel drivers, and error checking. Only .cu files include it; nvcc never sees Eigen,
-// pugixml or the case reader.
+// kernel drivers, and error checking. Included by the .cu files and by the backend's host
+// side (impl.hpp); nvcc never sees Eigen, pugixml or the case reader.
 #pragma once
 
 #include <cuda_runtime.h>
@@ -160,6 +160,7 @@ struct Params {
   double h;         ///< [m]
   double support2;  ///< (2h)^2 [m^2]
   double c0, cfl, rho0, gamma;
+  double b;                     ///< Tait B [Pa] (the case's, derived or given)
   double massfluid, massbound;  ///< [kg]
   double gx, gy, gz;            ///< [m/s^2]
   double dt_min, dt_fixed;      ///< [s]

@@ -39,7 +39,7 @@ __global__ void pack_kernel(PackArgs a) {
   if (!a.force && !a.ctl->active) return;
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= a.p.n) return;
-  const physics::TaitEos<double> eos(a.p.rho0, a.p.c0, a.p.gamma);
+  const physics::TaitEos<double> eos(a.p.rho0, a.p.c0, a.p.gamma, a.p.b);
   const double rho = double(a.f.rho[i]);
   const bool bound = a.f.kind[i] != kFluid;
   a.w.pos[i] = make_float4(float(a.f.x[i] - a.g.ox), float(a.f.y[i] - a.g.oy),
@@ -311,7 +311,7 @@ __global__ void mdbc_kernel(MdbcArgs a) {
   const float rf = float(rho);
   a.f.rho[i] = rf;
   // The packed copies as launch_pack writes them (boundaries: negative density).
-  const physics::TaitEos<double> eos(a.p.rho0, a.p.c0, a.p.gamma);
+  const physics::TaitEos<double> eos(a.p.rho0, a.p.c0, a.p.gamma, a.p.b);
   a.w.pos[i].w = float(eos.pressure(double(rf)));
   a.w.vel[i].w = -rf;
 }

@@ -63,14 +63,7 @@ void Simulation::exclude_particles() {
   // domain or with a density outside [RhopOutMin, RhopOutMax] leaves the run), with its PartOut
   // record.
   const auto& p = case_.parameters;
-  ExclusionLimits lim{};
-  for (std::size_t a = 0; a < 3; ++a) {
-    lim.lo[a] = dom_lo_[a];
-    lim.hi[a] = dom_hi_[a];
-  }
-  lim.check_y = !case_.two_d && !(period_y_ > 0.0);
-  lim.rho_min = p.rho_out_min;
-  lim.rho_max = p.rho_out_max;
+  const ExclusionLimits& lim = sc_.excl;
   const std::size_t n = s_.size();
   std::vector<std::uint8_t> keep(n, 1);
   std::size_t removed = 0;

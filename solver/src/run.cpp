@@ -174,7 +174,7 @@ void write_snapshot(const fs::path& out, const Backend& b, std::uint64_t index) 
   std::vector<double> press(n);
   std::vector<std::uint8_t> kind(n);
   const auto& k = b.case_def().constants;
-  const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma);
+  const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma, k.b);
   for (std::size_t i = 0; i < n; ++i) {
     pos[i] = {s.x[i], s.y[i], s.z[i]};
     vel[i] = {s.vx[i], s.vy[i], s.vz[i]};

@@ -46,33 +46,18 @@ Simulation::Simulation(const Case& c, SimulationOptions options) : case_(c), opt
   s_ = make_state(c);
   bodies_ = FloatingBodies(c);
   bodies_.place(s_);
-  // Simulation domain: the case's, or the particles' bounding box (DualSPHysics's default).
-  const bool given = c.parameters.domain_min != c.parameters.domain_max;
-  if (given) {
-    dom_lo_ = c.parameters.domain_min;
-    dom_hi_ = c.parameters.domain_max;
-  } else {
-    dom_lo_ = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-               std::numeric_limits<double>::max()};
-    dom_hi_ = {-dom_lo_[0], -dom_lo_[1], -dom_lo_[2]};
-    for (std::size_t i = 0; i < s_.size(); ++i) {
-      const double q[3] = {s_.x[i], s_.y[i], s_.z[i]};
-      for (int a = 0; a < 3; ++a) {
-        dom_lo_[a] = std::min(dom_lo_[a], q[a]);
-        dom_hi_[a] = std::max(dom_hi_[a], q[a]);
-      }
-    }
-    if (s_.size() == 0) dom_lo_ = dom_hi_ = {0.0, 0.0, 0.0};
+  // The domain, the periodic y, the dt limits and the pair constants (step_constants.hpp,
+  // shared with the CUDA backend).
+  sc_ = derive_step_constants(c);
+  for (std::size_t a = 0; a < 3; ++a) {
+    dom_lo_[a] = sc_.excl.lo[a];
+    dom_hi_[a] = sc_.excl.hi[a];
   }
-  if (p.periodic[1]) {
-    // The lattice repeats across the period: the particles' y extent plus one dp
-    // (DualSPHysics's periodic map), from dp/2 below the lowest particle.
-    period_y_ = dom_hi_[1] - dom_lo_[1] + c.dp;
-    period_lo_ = dom_lo_[1] - 0.5 * c.dp;
-  }
+  period_y_ = sc_.period_y;
+  period_lo_ = sc_.period_lo;
   cell_margin_ = 0.5 * (kCellFactor - 1.0) * 2.0 * k.h;
-  dt_min_ = p.dt_min > 0.0 ? p.dt_min : p.coef_dt_min * k.h / k.c0;
-  dt_next_ = p.dt_fixed > 0.0 ? p.dt_fixed : (p.dt_ini > 0.0 ? p.dt_ini : k.h / k.c0);
+  dt_min_ = sc_.dt_min;
+  dt_next_ = sc_.dt_first;
   diag_.initial_fluid = s_.fluid_count();
   move_boundaries({0.0, 0.0, Stage::predictor});
   sort_into_cells();

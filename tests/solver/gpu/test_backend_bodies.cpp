@@ -162,7 +162,7 @@ TEST_P(BackendTest, StillTankIsHydrostatic) {
     const double zs = b->swl(swl);
     EXPECT_NEAR(zs, depth, 0.05 * depth);
     const auto& k = c.constants;
-    const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma);
+    const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma, k.b);
     std::map<int, std::pair<double, int>> layers;
     const ParticleState s = b->state();
     const double wall = 3.0 * k.h;

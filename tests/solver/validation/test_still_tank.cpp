@@ -42,7 +42,7 @@ void still_tank(BoundaryMethod bnd, bool mdbc_corrector = false, SlipMode slip =
   EXPECT_NEAR(zs, depth, 0.05 * depth);  // the column settles a little, it does not drain
 
   const auto& k = c.constants;
-  const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma);
+  const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma, k.b);
   std::map<int, std::pair<double, int>> layers;  // layer -> (sum p, count)
   const ParticleState& s = sim.state();
   const double wall = 3.0 * k.h;

@@ -20,6 +20,7 @@
 #include "wavetank/solver/particle_state.hpp"
 #include "wavetank/solver/physics/mdbc.hpp"
 #include "wavetank/solver/simulation_types.hpp"
+#include "wavetank/solver/step_constants.hpp"
 
 namespace wavetank::solver {
 
@@ -128,6 +129,7 @@ class Simulation final : public Backend {
 
   Case case_;
   SimulationOptions options_;
+  StepConstants sc_;  ///< derive_step_constants(case_)
   ParticleState s_;
   FloatingBodies bodies_;
   mutable CellList cells_;

@@ -1,6 +1,6 @@
 // Stopping a run from outside (SIGINT, SIGTERM): the signal handler only sets a flag; run_case
 // checks it after every step, writes a checkpoint, flushes the outputs, marks run_status.json
-// "interrupted" and throws RunInterrupted, so that `--resume OUT` continues to the same result.
+// "interrupted" and throws RunInterrupted, so that a resumed run continues to the same result.
 #pragma once
 
 #include <stdexcept>

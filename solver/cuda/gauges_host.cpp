@@ -1,0 +1,163 @@
+// CudaSimulation's gauges (cuda_backend.hpp): the gauge points laid out as gauges.cpp lays
+// them out, uploaded for the gauge kernels (gauges.cu); readings and interval peaks.
+#include <cmath>
+
+#include "cuda/impl.hpp"
+
+namespace wavetank::solver {
+
+void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
+  Impl& m = *impl_;
+  for (void* ptr : m.gauge_allocs) cudaFree(ptr);
+  m.gauge_allocs.clear();
+  m.drop_graphs();
+  m.gauge_defs = gauges;
+  std::vector<int> type, first{0};
+  std::vector<double> points, limit, line, peak;
+  int n_maxz = 0;
+  for (const Gauge& g : gauges) {
+    if (g.type == Gauge::Type::swl) {
+      // Points as measure_swl (gauges.cpp; DualSPHysics JGaugeSwl::SetPoints).
+      const double dist = std::sqrt((g.point2[0] - g.point0[0]) * (g.point2[0] - g.point0[0]) +
+                                    (g.point2[1] - g.point0[1]) * (g.point2[1] - g.point0[1]) +
+                                    (g.point2[2] - g.point0[2]) * (g.point2[2] - g.point0[2]));
+      const double step0 = g.dp_search > 0.0 ? g.dp_search : 0.5 * m.c.dp;
+      unsigned np = unsigned(dist / step0);
+      if (dist - step0 * np >= step0 * 0.1) ++np;
+      if (np < 1) np = 1;
+      Vec3 dir{};
+      for (int a = 0; a < 3; ++a) dir[a] = (g.point2[a] - g.point0[a]) / double(np);
+      Vec3 pt = g.point0;
+      for (unsigned cp = 0; cp <= np; ++cp) {
+        points.insert(points.end(), pt.begin(), pt.end());
+        for (int a = 0; a < 3; ++a) pt[a] += dir[a];
+      }
+      type.push_back(0);
+      limit.push_back(swl_mass_limit(m.c, g));
+      line.insert(line.end(), {dir[2], g.point0[2], g.point2[2]});
+    } else {
+      points.insert(points.end(), g.point0.begin(), g.point0.end());
+      const bool vel = g.type == Gauge::Type::velocity;
+      type.push_back(vel ? 1 : 2);
+      const double r = maxz_radius(m.c, g);
+      limit.push_back(r * r);  // maxz: the squared radius (velocity: not used)
+      line.insert(line.end(), {0.0, g.point0[2], g.point0[2]});
+      if (!vel) ++n_maxz;
+    }
+    first.push_back(int(points.size() / 3));
+    peak.push_back(initial_peak(g));
+  }
+  auto up = [&](const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    void* d = nullptr;
+    WT_CUDA(cudaMalloc(&d, std::max<std::size_t>(1, v.size()) * sizeof(T)));
+    m.gauge_allocs.push_back(d);
+    if (!v.empty()) WT_CUDA(cudaMemcpy(d, v.data(), v.size() * sizeof(T), cudaMemcpyHostToDevice));
+    return static_cast<T*>(d);
+  };
+  Gauges& gs = m.gs;
+  gs.n = int(gauges.size());
+  gs.n_points = int(points.size() / 3);
+  gs.n_maxz = n_maxz;
+  gs.lanes = m.o.gauge_lanes == 0 ? 32 : m.o.gauge_lanes;
+  gs.type = up(type);
+  gs.first = up(first);
+  gs.points = up(points);
+  gs.sums = up(std::vector<double>(points.size() / 3 * 4, 0.0));
+  gs.value = up(std::vector<double>(gauges.size() * 3, 0.0));
+  gs.peak = up(peak);
+  gs.zmax = up(std::vector<unsigned long long>(gauges.size(), 0ull));
+  gs.limit = up(limit);
+  gs.line = up(line);
+}
+
+void CudaSimulation::measure_gauges() {
+  Impl& m = *impl_;
+  launch_gauges(m.p, m.g, m.f[m.cur], m.w, m.gs, m.d_ctl, true, true, m.stream);
+  WT_CUDA(cudaStreamSynchronize(m.stream));
+}
+
+std::vector<GaugeReading> CudaSimulation::readings() const {
+  const Impl& m = *impl_;
+  WT_CUDA(cudaStreamSynchronize(m.stream));
+  const std::size_t n = std::size_t(m.gs.n);
+  const auto v = m.down(m.gs.value, 3 * n);
+  const auto pk = m.down(m.gs.peak, n);
+  std::vector<GaugeReading> r(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    r[k].value = {v[3 * k], v[3 * k + 1], v[3 * k + 2]};
+    r[k].peak = pk[k];
+  }
+  return r;
+}
+
+void CudaSimulation::reset_mooring_peaks() {
+  Impl& m = *impl_;
+  WT_CUDA(cudaStreamSynchronize(m.stream));  // no host node in flight
+  m.moor.reset_peaks();
+}
+
+void CudaSimulation::reset_peaks() {
+  std::vector<double> peak;
+  for (const Gauge& g : impl_->gauge_defs) peak.push_back(initial_peak(g));
+  set_peaks(peak);
+}
+
+void CudaSimulation::set_peaks(const std::vector<double>& peaks) {
+  Impl& m = *impl_;
+  if (peaks.size() != m.gauge_defs.size())
+    throw std::invalid_argument("set_peaks: " + std::to_string(peaks.size()) + " peaks for " +
+                                std::to_string(m.gauge_defs.size()) + " gauges");
+  if (!peaks.empty())
+    WT_CUDA(
+        cudaMemcpy(m.gs.peak, peaks.data(), peaks.size() * sizeof(double), cudaMemcpyHostToDevice));
+}
+
+std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) const {
+  Impl& m = *impl_;
+  if (points.empty()) return {};
+  const int np = int(points.size());
+  std::vector<int> type(points.size(), 1), first(points.size() + 1);
+  std::vector<double> pts, limit(points.size(), 4.0 * m.c.constants.h * m.c.constants.h),
+      line(points.size() * 3, 0.0);
+  for (int k = 0; k <= np; ++k) first[std::size_t(k)] = k;
+  for (const Vec3& q : points) pts.insert(pts.end(), q.begin(), q.end());
+  std::vector<void*> mem;
+  auto up = [&](const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    void* d = nullptr;
+    WT_CUDA(cudaMalloc(&d, std::max<std::size_t>(1, v.size()) * sizeof(T)));
+    mem.push_back(d);
+    if (!v.empty()) WT_CUDA(cudaMemcpy(d, v.data(), v.size() * sizeof(T), cudaMemcpyHostToDevice));
+    return static_cast<T*>(d);
+  };
+  Gauges gs{};
+  gs.n = np;
+  gs.n_points = np;
+  gs.lanes = 32;
+  gs.type = up(type);
+  gs.first = up(first);
+  gs.points = up(pts);
+  gs.sums = up(std::vector<double>(points.size() * 4, 0.0));
+  double* value = up(std::vector<double>(points.size() * 3, 0.0));
+  gs.value = value;
+  gs.peak = up(std::vector<double>(points.size(), 0.0));
+  gs.zmax = up(std::vector<unsigned long long>(points.size(), 0ull));
+  gs.limit = up(limit);
+  gs.line = up(line);
+  std::vector<double> v;
+  try {
+    launch_gauges(m.p, m.g, m.f[m.cur], m.w, gs, m.d_ctl, true, false, m.stream);
+    WT_CUDA(cudaStreamSynchronize(m.stream));
+    v = m.down(value, points.size() * 3);
+  } catch (...) {
+    for (void* d : mem) cudaFree(d);
+    throw;
+  }
+  for (void* d : mem) cudaFree(d);
+  std::vector<Vec3> r(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) r[k] = {v[3 * k], v[3 * k + 1], v[3 * k + 2]};
+  return r;
+}
+
+}  // namespace wavetank::solver

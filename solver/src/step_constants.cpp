@@ -1,0 +1,56 @@
+// derive_step_constants (step_constants.hpp).
+#include "wavetank/solver/step_constants.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wavetank::solver {
+
+StepConstants derive_step_constants(const Case& c) {
+  const auto& k = c.constants;
+  const auto& p = c.parameters;
+  StepConstants s;
+  const float hf = float(k.h);
+  physics::PairConstants& pc = s.pair;
+  pc.eta2 = 0.01f * hf * hf;
+  pc.visc_fluid = {float(p.visco), hf, float(k.c0)};
+  pc.visc_bound = {float(p.visco * p.visco_bound_factor), hf, float(k.c0)};
+  pc.diff.ddtkh = float(p.density_dt_value * 2.0 * k.h);
+  pc.diff.c0 = float(k.c0);
+  pc.diff.eta2 = pc.eta2;
+  pc.diff.ddtgz = float(k.rho0 * std::abs(k.gravity[2]) / k.b);
+  pc.diff.rho0 = float(k.rho0);
+  pc.diff.inv_gamma = float(1.0 / k.gamma);
+  pc.ddt = physics::DiffusionMode(int(p.density_dt));  // same order as DensityDiffusion
+  pc.mdbc = p.boundary == BoundaryMethod::mdbc;
+
+  const bool given = p.domain_min != p.domain_max;
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (given) {
+      s.excl.lo[a] = p.domain_min[a];
+      s.excl.hi[a] = p.domain_max[a];
+      continue;
+    }
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (const Vec3& q : c.particles.position) {
+      lo = std::min(lo, q[a]);
+      hi = std::max(hi, q[a]);
+    }
+    if (c.particles.size() == 0) lo = hi = 0.0;
+    s.excl.lo[a] = lo;
+    s.excl.hi[a] = hi;
+  }
+  if (p.periodic[1]) {
+    s.period_y = s.excl.hi[1] - s.excl.lo[1] + c.dp;
+    s.period_lo = s.excl.lo[1] - 0.5 * c.dp;
+  }
+  s.excl.check_y = !c.two_d && !(s.period_y > 0.0);
+  s.excl.rho_min = p.rho_out_min;
+  s.excl.rho_max = p.rho_out_max;
+  s.dt_min = p.dt_min > 0.0 ? p.dt_min : p.coef_dt_min * k.h / k.c0;
+  s.dt_first = p.dt_fixed > 0.0 ? p.dt_fixed : (p.dt_ini > 0.0 ? p.dt_ini : k.h / k.c0);
+  return s;
+}
+
+}  // namespace wavetank::solver
