@@ -49,7 +49,8 @@ void Simulation::predictor(const StepContext& ctx) {
       s.vy[i] = physics::symplectic_half(s.vy0[i], s.ay[i], ctx.dt);
       s.vz[i] = physics::symplectic_half(s.vz0[i], s.az[i], ctx.dt);
     } else if (!keeps_mdbc_density(case_, s, i)) {
-      s.rho[i] = std::max(rho0, physics::symplectic_half(s.rho0[i], s.ar[i], ctx.dt));
+      s.rho[i] =
+          physics::wall_density_floor(physics::symplectic_half(s.rho0[i], s.ar[i], ctx.dt), rho0);
     }
   }
 }
@@ -68,10 +69,9 @@ void Simulation::corrector(const StepContext& ctx) {
     if (s.kind[i] == ParticleKind::fluid) {
       s.rho[i] = rho_new;
       if (np && np[i].count > 0.f) {
-        const double c = 1.0 / double(np[i].count);
-        const double vx = s.vx0[i] + double(np[i].sx) * c;
-        const double vy = s.vy0[i] + double(np[i].sy) * c;
-        const double vz = s.vz0[i] + double(np[i].sz) * c;
+        const double vx = physics::no_penetration_velocity(s.vx0[i], np[i].sx, np[i].count);
+        const double vy = physics::no_penetration_velocity(s.vy0[i], np[i].sy, np[i].count);
+        const double vz = physics::no_penetration_velocity(s.vz0[i], np[i].sz, np[i].count);
         s.x[i] = s.x0[i] + dt * vx;
         s.y[i] = s.y0[i] + dt * vy;
         s.z[i] = s.z0[i] + dt * vz;
@@ -90,7 +90,7 @@ void Simulation::corrector(const StepContext& ctx) {
       s.vy[i] = vy;
       s.vz[i] = vz;
     } else if (!keeps_mdbc_density(case_, s, i)) {
-      s.rho[i] = std::max(rho0, rho_new);
+      s.rho[i] = physics::wall_density_floor(rho_new, rho0);
     }
   }
 }

@@ -10,6 +10,7 @@
 #include "cuda/device_data.cuh"
 #include "cuda/grid.cuh"
 #include "wavetank/solver/physics/kernels.hpp"
+#include "wavetank/solver/physics/swl.hpp"
 
 namespace wavetank::solver::cuda {
 
@@ -137,7 +138,7 @@ __global__ void gauge_finish_kernel(GaugeArgs a) {
         const double m_last = __shfl_sync(0xffffffffu, mass, before ? 31 - __clz(int(before)) : 0);
         const double m_here = __shfl_sync(0xffffffffu, mass, qs);
         if (before) mpre = m_last;
-        const double f = (limit - mpre) / (m_here - mpre) - 1.0;
+        const double f = physics::swl_crossing(limit, mpre, m_here);
         eta = a.gs.points[3 * (base + qs) + 2] + dirz * f;
         found = true;
       } else if (above) {

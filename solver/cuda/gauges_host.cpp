@@ -17,16 +17,10 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
   int n_maxz = 0;
   for (const Gauge& g : gauges) {
     if (g.type == Gauge::Type::swl) {
-      // Points as measure_swl (gauges.cpp; DualSPHysics JGaugeSwl::SetPoints).
-      const double dist = std::sqrt((g.point2[0] - g.point0[0]) * (g.point2[0] - g.point0[0]) +
-                                    (g.point2[1] - g.point0[1]) * (g.point2[1] - g.point0[1]) +
-                                    (g.point2[2] - g.point0[2]) * (g.point2[2] - g.point0[2]));
-      const double step0 = g.dp_search > 0.0 ? g.dp_search : 0.5 * m.c.dp;
-      unsigned np = unsigned(dist / step0);
-      if (dist - step0 * np >= step0 * 0.1) ++np;
-      if (np < 1) np = 1;
-      Vec3 dir{};
-      for (int a = 0; a < 3; ++a) dir[a] = (g.point2[a] - g.point0[a]) / double(np);
+      // Points as measure_swl lays them out (gauges.hpp).
+      const SwlLine sl = swl_line(m.c, g);
+      const unsigned np = sl.intervals;
+      const Vec3& dir = sl.step;
       Vec3 pt = g.point0;
       for (unsigned cp = 0; cp <= np; ++cp) {
         points.insert(points.end(), pt.begin(), pt.end());

@@ -110,8 +110,7 @@ struct IntegrateArgs {
 // the seam come from the wrapped cell rows of the search (grid.cuh, range_trim.hpp), which
 // carry the image's shift.
 __device__ void wrap_periodic(int i, Fields f, double oy, double period) {
-  const double q = (f.y[i] - oy) / period;
-  if (q < 0.0 || q >= 1.0) f.y[i] -= period * floor(q);
+  f.y[i] = physics::wrap_into_period(f.y[i], oy, period);
 }
 
 // Damping zones (physics/damping.hpp, DampingProfile::factors; CPU: bodies/damping_zones.cpp).
@@ -157,7 +156,8 @@ __global__ void predictor_kernel(IntegrateArgs a) {
     a.f.vz[i] = float(physics::symplectic_half(double(vz0), double(a.w.az[i]), dt));
   } else {
     // As cpu/integrator.cpp: the rho0 floor, except SlipMode 2 and 3 walls.
-    if (!(a.keep_wall_rho && kind != kFloating)) a.f.rho[i] = float(rho > a.rho0 ? rho : a.rho0);
+    if (!(a.keep_wall_rho && kind != kFloating))
+      a.f.rho[i] = float(physics::wall_density_floor(rho, a.rho0));
     if (kind == kMoving && a.mt.data) move_particle(i, a.f, a.st, a.mt, a.ctl->t + 0.5 * dt);
   }
 }
@@ -180,9 +180,9 @@ __global__ void corrector_kernel(IntegrateArgs a) {
     if (np.w > 0.f) {
       // NoPenetration (physics/mdbc.hpp; CPU: Simulation::corrector): v^n plus the mean
       // correction, and the displacement with that velocity.
-      vx = double(a.w.vx0[i]) + double(np.x) / double(np.w);
-      vy = double(a.w.vy0[i]) + double(np.y) / double(np.w);
-      vz = double(a.w.vz0[i]) + double(np.z) / double(np.w);
+      vx = physics::no_penetration_velocity(double(a.w.vx0[i]), np.x, np.w);
+      vy = physics::no_penetration_velocity(double(a.w.vy0[i]), np.y, np.w);
+      vz = physics::no_penetration_velocity(double(a.w.vz0[i]), np.z, np.w);
       a.f.x[i] = a.w.x0[i] + dt * vx;
       a.f.y[i] = a.w.y0[i] + dt * vy;
       a.f.z[i] = a.w.z0[i] + dt * vz;
@@ -198,7 +198,7 @@ __global__ void corrector_kernel(IntegrateArgs a) {
     if (a.zones > 0) damp(i, a.f, a.zones, a.prof, dt);
   } else {
     if (!(a.keep_wall_rho && kind != kFloating))
-      a.f.rho[i] = float(rho_new > a.rho0 ? rho_new : a.rho0);
+      a.f.rho[i] = float(physics::wall_density_floor(rho_new, a.rho0));
     if (kind == kMoving && a.mt.data) move_particle(i, a.f, a.st, a.mt, a.ctl->t + dt);
   }
 }

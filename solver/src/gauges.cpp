@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "wavetank/solver/physics/kernels.hpp"
+#include "wavetank/solver/physics/swl.hpp"
 
 namespace wavetank::solver {
 
@@ -54,6 +55,20 @@ double swl_mass_limit(const Case& c, const Gauge& g) {
   return g.mass_limit > 0.0 ? g.mass_limit : (c.two_d ? 0.4 : 0.5) * c.constants.massfluid;
 }
 
+SwlLine swl_line(const Case& c, const Gauge& g) {
+  const double dist = std::sqrt((g.point2[0] - g.point0[0]) * (g.point2[0] - g.point0[0]) +
+                                (g.point2[1] - g.point0[1]) * (g.point2[1] - g.point0[1]) +
+                                (g.point2[2] - g.point0[2]) * (g.point2[2] - g.point0[2]));
+  const double step0 = g.dp_search > 0.0 ? g.dp_search : 0.5 * c.dp;
+  // JGaugeSwl::SetPoints: intervals of equal length close to dp_search.
+  SwlLine l;
+  l.intervals = unsigned(dist / step0);
+  if (dist - step0 * l.intervals >= step0 * 0.1) ++l.intervals;
+  if (l.intervals < 1) l.intervals = 1;
+  for (int a = 0; a < 3; ++a) l.step[a] = (g.point2[a] - g.point0[a]) / double(l.intervals);
+  return l;
+}
+
 double maxz_radius(const Case& c, const Gauge& g) {
   return g.dist_limit > 0.0 ? g.dist_limit : 2.0 * c.constants.h;
 }
@@ -61,16 +76,9 @@ double maxz_radius(const Case& c, const Gauge& g) {
 Vec3 measure_swl(const Simulation& sim, const Gauge& g) {
   const double m = sim.case_def().constants.massfluid;
   const double limit = swl_mass_limit(sim.case_def(), g);
-  const double dist = std::sqrt((g.point2[0] - g.point0[0]) * (g.point2[0] - g.point0[0]) +
-                                (g.point2[1] - g.point0[1]) * (g.point2[1] - g.point0[1]) +
-                                (g.point2[2] - g.point0[2]) * (g.point2[2] - g.point0[2]));
-  const double step0 = g.dp_search > 0.0 ? g.dp_search : 0.5 * sim.case_def().dp;
-  // Points as JGaugeSwl::SetPoints: np intervals of equal length close to dp_search.
-  unsigned np = unsigned(dist / step0);
-  if (dist - step0 * np >= step0 * 0.1) ++np;
-  if (np < 1) np = 1;
-  Vec3 dir{};
-  for (int c = 0; c < 3; ++c) dir[c] = (g.point2[c] - g.point0[c]) / double(np);
+  const SwlLine line = swl_line(sim.case_def(), g);
+  const unsigned np = line.intervals;
+  const Vec3& dir = line.step;
   return with_kernel(sim, [&](const auto& k) {
     double mpre = 0.0;
     Vec3 pt = g.point0;
@@ -80,7 +88,7 @@ Vec3 measure_swl(const Simulation& sim, const Gauge& g) {
       const double mass = sw * m;
       if (mass > limit) mpre = mass;
       if (mass < limit && mpre > 0.0) {
-        const double f = (limit - mpre) / (mass - mpre) - 1.0;
+        const double f = physics::swl_crossing(limit, mpre, mass);
         return Vec3{pt[0] + dir[0] * f, pt[1] + dir[1] * f, pt[2] + dir[2] * f};
       }
       for (int c = 0; c < 3; ++c) pt[c] += dir[c];

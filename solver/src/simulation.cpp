@@ -1,6 +1,7 @@
 // The simulation: set-up from a case, the step recipe, time-step control and exclusion.
 #include "wavetank/solver/simulation.hpp"
 
+#include "wavetank/solver/physics/symplectic.hpp"
 #include "wavetank/solver/physics/time_step.hpp"
 
 #include <algorithm>
@@ -164,8 +165,7 @@ void Simulation::wrap_periodic() {
   if (!(period_y_ > 0.0)) return;
   for (std::size_t i = 0; i < s_.size(); ++i) {
     if (s_.kind[i] != ParticleKind::fluid) continue;
-    const double f = (s_.y[i] - period_lo_) / period_y_;
-    if (f < 0.0 || f >= 1.0) s_.y[i] -= period_y_ * std::floor(f);
+    s_.y[i] = physics::wrap_into_period(s_.y[i], period_lo_, period_y_);
   }
 }
 

@@ -25,6 +25,14 @@ namespace wavetank::solver {
 /// A swl gauge's mass threshold [kg]: its own (Gauge::mass_limit, the case's <masslimit>)
 /// when set, else 0.4 m (2D) or 0.5 m (3D), m the fluid particle mass.
 double swl_mass_limit(const Case& c, const Gauge& g);
+/// The points of a swl gauge's line (DualSPHysics JGaugeSwl::SetPoints): intervals + 1 points
+/// from point0 to point2, `step` [m] apart, the intervals of equal length close to dp_search
+/// (dp/2 when not set). Both backends' gauges lay their points out by it.
+struct SwlLine {
+  unsigned intervals = 1;
+  Vec3 step{};
+};
+SwlLine swl_line(const Case& c, const Gauge& g);
 /// A maxz gauge's horizontal search radius [m]: Gauge::dist_limit when set, else 2h.
 double maxz_radius(const Case& c, const Gauge& g);
 

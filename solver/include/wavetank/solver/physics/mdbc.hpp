@@ -285,4 +285,11 @@ WAVETANK_HD inline void no_penetration_add(float dx, float dy, float dz, float r
   s.count += 1.f;
 }
 
+/// The corrector's velocity of a fluid particle that NoPenetration corrected (s.count > 0):
+/// v^n plus the mean of its corrections [m/s], one component; the particle then moves by
+/// dt times it (CPU: Simulation::corrector; CUDA: corrector_kernel).
+WAVETANK_HD inline double no_penetration_velocity(double v_n, float sum, float count) {
+  return v_n + double(sum) * (1.0 / double(count));
+}
+
 }  // namespace wavetank::solver::physics

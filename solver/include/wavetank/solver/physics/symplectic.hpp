@@ -5,6 +5,8 @@
 //               v^{n+1} = v^n + dt a^{n+1/2},  x^{n+1} = x^n + dt/2 (v^n + v^{n+1}).
 #pragma once
 
+#include <cmath>
+
 #include "wavetank/solver/physics/hostdevice.hpp"
 
 namespace wavetank::solver::physics {
@@ -19,6 +21,18 @@ WAVETANK_HD inline double symplectic_density(double rho_n, double drho_half, dou
                                              double dt) {
   const double eps = -(drho_half / rho_half) * dt;
   return rho_n * (2.0 - eps) / (2.0 + eps);
+}
+/// A boundary particle's integrated density [kg/m^3], never below rho0 (DualSPHysics
+/// JSphCpu::ComputeSymplecticPre/Corr: a wall below rho0 would draw the fluid into it). NaN
+/// gives rho0, as DualSPHysics's comparison does.
+WAVETANK_HD inline double wall_density_floor(double rho, double rho0) {
+  return rho > rho0 ? rho : rho0;
+}
+/// Periodic y (DualSPHysics's YPeriodicInc*): y [m] moved back into the period [lo, lo + period)
+/// by whole periods when it left it.
+WAVETANK_HD inline double wrap_into_period(double y, double lo, double period) {
+  const double f = (y - lo) / period;
+  return f < 0.0 || f >= 1.0 ? y - period * std::floor(f) : y;
 }
 /// Corrector position [m] from x^n, v^n and v^{n+1} [m/s].
 WAVETANK_HD inline double symplectic_position(double x_n, double v_n, double v_new, double dt) {
