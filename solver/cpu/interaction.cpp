@@ -229,7 +229,7 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
                      const PassConstants& k, const Kernel& kernel, physics::NoPenetrationSum* nopen,
                      int threads) {
   const long n = long(s.size());
-  const physics::PairConstants& pc = k.pc;
+  const physics::PairConstants pc = k.pc;  // a local copy: no aliasing with the outputs
   double visc_max = 0.0, ace_max2 = 0.0, vel_max2 = 0.0;
   const float* px = d.px.data();
   const float* py = d.py.data();
