@@ -1,4 +1,4 @@
-// What floating bodies and mooring lines cost per SPH step, against the fluid (issue 6).
+// What floating bodies and mooring lines cost per SPH step, against the fluid.
 // For a case with floatings (default: data/decay/decay_ci.xml) it times, over the same steps:
 //   step   a whole symplectic step (Simulation::step),
 //   bodies the floating-body operators of that step (two force reductions, the predictor and

@@ -1,4 +1,4 @@
-// GPU benchmark of the SPH solver (issue 7): ns per particle-step of the CUDA backend and, in
+// GPU benchmark of the SPH solver: ns per particle-step of the CUDA backend and, in
 // the same process on the same machine, of the CPU backend, for a fixed number of steps:
 //  - the seed's 2D flume at dp = 0.002 (make_flume_case, coefh 1.5, wave C, one swl gauge
 //    measured on the device every step), with and without the CUDA Graph, and the projected
@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
           r.steps > 0 ? r.wall_seconds * 1e3 / double(r.steps) : 0.0);
       return 0;
     }
-    // The first defaults (a36daa6: lanes 1, exact, whole cell block) first and last (the
+    // The first defaults (lanes 1, exact, whole cell block) first and last (the
     // run's spread), then the present defaults (CudaOptions{}: automatic lanes, fast-math,
     // trimmed), lanes x exact/fast-math with and without the trimmed ranges at the default
     // cells (1.1 h searched two deep), then other cells, blocks and no graph.

@@ -72,7 +72,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   // mDBC: the same rule over the boundary particles alone (one thread each would leave the
   // device idle on the 2D flume's ~10,000), for about 2^17 threads, at most 8: on an H100
   // 8 lanes took 18.8 us a pass on the 2D flume against 23.9 with 16 and 31.4 with 32
-  // (bench/RESULTS.md, seventh session).
+  // (bench/RESULTS.md).
   m.mdbc_lanes = options.mdbc_lanes;
   if (m.mdbc_lanes == 0) {
     std::int64_t nb = 0;
@@ -117,7 +117,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   // The CPU's cells per radius, from its cell side (cell_list.hpp: side = radius / reach).
   const int cpu_reach = std::max(1, int(std::lround(2.2 * k.h / cg.size)));
   // Automatic (0): smaller cells, searched deeper, where the pass is bound by its candidates
-  // (bench/RESULTS.md, 2026-12-14, H100): in 3D cells of 0.55 h (reach 4; the seed's 3D flume
+  // (bench/RESULTS.md, on an H100): in 3D cells of 0.55 h (reach 4; the seed's 3D flume
   // 100.1 -> 71.4 ms a step), unless a periodic y is too narrow for nine of them; in 2D cells
   // of 0.73 h (reach 3; the 2D flume's interaction passes 5 % faster, its step 184.8 -> 181.9
   // us, where reach 4's extra ranges cost what its candidates save).

@@ -10,7 +10,7 @@
 //  4. each cell's slots in ascending old index (an insertion sort per cell: a few particles
 //     each), so that the order is that of a stable sort and does not depend on the atomics;
 //  5. gather.
-// CudaOptions::counting_sort = false keeps the radix sort it replaced, for comparison: keys,
+// CudaOptions::counting_sort = false runs a radix sort instead, for comparison: keys,
 // CUB DeviceRadixSort::SortPairs over the key bits in use, the starts by a binary search per
 // cell, gather; the same order (both are stable sorts by cell), so the same run.
 // Why the counting sort: CUB's onesweep radix sort of the 2D flume's 80,000 keys over 17 bits

@@ -1,4 +1,4 @@
-// Numerical faults of a step (issue 8): a non-finite state, fluid particles excluded (out of
+// Numerical faults of a step: a non-finite state, fluid particles excluded (out of
 // the domain or of [RhopOutMin, RhopOutMax]) and recorded, too many excluded (PartsOutMax), and
 // a collapsing time step. Each stop is a SimulationError that names the time, the step, the
 // particle and the reason; run_case then writes the outputs, a checkpoint and run_status.json.

@@ -1,5 +1,5 @@
 // The bad-input catalogue: every row of catalogue.tsv runs `wavetank ARGS` on a small broken
-// file of files/ and checks what a user must get back (issue 8): the exit code written in the
+// file of files/ and checks what a user must get back: the exit code written in the
 // row (1 input error, 2 usage error), each expected piece of the message on stderr (the file,
 // line, element or flag, and what was expected), no crash, and no output file left behind that
 // could pass for a result. The expectations are written from the input (where the mistake is,

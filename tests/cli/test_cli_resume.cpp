@@ -1,4 +1,4 @@
-// Run-time faults of `wavetank run` (issue 8): SIGINT mid-run writes a checkpoint and the
+// Run-time faults of `wavetank run`: SIGINT mid-run writes a checkpoint and the
 // outputs so far, exits 130 and marks run_status.json "interrupted"; `--resume` then finishes the
 // run, and its gauges.csv and probes.csv are byte-for-byte those of an uninterrupted run (the
 // checkpoint holds the whole state bitwise, the pair sums do not depend on the schedule:

@@ -34,7 +34,7 @@ TEST(TrackingVideo, OutlineCentreWithinPointFifteenPixelRms) {
   EXPECT_EQ(r.lost, 0);
   const auto e = centre_errors(r, truth);
   ASSERT_EQ(e.n, static_cast<int>(truth.size()));
-  // Done-when of issue 4: centre error <= 0.15 px RMS for the outline method.
+  // The outline method's target: centre error <= 0.15 px RMS.
   EXPECT_LE(e.rms, 0.15) << "rms x " << e.rms_x << " z " << e.rms_z;
   std::cout << "outline centre error " << e.rms << " px RMS, diameter scale error "
             << (*r.diameter_scale * o.scale - 1.0) * 100.0 << " %\n";

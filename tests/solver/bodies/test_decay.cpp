@@ -1,4 +1,4 @@
-// The reduced heave decay test (issue 6; data/decay/README.md): the buoy of the seed (a
+// The reduced heave decay test (data/decay/README.md): the buoy of the seed (a
 // sphere of R = 3.08 cm, 60.78 g) released 2 cm above its equilibrium in a 0.32 m tank of
 // 0.1 m of water (data/decay/decay_ci.xml, dp = 0.0105 m, 5.9 particles across), 0.8 s on the
 // CPU backend, its heave analysed as `wavetank decay` does, against the floating-sphere heave

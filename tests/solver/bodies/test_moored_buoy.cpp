@@ -1,4 +1,4 @@
-// The moored buoy under wave C on the CPU backend, coarse (issue 6; data/buoy3d/README.md):
+// The moored buoy under wave C on the CPU backend, coarse (data/buoy3d/README.md):
 // the seed's flume and line (nanociem_moored_waveC.xml) at dp = 0.0105 m (5.9 particles across
 // the buoy), y periodic over 0.16 m, DBC, for 3 s: data/buoy3d/nanociem_moored_waveC_ci.xml,
 // run through run_case as `wavetank run` runs it. Label `long` (about 18 minutes on 2 cores):

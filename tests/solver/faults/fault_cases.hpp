@@ -1,4 +1,4 @@
-// Numerical faults of a run (issue 8), one test body for every backend (STYLE.md item 5): an
+// Numerical faults of a run, one test body for every backend (STYLE.md item 5): an
 // excluded particle is recorded in excluded.csv with its time, step, id and reason;
 // PartsOutMax, a collapsing dt and a NaN stop the run with the time, the step, the particle
 // and the reason, after writing the outputs, a checkpoint and run_status.json; a dt that

@@ -1,4 +1,4 @@
-// Numerical faults of a CPU run (issue 8): the bodies and their expectations are
+// Numerical faults of a CPU run: the bodies and their expectations are
 // fault_cases.hpp's, shared with the GPU tests (tests/solver/gpu/test_gpu_faults.cpp).
 #include <fstream>
 

@@ -94,11 +94,11 @@ void wave_c(BoundaryMethod boundary, SlipMode slip = SlipMode::vel0, bool no_pen
 TEST(Flume2D, WaveCHeightAndPeriodAtTheGaugeMDBC) { wave_c(BoundaryMethod::mdbc); }
 // DualSPHysics v5.4's mDBC (free-slip walls, the pressure clone, dry walls off, NoPenetration),
 // what the 3D cases need against the floor leak: the same bounds in 2D. Measured 2.460 cm and
-// 0.9018 s at 9f9b222 (SlipMode 1: about 2.52 cm): 7.9 % low, inside the 8 % by a small margin
+// 0.9018 s (SlipMode 1: about 2.52 cm): 7.9 % low, inside the 8 % by a small margin
 // (2.7 particles per wave height at this dp; docs/solver.md, "Known problems").
 TEST(Flume2D, WaveCHeightAndPeriodAtTheGaugeMDBCFreeSlipNoPenetration) {
   wave_c(BoundaryMethod::mdbc, SlipMode::free_slip, true);
 }
-// With DBC the mean height at dp = 0.01 came out 2.26 cm (15 % low, period within 1 %) in
-// this session's run: a known shortfall (docs/solver.md), kept visible as a disabled test.
+// With DBC the mean height at dp = 0.01 comes out 2.26 cm (15 % low, period within 1 %): a
+// known shortfall (docs/solver.md), kept visible as a disabled test.
 TEST(Flume2D, DISABLED_WaveCHeightAndPeriodAtTheGaugeDBC) { wave_c(BoundaryMethod::dbc); }

@@ -44,10 +44,8 @@ struct CudaOptions {
   /// candidates per particle in 3D: 91, 68 and 58 h^3 for reach 2, 3, 4 against the
   /// support's 33.5 h^3; 19, 35 and 57 ranges: a host estimate over random positions).
   int cell_reach = 0;
-  // The defaults below are the fastest configuration measured on an H100 (bench/RESULTS.md,
-  // "CUDA backend, second session", commit 2a1632e): 2D flume at 80k particles 5.47 -> 4.56
-  // ns per particle-step (4 lanes, fast-math, trimmed), the seed's 3D flume at 6.7M 21.2 ->
-  // 13.5 (1 lane, fast-math, trimmed), the CPU-vs-GPU tests passing with each.
+  // The defaults below are the fastest configuration measured on an H100 (bench/RESULTS.md),
+  // the CPU-vs-GPU tests passing with each.
   /// Threads per particle in the interaction pass (power of two <= 32); 0: automatic (more
   /// lanes for small cases, up to 8, so that about 2^18 threads run: 4 for the 80k-particle
   /// 2D flume, 1 from 262k particles on).
@@ -68,14 +66,13 @@ struct CudaOptions {
   bool trim_ranges = true;
   /// The cell sort as a stable counting sort (cuda/sort.cu: atomic counts per cell, a scan
   /// that is the start array, scatter, each cell's slots in ascending old index); false:
-  /// CUB's radix sort over the key bits in use, as before 2026-12-13's sixth session. Both give
-  /// the same order, so the same run; kept to compare them (bench_solver_gpu --phases).
+  /// CUB's radix sort over the key bits in use. Both give the same order, so the same run;
+  /// kept to compare them (bench_solver_gpu --phases).
   bool counting_sort = true;
   /// Floating bodies (<floatings>) on the device (cuda/bodies.cu), with their mooring lines
   /// (<moorings>: the CPU's line model on the host, stepped by a host node of the step's
-  /// graph, cuda/moorings.cuh). On by default since the body tests (GpuBodies.*) passed on an
-  /// H100 and its decay runs matched the CPU's to 2.1e-6 m (2026-12-13); false: a case with
-  /// <floatings> is refused, naming this option.
+  /// graph, cuda/moorings.cuh); false: a case with <floatings> is refused, naming this
+  /// option.
   bool floating_bodies = true;
   /// Exclusion records the device holds between two host reads (0: the initial fluid
   /// particles, at most 65,536; 64 bytes each). A batch of steps that excludes more ends

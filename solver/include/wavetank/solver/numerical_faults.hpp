@@ -1,4 +1,4 @@
-// Numerical faults of a run (issue 8), one definition for both backends: the rules that
+// Numerical faults of a run, one definition for both backends: the rules that
 // exclude a fluid particle and that stop a run on a collapsing time step or on PartsOutMax
 // (host and device: the CPU's Simulation and the CUDA kernels call the same functions), and
 // the stop messages (host: solver/src/numerical_faults.cpp). Every message names the time,
