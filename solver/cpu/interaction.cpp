@@ -59,14 +59,16 @@ void PassData::fill(const ParticleState& s, const Case& c, const WallSlip* slip,
       for (const auto& [mk, m] : ft_mass)
         if (s.mk[i] == mk) mass[i] = m;
     if (slip) {
-      // SlipMode 2 and 3 (DualSPHysics v5.4): a dry wall weighs nothing in the fluid's sums
-      // (BMODE_MDBC2OFF, massp2 = 0); a wet one shows its tangential slip velocity to the
-      // viscosity (floating bodies keep SlipMode 1: their own velocity).
-      const bool wall = b && !floating[i];
-      if (wall && !slip->wet[i]) mass[i] = 0.f;
-      tvx[i] = wall ? slip->tx[i] : vx[i];
-      tvy[i] = wall ? slip->ty[i] : vy[i];
-      tvz[i] = wall ? slip->tz[i] : vz[i];
+      // SlipMode 2 and 3: what the fluid's pair terms see of a boundary neighbour
+      // (physics/mdbc.hpp, slip_neighbour); fluid particles show their own velocity.
+      const physics::SlipNeighbour q =
+          b ? physics::slip_neighbour(floating[i] != 0, vx[i], vy[i], vz[i], mass[i], slip->tx[i],
+                                      slip->ty[i], slip->tz[i], slip->wet[i] != 0)
+            : physics::SlipNeighbour{vx[i], vy[i], vz[i], mass[i]};
+      mass[i] = q.mass;
+      tvx[i] = q.vx;
+      tvy[i] = q.vy;
+      tvz[i] = q.vz;
     }
     if (nn3) {
       nx[i] = float(s.nx[i]);

@@ -138,6 +138,21 @@ struct WallSlipState {
   bool wet;           ///< false: no fluid near the ghost node, the particle is switched off
 };
 
+/// What a fluid particle's pair terms see of a boundary neighbour under SlipMode 2 and 3
+/// (DualSPHysics v5.4): a wall shows its slip velocity (tx, ty, tz) [m/s] to the viscosity and,
+/// when dry, no mass (BMODE_MDBC2OFF, massp2 = 0); a floating body's particle keeps its own
+/// velocity and mass (its SlipMode is 1). `mass` [kg] and `v` [m/s] are the neighbour's own.
+struct SlipNeighbour {
+  float vx, vy, vz;  ///< the velocity the viscosity sees [m/s]
+  float mass;        ///< [kg]
+};
+WAVETANK_HD inline SlipNeighbour slip_neighbour(bool floating, float vx, float vy, float vz,
+                                                float mass, float tx, float ty, float tz,
+                                                bool wet) {
+  if (floating) return {vx, vy, vz, mass};
+  return {tx, ty, tz, wet ? mass : 0.f};
+}
+
 /// The sums of the ghost-node system of one boundary particle, D = 2 or 3.
 template <int D>
 struct MdbcSums {
