@@ -257,6 +257,7 @@ TEST(GpuBodies, FloatingsAreRefusedWithTheOptionOff) {
   } catch (const std::exception& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("box.xml: <floatings>"), std::string::npos) << m;
-    EXPECT_NE(m.find("--device cpu"), std::string::npos) << m;
+    EXPECT_NE(m.find("CudaOptions::floating_bodies"), std::string::npos) << m;
+    EXPECT_NE(m.find("CPU backend"), std::string::npos) << m;
   }
 }
