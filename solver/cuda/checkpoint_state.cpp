@@ -19,24 +19,15 @@ CheckpointState CudaSimulation::export_state() const {
   c.t = k.t;
   c.next_dt = k.dt;
   c.diagnostics = m.diag();
-  const std::size_t n = std::size_t(m.p.n);
-  const Fields& f = m.f[m.cur];
-  const auto x = m.down(f.x, n), y = m.down(f.y, n), z = m.down(f.z, n);
-  const auto vx = m.down(f.vx, n), vy = m.down(f.vy, n), vz = m.down(f.vz, n);
-  const auto rho = m.down(f.rho, n);
-  const auto id = m.down(f.id, n);
-  const auto kind = m.down(f.kind, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] == kExcluded) continue;
-    c.id.push_back(id[i]);
-    c.x.push_back(x[i]);
-    c.y.push_back(y[i]);
-    c.z.push_back(z[i]);
-    c.vx.push_back(double(vx[i]));
-    c.vy.push_back(double(vy[i]));
-    c.vz.push_back(double(vz[i]));
-    c.rho.push_back(double(rho[i]));
-  }
+  const ParticleState s = m.download_state();  // the live particles, in the device's order
+  c.id = s.id;
+  c.x = s.x;
+  c.y = s.y;
+  c.z = s.z;
+  c.vx = s.vx;  // float on the device: exact in double
+  c.vy = s.vy;
+  c.vz = s.vz;
+  c.rho = s.rho;
   const std::size_t nb = m.bodies.size();
   c.bodies.push_back(double(nb));
   if (nb > 0) {
