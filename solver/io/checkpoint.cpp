@@ -36,7 +36,7 @@ struct Writer {
   template <typename T>
   void put_vec(const std::vector<T>& v) {
     put(std::uint64_t(v.size()));
-    buf.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) buf.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
 };
 
@@ -60,7 +60,7 @@ struct Reader {
     if (n > (buf.size() - pos) / sizeof(T))
       throw std::runtime_error("checkpoint: payload ends early");
     v.resize(n);
-    std::memcpy(v.data(), buf.data() + pos, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), buf.data() + pos, n * sizeof(T));  // no null memcpy
     pos += n * sizeof(T);
   }
 };

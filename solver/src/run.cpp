@@ -132,7 +132,8 @@ void write_checkpoint_file(const fs::path& out, const Backend& b, const Schedule
     f.write(reinterpret_cast<const char*>(&sch.next_out), sizeof sch.next_out);
     f.write(reinterpret_cast<const char*>(&sch.snapshot), sizeof sch.snapshot);
     f.write(reinterpret_cast<const char*>(&np), sizeof np);
-    f.write(reinterpret_cast<const char*>(peaks.data()), std::streamsize(np * sizeof(double)));
+    if (np > 0)
+      f.write(reinterpret_cast<const char*>(peaks.data()), std::streamsize(np * sizeof(double)));
     if (!f) throw std::runtime_error("checkpoint: write failed: " + tmp.string());
   }
   fs::rename(tmp, out / "checkpoint.bin");
@@ -161,7 +162,7 @@ Schedule read_checkpoint_file(const fs::path& out, Backend& b) {
     throw std::runtime_error(file.string() + ": written with " + std::to_string(np) +
                              " gauges and probes, this run has " + std::to_string(ng));
   std::vector<double> peaks(np);
-  f.read(reinterpret_cast<char*>(peaks.data()), std::streamsize(np * sizeof(double)));
+  if (np > 0) f.read(reinterpret_cast<char*>(peaks.data()), std::streamsize(np * sizeof(double)));
   if (!f) throw std::runtime_error(file.string() + ": the run block is truncated");
   b.set_peaks(peaks);
   return sch;
