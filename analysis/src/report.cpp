@@ -95,6 +95,14 @@ FigureFiles render_figure(const Figure& fig, const fs::path& dir, const std::str
                                   "': " + std::to_string(c.x.size()) + " x for " +
                                   std::to_string(c.y.size()) + " y");
     rows = std::max(rows, c.x.size());
+    if (!c.color.empty() &&
+        (c.color.size() != 7 || c.color[0] != '#' ||
+         c.color.find_first_not_of("0123456789abcdefABCDEF", 1) != std::string::npos))
+      throw std::invalid_argument("figure '" + fig.name + "', curve '" + c.label + "': colour '" +
+                                  c.color + "' is not #rrggbb");
+    if (c.dash < 1 || c.dash > 5)
+      throw std::invalid_argument("figure '" + fig.name + "', curve '" + c.label + "': dash type " +
+                                  std::to_string(c.dash) + " is not 1 to 5");
   }
   if (gnuplot.empty())
     throw std::runtime_error(
@@ -130,8 +138,13 @@ FigureFiles render_figure(const Figure& fig, const fs::path& dir, const std::str
        << "set datafile separator comma\nset datafile columnheaders\n"
        << "set title " << gp_quote(fig.title) << " noenhanced\n"
        << "set xlabel " << gp_quote(fig.xlabel) << " noenhanced\n"
-       << "set ylabel " << gp_quote(fig.ylabel) << " noenhanced\n"
-       << "set grid\nset key outside right top noenhanced\n"
+       << "set ylabel " << gp_quote(fig.ylabel)
+       << " noenhanced\n"
+       // The key inside the axes (opaque, so that it hides no curve behind it): the plot keeps
+       // the figure's full width.
+       << "set grid\nset key inside right top opaque box noenhanced samplen 2\n"
+       // Headroom above the data for the key's lines, so that it covers none of the curves.
+       << fmt::format("set offsets 0, 0, graph {:.2f}, 0\n", 0.06 + 0.075 * static_cast<double>(fig.curves.size()))
        << (fig.logy ? "set logscale y\nset format y '%.0e'\n" : "")
        << fmt::format("set terminal svg size {},{} dynamic font 'sans,12' background '#ffffff'\n",
                       fig.width, fig.height)
@@ -140,7 +153,10 @@ FigureFiles render_figure(const Figure& fig, const fs::path& dir, const std::str
       if (c) gp << ", \\\n     ";
       gp << (c ? "''" : gp_quote(fig.name + ".csv"))
          << fmt::format(" using {}:{}", 2 * c + 1, 2 * c + 2) << " with " << fig.curves[c].style
-         << " lw 1.5 title " << gp_quote(fig.curves[c].label);
+         << " lw 1.5";
+      if (!fig.curves[c].color.empty()) gp << " lc rgb " << gp_quote(fig.curves[c].color);
+      if (fig.curves[c].dash != 1) gp << " dt " << fig.curves[c].dash;
+      gp << " title " << gp_quote(fig.curves[c].label);
     }
     gp << "\n"
        << fmt::format("set terminal pngcairo size {},{} font 'sans,10' background '#ffffff'\n",
@@ -187,10 +203,13 @@ WrittenReport Report::write(const fs::path& dir, const ReportOptions& options) c
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
     << html_escape(title_) << "</title>\n<style>\n"
-    << "body{font-family:sans-serif;max-width:960px;margin:2em auto;padding:0 1em;color:#222}\n"
+    << "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}\n"
     << "figure{margin:1.5em 0}figure svg{width:100%;height:auto;display:block}\n"
-    << "figcaption{font-size:.9em;color:#555}table{border-collapse:collapse;margin:1em 0}\n"
-    << "td,th{border:1px solid #bbb;padding:.25em .6em;text-align:right}th{background:#eee}\n"
+    << "figcaption{font-size:.9em;color:#555}\n"
+    << ".table{overflow-x:auto;max-width:100%}table{border-collapse:collapse;margin:1em 0;"
+       "font-size:.9em}\n"
+    << "td,th{border:1px solid #bbb;padding:.2em .45em;text-align:right}th{background:#eee}\n"
+    << "td:first-child{text-align:left}\n"
     << "caption{text-align:left;font-weight:bold;padding:.3em 0}\n</style>\n</head>\n<body>\n<h1>"
     << html_escape(title_) << "</h1>\n";
   for (const auto& b : blocks_) {
@@ -203,7 +222,8 @@ WrittenReport Report::write(const fs::path& dir, const ReportOptions& options) c
       for (const auto& i : l->items) h << "<li>" << html_escape(i) << "</li>\n";
       h << "</ul>\n";
     } else if (const auto* t = std::get_if<Table>(&b)) {
-      h << "<table>\n<caption>" << html_escape(t->caption) << "</caption>\n<tr>";
+      h << "<div class=\"table\"><table>\n<caption>" << html_escape(t->caption)
+        << "</caption>\n<tr>";
       for (const auto& c : t->header) h << "<th>" << html_escape(c) << "</th>";
       h << "</tr>\n";
       for (const auto& r : t->rows) {
@@ -211,7 +231,7 @@ WrittenReport Report::write(const fs::path& dir, const ReportOptions& options) c
         for (const auto& c : r) h << "<td>" << html_escape(c) << "</td>";
         h << "</tr>\n";
       }
-      h << "</table>\n";
+      h << "</table></div>\n";
     } else if (const auto* f = std::get_if<Figure>(&b)) {
       const FigureFiles ff = render_figure(*f, dir / "figures", options.gnuplot);
       out.figures.push_back(ff);

@@ -150,3 +150,27 @@ TEST(Report, BadInputsAreErrors) {
       an::render_figure(f, fs::temp_directory_path() / "wt_nognuplot", "/nonexistent/gnuplot"),
       std::runtime_error);
 }
+
+TEST(Report, CurveColoursAndDashesReachTheSvg) {
+  if (an::default_gnuplot().empty()) GTEST_SKIP() << "no gnuplot";
+  const auto dir = fresh_dir("colours");
+  an::Figure f{"col", "Colours", "t [s]", "x [m]", {}};
+  an::Curve a{"blue", {0, 1, 2}, {0, 1, 0}}, b{"vermillion dashed", {0, 1, 2}, {1, 0, 1}};
+  a.color = "#0072B2";
+  b.color = "#D55E00";
+  b.dash = 2;
+  f.add(a).add(b);
+  const auto files = an::render_figure(f, dir, an::default_gnuplot());
+  // gnuplot writes each curve's stroke as rgb(R, G, B) in the SVG: 0x0072B2 = (0, 114, 178),
+  // 0xD55E00 = (213, 94, 0).
+  const std::string svg = slurp(files.svg);
+  EXPECT_NE(svg.find("rgb(  0, 114, 178)"), std::string::npos);
+  EXPECT_NE(svg.find("rgb(213,  94,   0)"), std::string::npos);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+  a.color = "blue";
+  an::Figure g{"bad", "t", "x", "y", {a}};
+  EXPECT_THROW(an::render_figure(g, dir, an::default_gnuplot()), std::invalid_argument);
+  g.curves[0].color = "#00FF00";
+  g.curves[0].dash = 9;
+  EXPECT_THROW(an::render_figure(g, dir, an::default_gnuplot()), std::invalid_argument);
+}

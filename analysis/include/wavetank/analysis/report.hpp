@@ -17,9 +17,17 @@ namespace wavetank::analysis {
 
 /// One plotted curve.
 struct Curve {
+  Curve() = default;
+  Curve(std::string label_, std::vector<double> x_, std::vector<double> y_,
+        std::string style_ = "lines")
+      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)), style(std::move(style_)) {}
   std::string label;            ///< legend entry
   std::vector<double> x, y;     ///< same length
   std::string style = "lines";  ///< gnuplot style: "lines", "points", "linespoints", "impulses"
+  /// Colour "#rrggbb", or "" for gnuplot's next colour. A report that draws the same kind of
+  /// record in several figures gives it one colour everywhere (the pipeline's roles).
+  std::string color;
+  int dash = 1;  ///< gnuplot dash type: 1 solid, 2 dashed, 3 short dashes, 4 dot-dash
 };
 
 /// One figure: axes with labels naming quantity and unit, and curves.
@@ -30,7 +38,7 @@ struct Figure {
   std::string ylabel;  ///< e.g. "eta [m]"
   std::vector<Curve> curves;
   bool logy = false;  ///< logarithmic y axis
-  int width = 800;    ///< [px]
+  int width = 900;    ///< [px]
   int height = 420;   ///< [px]
   Figure& add(Curve c) {
     curves.push_back(std::move(c));
