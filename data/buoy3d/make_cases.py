@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the 3D nanoCIEM buoy cases from the seed's own case (the appendix's moored buoy under
-wave C, ../shared/cases/nanociem_moored_waveC.xml in the project's workspace):
+wave C, data/seed/nanociem_moored_waveC.xml):
   nanociem_moored_wave{A,B}.xml  the seed case with wave A or B at the paddle, nothing else changed
                                  (the issue's "same case for waves A and B");
   nanociem_free_wave{A,B,C}.xml  the free buoy (seed sec. 6.4): the <moorings> block removed and
@@ -144,4 +144,4 @@ def coarsen(text, dp):
     return coarse
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "../../../shared/cases/nanociem_moored_waveC.xml"))
+    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "../seed/nanociem_moored_waveC.xml"))

@@ -1,4 +1,4 @@
-// The seed's own case (../shared/cases/nanociem_moored_waveC.xml) reads fully, its floating
+// The seed's own case (data/seed/nanociem_moored_waveC.xml) reads fully, its floating
 // buoy and mooring line included (at a coarser dp, for speed); without them it reads too.
 #include <cmath>
 #include <fstream>
@@ -12,7 +12,7 @@
 namespace wavetank::solver::test {
 namespace {
 
-const std::string kSeed = "/work/shared/cases/nanociem_moored_waveC.xml";
+const std::string kSeed = WAVETANK_SOURCE_DIR "/data/seed/nanociem_moored_waveC.xml";
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -35,7 +35,7 @@ TEST(CaseSeed, ItsFloatingBuoyAndMooringAreRead) {
   const auto at = s.find("dp=\"0.002\"");
   ASSERT_NE(at, std::string::npos);
   s.replace(at, 10, "dp=\"0.01\"");
-  const Case c = read_case_text(s, "seed_dp0.01.xml", "/work/shared/cases");
+  const Case c = read_case_text(s, "seed_dp0.01.xml", WAVETANK_SOURCE_DIR "/data/seed");
   ASSERT_EQ(c.floatings.size(), 1u);
   const FloatingDef& f = c.floatings[0];
   EXPECT_EQ(f.mkbound, 15u);
