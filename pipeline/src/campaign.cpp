@@ -191,7 +191,7 @@ Experiment read_experiment(const TableReader& r) {
 
 BuoyRun read_buoy_run(const TableReader& r) {
   r.only({"sph_bodies", "mk", "sph_mooring", "experiment", "experiment_offset", "published",
-          "synthetic", "experiment_synthetic", "sph_about"});
+          "published_peak", "synthetic", "experiment_synthetic", "sph_about"});
   BuoyRun b;
   b.sph_bodies = r.opt_existing_path("sph_bodies", "bodies.csv or FloatingInfo CSV");
   if (!b.sph_bodies.empty()) b.mk = r.integer("mk", 0, 1 << 20, "the buoy's mkbound");
@@ -199,6 +199,9 @@ BuoyRun read_buoy_run(const TableReader& r) {
   b.experiment = r.opt_existing_path("experiment", "a trajectory CSV with surge and heave");
   b.experiment_offset = r.opt_number("experiment_offset", -1e4, 1e4, "clock offset [s]");
   b.published = r.opt_string("published", "the reference study's numbers").value_or("");
+  b.published_peak =
+      r.opt_number("published_peak", 0.0, 1e9, "the study's peak tension per period [N]")
+          .value_or(0.0);
   b.synthetic = r.boolean("synthetic", false);
   b.experiment_synthetic = r.boolean("experiment_synthetic", false);
   if (auto v = r.opt_string("sph_about", "a description of the SPH run")) b.sph_about = *v;

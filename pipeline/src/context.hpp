@@ -19,6 +19,7 @@
 #include "wavetank/wavetheory/madsen.hpp"
 #include "wavetank/wavetheory/regime.hpp"
 #include "wavetank/wavetheory/stokes2.hpp"
+#include "wavetank/wavetheory/stream_function.hpp"
 
 namespace wavetank::pipeline {
 
@@ -29,7 +30,11 @@ struct WaveTheory {
   wavetheory::MadsenPiston paddle{};
   wavetheory::Stokes2 stokes{};
   wavetheory::Regime regime;
-  double max_stroke = 0.0;  ///< S0_max of the nanoCIEM machine limit [m] (REFERENCE.md)
+  /// The stream-function wave (Fenton 1988) of the same H and T when the regime recommends a
+  /// theory above Stokes 2 (a closed flume: no mass transport); empty otherwise.
+  std::optional<wavetheory::StreamFunctionWave> stream;
+  std::string stream_error;  ///< why `stream` is empty though recommended
+  double max_stroke = 0.0;   ///< S0_max of the nanoCIEM machine limit [m] (REFERENCE.md)
 };
 
 /// SPH records of one wave (stage "sph").
@@ -104,18 +109,46 @@ void section_moored_buoy(Context& ctx, WaveState& w);
 /// paddle's phase, switched on with the paddle's linear ramp when the front (group velocity)
 /// arrives.
 analysis::Signal theory_eta(const WaveTheory& th, double x, const std::vector<double>& t);
+/// As theory_eta, from the stream-function wave (th.stream must hold one).
+analysis::Signal stream_eta(const WaveTheory& th, double x, const std::vector<double>& t);
+/// The paddle's switch-on factor [-] at x [m], t [s]: 0 before the front (group velocity),
+/// then a linear ramp over the paddle's ramp, then 1.
+double switch_on(const WaveTheory& th, double x, double t);
 /// The comparison window of a wave [s]: the campaign's, else from the front's arrival at the
 /// farthest gauge plus the ramp and one period to the end of the SPH record.
 std::pair<double, double> comparison_window(const Context& ctx, const WaveState& w);
 /// Formats a number with `digits` significant digits.
 std::string num(double v, int digits = 4);
-/// The records as curves on one figure.
+/// The records as curves on one figure (no role: gnuplot's colours).
 analysis::Curve curve(const std::string& label, const analysis::Signal& s);
-/// A record with its legend label.
-struct Named {
-  std::string label;
-  analysis::Signal s;
+/// Who made a record. Each role has one colour and one dash in every figure of the report
+/// (docs/pipeline.md, "Figures"), and one identifier in summary.json.
+enum class Role {
+  theory,       ///< Stokes 2nd order (the study's theory)
+  recommended,  ///< the theory the regime recommends, when it is not Stokes 2
+  sph,          ///< an SPH run
+  experiment,   ///< a measured (or synthetic stand-in) record from a file
+  tracked       ///< the buoy tracked in a video by this run
 };
+/// The colour "#rrggbb" and gnuplot dash type of a role (Okabe & Ito 2008's colour-blind
+/// safe palette).
+analysis::Curve styled(Role role, analysis::Curve c);
+/// A record with its role, whether it is synthetic, its legend label and its summary key.
+struct Named {
+  Role role;
+  analysis::Signal s;
+  bool synthetic = false;
+  std::string label;  ///< legend and table entry; ends in " (synthetic)" when synthetic
+  std::string key;    ///< summary.json identifier: theory, stream_function, sph, experiment...
+};
+/// A record of `role`; `name` replaces the role's default legend name (e.g. "theory (stream
+/// function)"), `key` its default identifier.
+Named named(Role role, analysis::Signal s, bool synthetic = false, std::string name = "",
+            std::string key = "");
+/// The record as a curve in its role's colour.
+analysis::Curve curve(const Named& r, double t0 = -1e300, double t1 = 1e300);
+/// `text` as a summary.json key: lower case, runs of other characters as one '_'.
+std::string identifier(const std::string& text);
 /// Common time base of the comparisons [s].
 inline constexpr double kCompareDt = 0.005;
 /// Whether the record covers [t0, t1].

@@ -32,6 +32,55 @@ bool PipelineResult::ok() const {
 
 namespace {
 
+constexpr int kSummarySchemaVersion = 2;
+
+/// The unit of each number's key in summary.json; "as the series" for the metrics that carry
+/// the compared quantity's unit (m for a surface or a motion, m/s for a velocity).
+nlohmann::json summary_units() {
+  return {{"amplitude_ratio", "-"},
+          {"phase_error_deg", "deg"},
+          {"lag", "s"},
+          {"rmse", "as the series"},
+          {"nrmse", "-"},
+          {"correlation", "-"},
+          {"skill", "-"},
+          {"mean_height", "m"},
+          {"mean_period", "s"},
+          {"window", "s"},
+          {"height", "m"},
+          {"stroke", "m"},
+          {"wavelength", "m"},
+          {"crest", "m"},
+          {"trough", "m"},
+          {"kd", "-"},
+          {"ursell", "-"},
+          {"kr", "-"},
+          {"kr_raw", "-"},
+          {"incident_height", "m"},
+          {"reflected_height", "m"},
+          {"offset", "s"},
+          {"uncertainty", "s"},
+          {"damped_period", "s"},
+          {"natural_period", "s"},
+          {"damping_ratio", "-"},
+          {"release", "m"},
+          {"release_time", "s"},
+          {"equilibrium", "m"},
+          {"theory_x", "m"},
+          {"max_excursion", "m"},
+          {"max", "N"},
+          {"peak", "N"},
+          {"mean", "N"},
+          {"min", "N"},
+          {"tension_published_peak", "N"},
+          {"ratio_to_published", "-"},
+          {"mean_of_samples", "N"},
+          {"samples_ratio_to_published", "-"},
+          {"seconds", "s"},
+          {"wall_seconds", "s"},
+          {"t_end", "s"}};
+}
+
 struct Planned {
   std::string name;
   bool section = false;  ///< a report section: its failure is written in its place
@@ -294,6 +343,10 @@ PipelineResult run_pipeline(Campaign campaign, const PipelineOptions& options) {
   result.stages.push_back(rep);
 
   auto& js = ctx.summary;
+  // Schema 2 (docs/pipeline.md, "summary.json"): identifiers as keys, every record's
+  // "synthetic" flag, units by key name.
+  js["schema_version"] = kSummarySchemaVersion;
+  js["units"] = summary_units();
   js["campaign"] = campaign.title;
   js["tool_version"] = options.tool_version;
   js["profile"] = options.profile;

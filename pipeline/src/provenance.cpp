@@ -1,6 +1,8 @@
 // The time-alignment and provenance sections: each clock offset with its uncertainty, and what
 // produced the report (tool version, campaign, profile, parameters, input hashes, stage run
 // times, SPH particle counts).
+#include <cmath>
+
 #include "context.hpp"
 #include "wavetank/pipeline/stamp.hpp"
 
@@ -32,10 +34,11 @@ void section_alignment(Context& ctx) {
   for (const auto& o : ctx.offsets) {
     t.rows.push_back({o.source, o.method, o.against, num(o.offset, 5), num(o.uncertainty, 2),
                       num(o.correlation, 4), num(o.runner_up, 4)});
-    js[o.source] = {{"method", o.method},
-                    {"offset", o.offset},
-                    {"uncertainty", std::isnan(o.uncertainty) ? -1.0 : o.uncertainty},
-                    {"correlation", o.correlation}};
+    nlohmann::json e = {{"source", o.source},     {"method", o.method},
+                        {"against", o.against},   {"offset", o.offset},
+                        {"uncertainty", nullptr}, {"correlation", o.correlation}};
+    if (std::isfinite(o.uncertainty)) e["uncertainty"] = o.uncertainty;
+    js[identifier(o.source)] = e;
     for (const auto& s : o.warnings) warn.push_back(o.source + ": " + s);
   }
   if (t.rows.empty())

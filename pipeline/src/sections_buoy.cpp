@@ -12,18 +12,21 @@
 namespace wavetank::pipeline {
 namespace {
 
-/// The record from its largest excursion from the final level on: the release.
+/// The record from its largest excursion from the final level (the mean of its last quarter)
+/// on: the release. A body held before its release sits at that excursion for a while: the
+/// release is the last sample of the hold.
 analysis::Signal from_release(const analysis::Signal& s) {
-  const double last = s.x.back();
+  const std::size_t n = s.x.size(), q = n - n / 4;
+  double last = 0.0;
+  for (std::size_t i = q; i < n; ++i) last += s.x[i];
+  last /= static_cast<double>(n - q);
   std::size_t k = 0;
-  for (std::size_t i = 0; i < s.x.size(); ++i)
+  for (std::size_t i = 0; i < n; ++i)
     if (std::abs(s.x[i] - last) > std::abs(s.x[k] - last)) k = i;
+  const double held = std::abs(s.x[k] - last) * (1.0 - 1e-9);
+  while (k + 1 < n && std::abs(s.x[k + 1] - last) >= held) ++k;
   return {std::vector<double>(s.t.begin() + static_cast<long>(k), s.t.end()),
           std::vector<double>(s.x.begin() + static_cast<long>(k), s.x.end())};
-}
-
-std::string label_of(const std::string& base, bool synthetic) {
-  return synthetic ? base + " (synthetic)" : base;
 }
 
 /// Theory surge and heave of a small floating body that follows the water at the surface:
@@ -51,7 +54,7 @@ std::pair<analysis::Signal, analysis::Signal> theory_buoy(const WaveTheory& th, 
 void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
   const WaveTheory& th = *w.theory;
   const double T = th.paddle.period;
-  const double xb = moored ? ctx.campaign->buoy.moored_x : ctx.campaign->buoy.x;
+  double xb = moored ? ctx.campaign->buoy.moored_x : ctx.campaign->buoy.x;
   std::vector<Named> surge, heave;
   double t1 = 0.0;
   std::optional<BodyMotion> sph, exp;
@@ -75,25 +78,50 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
   if (!sph && !exp) throw std::runtime_error("neither SPH bodies nor an experiment trajectory");
   if (sph) t1 = std::max(t1, sph->heave.t.back());
   if (exp) t1 = std::max(t1, exp->heave.t.back());
-  auto [ts, thv] = theory_buoy(th, xb, t1);
+  // The theory where the SPH buoy is: its start, which a case may place away from the
+  // campaign's nominal x (a phase of 2 pi dx / L otherwise).
+  const double x_campaign = xb;
+  if (sph && std::isfinite(sph->x0) && sph->x0 > 0.0) xb = sph->x0;
+  const bool apart = std::abs(xb - x_campaign) > 1e-3;
   if (!moored) {
-    surge.push_back({"theory", ts});
-    heave.push_back({"theory", thv});
+    auto [ts, thv] = theory_buoy(th, xb, t1);
+    const std::string at = apart ? "theory at the SPH buoy's x = " + num(xb) + " m" : "theory";
+    surge.push_back(named(Role::theory, ts, false, at));
+    heave.push_back(named(Role::theory, thv, false, at));
+  }
+  if (!moored && apart && exp) {
+    // The experiment's buoy is where the campaign says: its own theory curve (dashed).
+    auto [te, tve] = theory_buoy(th, x_campaign, t1);
+    const std::string at = "theory at the campaign's buoy x = " + num(x_campaign) + " m";
+    surge.push_back(named(Role::theory, te, false, at, "theory_campaign_x"));
+    heave.push_back(named(Role::theory, tve, false, at, "theory_campaign_x"));
   }
   const bool syn_sph = run && run->synthetic;
-  const bool syn_exp = run && !run->experiment.empty()
-                           ? run->synthetic || run->experiment_synthetic
-                           : (w.wave->experiment && w.wave->experiment->synthetic);
+  const bool from_file = run && !run->experiment.empty();
+  const bool syn_exp = from_file ? run->synthetic || run->experiment_synthetic
+                                 : (w.wave->experiment && w.wave->experiment->synthetic);
+  // A trajectory file is the experiment's; the wave's video or trajectory went through the
+  // tracking stage.
+  const Role exp_role = from_file ? Role::experiment : Role::tracked;
   if (exp) {
-    surge.push_back({label_of("experiment", syn_exp), exp->surge});
-    heave.push_back({label_of("experiment", syn_exp), exp->heave});
+    surge.push_back(named(exp_role, exp->surge, syn_exp));
+    heave.push_back(named(exp_role, exp->heave, syn_exp));
   }
   if (sph) {
-    surge.push_back({label_of("SPH", syn_sph), sph->surge});
-    heave.push_back({label_of("SPH", syn_sph), sph->heave});
+    surge.push_back(named(Role::sph, sph->surge, syn_sph));
+    heave.push_back(named(Role::sph, sph->heave, syn_sph));
   }
   const std::string kind = moored ? "Moored buoy" : "Free buoy";
   std::string text = kind + " at x = " + num(xb) + " m, wave " + w.wave->name + ". ";
+  if (apart)
+    text += "The SPH buoy starts at x = " + num(xb) + " m, the campaign's buoy x is " +
+            num(x_campaign) + " m: a phase of " +
+            num(360.0 * std::abs(xb - x_campaign) / th.stokes.wave.wavelength, 3) +
+            " degrees between them" +
+            (moored ? std::string(". ")
+                    : std::string(": the theory is drawn at both places (dashed: the "
+                                  "campaign's). ")) +
+            "";
   text += moored ? "Seed: the moored buoy never moves more than 4 cm from rest. "
                  : "Theory: a small body following the surface (heave = eta, surge = particle "
                    "excursion at z = 0 plus the Stokes drift less the closed flume's return "
@@ -108,6 +136,7 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
   double a1 = t1;
   for (const auto& r : heave) a1 = std::min(a1, r.s.t.back()), a0 = std::max(a0, r.s.t.front());
   auto& js = ctx.summary["waves"][w.wave->name][moored ? "moored_buoy" : "free_buoy"];
+  if (!moored) js["theory_x"] = xb;
   for (int k = 0; k < 2; ++k) {
     const auto& recs = k == 0 ? surge : heave;
     const std::string q = k == 0 ? "surge" : "heave";
@@ -116,7 +145,7 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     fig.title = kind + " " + q + ", wave " + w.wave->name;
     fig.xlabel = "t [s]";
     fig.ylabel = q + " [m]";
-    for (const auto& r : recs) fig.add(curve(r.label, r.s));
+    for (const auto& r : recs) fig.add(curve(r));
     ctx.report.add_figure(fig);
     if (a1 > a0 + 2.0 * T)
       compare_all(ctx, kind + " " + q + ", wave " + w.wave->name, "m", recs, a0, a1, T, js[q]);
@@ -132,7 +161,7 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     for (std::size_t i = 0; i < m->heave.x.size(); ++i)
       dmax = std::max(dmax, std::hypot(m->surge.x[i], m->heave.x[i]));
     notes.push_back(m->source + ": largest distance from the start " + num(dmax * 100, 3) + " cm");
-    js["max_excursion"][m == &*sph ? "SPH" : "experiment"] = dmax;
+    js["max_excursion"][m == &*sph ? "sph" : (from_file ? "experiment" : "tracked")] = dmax;
   }
   if (!notes.empty()) ctx.report.add_list(notes);
 
@@ -146,26 +175,100 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     fig.ylabel = "T [N]";
     analysis::Table t;
     t.caption = "Line tension, wave " + w.wave->name +
-                (run->published.empty() ? "" : "; seed: " + run->published);
-    t.header = {"line end", "max of samples [N]", "max of interval peaks [N]", "mean [N]"};
+                ": the peak of each wave period after the "
+                "wave reaches the buoy (t >= " +
+                num(a0, 3) +
+                " s), from the interval peaks "
+                "where the file has them" +
+                (run->published.empty() ? "" : "; study: " + run->published);
+    t.header = {"line end",
+                "max of samples [N]",
+                "max of interval peaks [N]",
+                "mean [N]",
+                "periods [-]",
+                "peak per period: mean [N]",
+                "min [N]",
+                "max [N]",
+                "samples' peak per period: mean [N]"};
+    if (run->published_peak > 0.0) {
+      t.header.push_back("mean / study's " + num(run->published_peak, 3) + " N [-]");
+      t.header.push_back("samples' mean / study's [-]");
+    }
     for (std::size_t i = 0; i < mt.names.size(); ++i) {
-      fig.add(curve(mt.names[i], mt.tension[i]));
+      const std::string key = identifier(mt.names[i]);
+      // Every line end is an SPH record: the SPH colour, one dash type per end.
+      auto end_style = [&](analysis::Curve c) {
+        c = styled(Role::sph, std::move(c));
+        c.dash = 1 + static_cast<int>(i % 5);
+        return c;
+      };
+      fig.add(end_style(curve(mt.names[i], mt.tension[i])));
       // A slack line's snap loads last less than an output interval, so the samples miss
       // them: our mooring.csv's peak over each interval (at the line's own time step) is drawn
-      // as points beside the samples.
-      if (!mt.peak[i].x.empty()) {
-        analysis::Curve pc = curve(mt.names[i] + ", interval peaks", mt.peak[i]);
-        pc.style = "points";
-        fig.add(std::move(pc));
-      }
+      // as points where it stands above both samples of its interval by more than 2 % of the
+      // record's peak; elsewhere it lies on the line and its markers would only hide it.
       const auto& v = mt.tension[i].x;
       const double mx = *std::max_element(v.begin(), v.end());
-      const double pk = mt.peak[i].x.empty()
-                            ? std::nan("")
-                            : *std::max_element(mt.peak[i].x.begin(), mt.peak[i].x.end());
-      t.rows.push_back({mt.names[i], num(mx, 3), num(pk, 3), num(analysis::mean(v), 3)});
-      js["tension"][mt.names[i]] = {{"max", mx}, {"peak", std::isnan(pk) ? mx : pk}};
+      const bool has_peaks = !mt.peak[i].x.empty();
+      const auto& pv = has_peaks ? mt.peak[i] : mt.tension[i];
+      const double pk = *std::max_element(pv.x.begin(), pv.x.end());
+      if (has_peaks) {
+        analysis::Curve pc{mt.names[i] + ", interval peaks above the samples", {}, {}, "points"};
+        for (std::size_t k = 0; k < pv.x.size(); ++k) {
+          const double prev = k > 0 ? v[std::min(k - 1, v.size() - 1)] : 0.0;
+          const double here = v[std::min(k, v.size() - 1)];
+          if (pv.x[k] > std::max(prev, here) + 0.02 * pk) {
+            pc.x.push_back(pv.t[k]);
+            pc.y.push_back(pv.x[k]);
+          }
+        }
+        if (!pc.x.empty()) fig.add(end_style(std::move(pc)));
+      }
+      // Peaks per wave period from the window's start: of the interval peaks (the line's
+      // own time step) and of the samples alone, as the study read them (every 0.02 s).
+      auto per_period = [&](const analysis::Signal& r) {
+        std::vector<double> per;
+        for (double p0 = a0; p0 + T <= r.t.back() + 1e-9; p0 += T) {
+          double m = -1e300;
+          for (std::size_t k = 0; k < r.t.size(); ++k)
+            if (r.t[k] >= p0 && r.t[k] < p0 + T) m = std::max(m, r.x[k]);
+          if (m > -1e300) per.push_back(m);
+        }
+        return per;
+      };
+      const std::vector<double> per = per_period(pv), per_s = per_period(mt.tension[i]);
+      std::vector<std::string> row{mt.names[i], num(mx, 3), has_peaks ? num(pk, 3) : "n/a",
+                                   num(analysis::mean(v), 3), std::to_string(per.size())};
+      auto& jt = js["tension"][key];
+      jt = {{"label", mt.names[i]}, {"synthetic", syn_sph}, {"max", mx}, {"peak", pk}};
+      // The study quotes the fairlead's peak; other line ends get no ratio.
+      const bool fair = mt.names[i].find("fairlead") != std::string::npos ||
+                        mt.names[i].find("Fairlead") != std::string::npos;
+      const bool ratio = run->published_peak > 0.0 && fair;
+      if (!per.empty()) {
+        const double pm = analysis::mean(per), ps = analysis::mean(per_s);
+        const auto [lo, hi] = std::minmax_element(per.begin(), per.end());
+        row.insert(row.end(), {num(pm, 3), num(*lo, 3), num(*hi, 3), num(ps, 3)});
+        jt["peak_per_period"] = {{"periods", per.size()},
+                                 {"mean", pm},
+                                 {"min", *lo},
+                                 {"max", *hi},
+                                 {"mean_of_samples", ps}};
+        if (run->published_peak > 0.0) {
+          row.push_back(ratio ? num(pm / run->published_peak, 3) : "");
+          row.push_back(ratio ? num(ps / run->published_peak, 3) : "");
+        }
+        if (ratio) {
+          jt["peak_per_period"]["ratio_to_published"] = pm / run->published_peak;
+          jt["peak_per_period"]["samples_ratio_to_published"] = ps / run->published_peak;
+        }
+      } else {
+        row.insert(row.end(), {"n/a", "n/a", "n/a", "n/a"});
+        if (run->published_peak > 0.0) row.insert(row.end(), {"", ""});
+      }
+      t.rows.push_back(row);
     }
+    if (run->published_peak > 0.0) js["tension_published_peak"] = run->published_peak;
     ctx.report.add_figure(fig);
     ctx.report.add_table(t);
   }
@@ -198,39 +301,49 @@ void section_decay(Context& ctx) {
   auto dev = [&](double td) {
     return d.experiment_period > 0 ? num(100.0 * (td / d.experiment_period - 1.0), 3) + " %" : "";
   };
+  // One datum and one clock for every record: heave about its own equilibrium (the fit's
+  // offset), time from its own release (its largest excursion).
   analysis::Figure fig;
   fig.name = "decay";
-  fig.title = "Heave decay test";
-  fig.xlabel = "t [s]";
-  fig.ylabel = "heave [m]";
+  fig.title = "Heave decay test: heave about equilibrium from the release";
+  fig.xlabel = "t - t_release [s]";
+  fig.ylabel = "z - z_equilibrium [m]";
   auto& js = ctx.summary["decay"];
-  // The first record's window (times from its release) and rest level, for the release model.
+  // The first record's window (times from its release), for the release model.
   std::optional<analysis::Signal> first;
-  double first_rest = 0.0;
-  auto analyse = [&](const std::string& label, analysis::Signal s) {
+  auto analyse = [&](Role role, bool synthetic, analysis::Signal s) {
     if (d.window) s = clip(s, d.window->first, d.window->second);
     s = from_release(s);
     const auto r = analysis::analyse_decay(s, opt);
-    if (!first) {
-      first = s;
-      first_rest = r.equilibrium;
-    }
-    fig.add(curve(label, s));
+    const double t_rel = s.t.front(), rest = r.equilibrium;
+    analysis::Signal rel = s;
+    for (std::size_t i = 0; i < rel.t.size(); ++i) rel.t[i] -= t_rel, rel.x[i] -= rest;
+    if (!first) first = rel;
+    const Named rec = named(role, rel, synthetic);
+    fig.add(curve(rec));
     if (r.fit.converged) {
-      analysis::Signal f{s.t, std::vector<double>(s.t.size())};
+      analysis::Signal f{rel.t, std::vector<double>(s.t.size())};
       for (std::size_t i = 0; i < s.t.size(); ++i) {
         const double tt = s.t[i] - r.fit.t0;
-        f.x[i] = r.fit.offset.value + r.fit.amplitude.value *
-                                          std::exp(-r.fit.decay_rate.value * tt) *
-                                          std::cos(r.fit.omega_d.value * tt + r.fit.phase.value);
+        f.x[i] = r.fit.offset.value - rest +
+                 r.fit.amplitude.value * std::exp(-r.fit.decay_rate.value * tt) *
+                     std::cos(r.fit.omega_d.value * tt + r.fit.phase.value);
       }
-      fig.add(curve(label + " damped-sine fit", f));
+      analysis::Curve fc = curve(rec);
+      fc.label = rec.label + " damped-sine fit";
+      fc.x = f.t, fc.y = f.x, fc.dash = 3;
+      fig.add(fc);
     }
+    const std::string& label = rec.label;
     t.rows.push_back({label, num(r.damped_period, 4), num(r.fit.damped_period.ci95, 2),
                       num(r.damping_ratio, 3), num(r.natural_period, 4), dev(r.damped_period)});
-    js[label] = {{"damped_period", r.damped_period},
-                 {"damping_ratio", r.damping_ratio},
-                 {"natural_period", r.natural_period}};
+    js[rec.key] = {{"label", label},
+                   {"synthetic", synthetic},
+                   {"release_time", t_rel},
+                   {"equilibrium", rest},
+                   {"damped_period", r.damped_period},
+                   {"damping_ratio", r.damping_ratio},
+                   {"natural_period", r.natural_period}};
     std::vector<std::string> warn;
     for (const auto& s2 : r.warnings) warn.push_back(label + ": " + s2);
     return warn;
@@ -239,7 +352,7 @@ void section_decay(Context& ctx) {
   if (!d.sph_bodies.empty()) {
     ctx.hash_input("decay SPH bodies", d.sph_bodies);
     const auto m = read_body_motion(d.sph_bodies, d.mk);
-    auto w = analyse(label_of("SPH", d.synthetic), m.heave);
+    auto w = analyse(Role::sph, d.synthetic, m.heave);
     notes.insert(notes.end(), w.begin(), w.end());
   }
   if (!d.experiment.empty()) {
@@ -247,7 +360,7 @@ void section_decay(Context& ctx) {
     const analysis::Signal h = d.experiment_column == "heave"
                                    ? read_trajectory(d.experiment).heave
                                    : read_column(d.experiment, d.experiment_column);
-    auto w = analyse(label_of("experiment", d.synthetic || d.experiment_synthetic), h);
+    auto w = analyse(Role::experiment, d.synthetic || d.experiment_synthetic, h);
     notes.insert(notes.end(), w.begin(), w.end());
   }
   t.rows.push_back({"theory (Hulme 1982 added mass, radiation damping)",
@@ -260,12 +373,8 @@ void section_decay(Context& ctx) {
     // Released d.release above equilibrium: the cap's hydrostatic force softens as the buoy
     // leaves its equator, which lengthens the period over the first cycles; sampled at the
     // first record's times from its release and analysed by the same method.
-    std::vector<double> tt;
-    for (double x : first->t) tt.push_back(x - first->t.front());
-    const auto m = analysis::analyse_sphere_release(sphere, d.release, tt, opt);
-    analysis::Signal c{first->t, m.series.x};
-    for (double& x : c.x) x += first_rest;
-    fig.add(curve("theory, large amplitude", c));
+    const auto m = analysis::analyse_sphere_release(sphere, d.release, first->t, opt);
+    fig.add(curve(named(Role::theory, {first->t, m.series.x}, false, "theory, large amplitude")));
     t.rows.push_back({"theory, large amplitude (release " + num(d.release) +
                           " m: the cap's hydrostatic force; same window)",
                       num(m.decay.damped_period, 4), "", num(m.decay.damping_ratio, 3),
@@ -279,7 +388,10 @@ void section_decay(Context& ctx) {
   if (d.experiment_period > 0)
     t.rows.push_back({"published: experiment", num(d.experiment_period, 4), "", "", "",
                       dev(d.experiment_period)});
-  js["theory"] = {{"damped_period", sphere.damped_period}, {"damping_ratio", sphere.damping_ratio}};
+  js["theory"] = {{"label", "theory (Hulme 1982 added mass, radiation damping)"},
+                  {"synthetic", false},
+                  {"damped_period", sphere.damped_period},
+                  {"damping_ratio", sphere.damping_ratio}};
   ctx.report.add_section("Decay test",
                          "Heave free decay of the buoy (R = " + num(b.radius) +
                              " m, M = " + num(b.mass) +

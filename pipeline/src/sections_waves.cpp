@@ -29,7 +29,9 @@ void compare_all(Context& ctx, const std::string& section, const std::string& un
   std::vector<Named> on;
   for (const auto& r : recs) {
     if (!covers(r.s, t0, t1)) continue;
-    on.push_back({r.label, resample(r.s, time_base(t0, t1, kCompareDt))});
+    Named c = r;
+    c.s = resample(r.s, time_base(t0, t1, kCompareDt));
+    on.push_back(std::move(c));
   }
   analysis::Table t;
   t.caption = section + ": metrics on one time base (" + num(kCompareDt) +
@@ -46,13 +48,18 @@ void compare_all(Context& ctx, const std::string& section, const std::string& un
       t.rows.push_back({on[i].label, on[j].label, num(m.amplitude_ratio, 3),
                         num(m.phase_error_deg, 3), num(m.lag, 3), num(m.rmse, 3), num(m.nrmse, 3),
                         num(m.correlation, 3), num(m.skill, 3)});
-      js[on[i].label + " vs " + on[j].label] = {{"amplitude_ratio", m.amplitude_ratio},
-                                                {"phase_error_deg", m.phase_error_deg},
-                                                {"lag", m.lag},
-                                                {"rmse", m.rmse},
-                                                {"nrmse", m.nrmse},
-                                                {"correlation", m.correlation},
-                                                {"skill", m.skill}};
+      // A synthetic record on either side makes the pair's agreement a check of the
+      // pipeline, not of the physics: flagged in the key's object.
+      js[on[i].key + "_vs_" + on[j].key] = {{"reference", on[i].label},
+                                            {"model", on[j].label},
+                                            {"synthetic", on[i].synthetic || on[j].synthetic},
+                                            {"amplitude_ratio", m.amplitude_ratio},
+                                            {"phase_error_deg", m.phase_error_deg},
+                                            {"lag", m.lag},
+                                            {"rmse", m.rmse},
+                                            {"nrmse", m.nrmse},
+                                            {"correlation", m.correlation},
+                                            {"skill", m.skill}};
       for (const auto& s : m.warnings) warn.push_back(on[j].label + ": " + s);
     }
   for (const auto& r : recs)
@@ -78,34 +85,51 @@ void section_free_surface(Context& ctx, WaveState& w) {
   const auto [t0, t1] = comparison_window(ctx, w);
   std::vector<Named> recs;
   const double tend = std::max(t1, w.exp.eta ? std::min(w.exp.eta->t.back(), t1) : t1);
-  recs.push_back({"theory", theory_eta(th, f.gauge_x, grid(0.0, tend + 0.01, 0.005))});
-  if (w.sph)
-    if (const auto* s = near(w.sph->eta, f.gauge_x)) recs.push_back({"SPH", *s});
-  if (w.exp.eta) recs.push_back({"experiment", *w.exp.eta});
-  ctx.report.add_section(
-      "Free surface at the gauge, wave " + w.wave->name,
+  const auto tt = grid(0.0, tend + 0.01, 0.005);
+  recs.push_back(named(Role::theory, theory_eta(th, f.gauge_x, tt), false, "theory (Stokes 2)"));
+  if (th.stream)
+    recs.push_back(named(Role::recommended, stream_eta(th, f.gauge_x, tt), false,
+                         "theory (stream function)", "stream_function"));
+  const analysis::Signal* sph = w.sph ? near(w.sph->eta, f.gauge_x) : nullptr;
+  if (sph) recs.push_back(named(Role::sph, *sph));
+  const bool syn = w.wave->experiment && w.wave->experiment->synthetic;
+  if (w.exp.eta) recs.push_back(named(Role::experiment, *w.exp.eta, syn));
+  std::string text =
       "x = " + num(f.gauge_x) +
-          " m from the paddle; theory: Stokes 2nd order "
-          "with the paddle's phase, switched on by the paddle's ramp when the front "
-          "arrives at the group velocity. SPH datum: the gauge's still-water reading " +
-          (w.sph ? num(w.sph->datum * 1000, 3) + " mm" : std::string("n/a")) +
-          " subtracted. Experiment on the SPH clock (see Time alignment)." +
-          (w.wave->sph_skipped.empty() ? "" : " " + w.wave->sph_skipped + "."));
+      " m from the paddle; theory: Stokes 2nd order with the paddle's phase, "
+      "switched on by the paddle's ramp when the front arrives at the group "
+      "velocity" +
+      (th.stream ? std::string(", and the stream function the regime recommends") : std::string()) +
+      ".";
+  if (sph)
+    text += " SPH datum: the gauge's still-water reading " + num(w.sph->datum * 1000, 3) +
+            " mm subtracted.";
+  if (w.exp.eta)
+    text += std::string(" Experiment") +
+            (syn ? " (SYNTHETIC: made by our own theory, so its "
+                   "agreement with the theory checks the pipeline "
+                   "only)"
+                 : "") +
+            " on the SPH clock (see Time alignment).";
+  if (!w.wave->sph_skipped.empty()) text += " " + w.wave->sph_skipped + ".";
+  ctx.report.add_section("Free surface at the gauge, wave " + w.wave->name, text);
   analysis::Figure fig;
   fig.name = "eta_wave" + w.wave->name;
   fig.title = "Free surface at x = " + num(f.gauge_x) + " m, wave " + w.wave->name;
   fig.xlabel = "t [s]";
   fig.ylabel = "eta [m]";
   const double p0 = std::max(0.0, t0 - 2.0 * T);
-  for (const auto& r : recs) fig.add(curve(r.label, clip(r.s, p0, t1)));
+  for (const auto& r : recs) fig.add(curve(r, p0, t1));
   ctx.report.add_figure(fig);
   auto& js = ctx.summary["waves"][w.wave->name]["free_surface"];
   js["window"] = {t0, t1};
   for (const auto& r : recs) {
     if (!covers(r.s, t0, t1)) continue;
     const auto z = analysis::zero_crossing(clip(r.s, t0, t1));
-    js["mean_height"][r.label] = z.mean_height;
-    js["mean_period"][r.label] = z.tz;
+    js["series"][r.key] = {{"label", r.label},
+                           {"synthetic", r.synthetic},
+                           {"mean_height", z.mean_height},
+                           {"mean_period", z.tz}};
   }
   compare_all(ctx, "Free surface, wave " + w.wave->name, "m", recs, t0, t1, T, js["metrics"]);
 }
@@ -118,35 +142,43 @@ void section_orbital(Context& ctx, WaveState& w) {
   const auto [t0, t1] = comparison_window(ctx, w);
   // Theory u, w with the same switch-on as theory_eta (the ratio eta_ramped / eta).
   const auto t = grid(0.0, t1 + 0.01, 0.005);  // past t1: the base must cover the window
-  const analysis::Signal ramp_eta = theory_eta(th, f.gauge_x, t);
-  analysis::Signal u{t, std::vector<double>(t.size())}, wv{t, std::vector<double>(t.size())};
-  const double front = f.gauge_x / th.stokes.wave.group_celerity, ramp = T * th.paddle.ramp_periods;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double tau = t[i] - front;
-    const double r = tau <= 0.0 ? 0.0 : (tau < ramp ? tau / ramp : 1.0);
+  const std::size_t n = t.size();
+  analysis::Signal u{t, std::vector<double>(n)}, wv{t, std::vector<double>(n)};
+  analysis::Signal su{t, std::vector<double>(n)}, sw{t, std::vector<double>(n)};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = switch_on(th, f.gauge_x, t[i]);
     u.x[i] = r * th.stokes.u(f.gauge_x, f.probe_z, t[i]);
     wv.x[i] = r * th.stokes.w(f.gauge_x, f.probe_z, t[i]);
+    if (th.stream) {
+      su.x[i] = r * th.stream->u(f.gauge_x, f.probe_z, t[i]);
+      sw.x[i] = r * th.stream->w(f.gauge_x, f.probe_z, t[i]);
+    }
   }
-  (void)ramp_eta;
-  ctx.report.add_section("Orbital velocities, wave " + w.wave->name,
-                         "At x = " + num(f.gauge_x) + " m, z = " + num(f.probe_z) +
-                             " m: SPH probe against Stokes 2nd order (Dean & Dalrymple 1991, "
-                             "eqs. 11.34-11.35).");
+  ctx.report.add_section(
+      "Orbital velocities, wave " + w.wave->name,
+      "At x = " + num(f.gauge_x) + " m, z = " + num(f.probe_z) +
+          " m: SPH probe against Stokes 2nd order (Dean & Dalrymple 1991, "
+          "eqs. 11.34-11.35)" +
+          (th.stream ? std::string(" and the stream function (Fenton 1988)") : std::string()) +
+          ".");
   auto& js = ctx.summary["waves"][w.wave->name]["orbital"];
   for (int k = 0; k < 2; ++k) {
-    const auto& th_s = k == 0 ? u : wv;
-    const auto& sph_s = k == 0 ? *w.sph->u : *w.sph->w;
     const std::string q = k == 0 ? "u" : "w";
+    std::vector<Named> recs{named(Role::theory, k == 0 ? u : wv, false, "theory (Stokes 2)")};
+    if (th.stream)
+      recs.push_back(named(Role::recommended, k == 0 ? su : sw, false, "theory (stream function)",
+                           "stream_function"));
+    recs.push_back(named(Role::sph, k == 0 ? *w.sph->u : *w.sph->w));
     analysis::Figure fig;
     fig.name = q + "_wave" + w.wave->name;
     fig.title = "Orbital velocity " + q + ", wave " + w.wave->name;
     fig.xlabel = "t [s]";
     fig.ylabel = q + " [m/s]";
     const double p0 = std::max(0.0, t0 - 2.0 * T);
-    fig.add(curve("theory", clip(th_s, p0, t1))).add(curve("SPH", clip(sph_s, p0, t1)));
+    for (const auto& r : recs) fig.add(curve(r, p0, t1));
     ctx.report.add_figure(fig);
-    compare_all(ctx, "Orbital velocity " + q + ", wave " + w.wave->name, "m/s",
-                {{"theory", th_s}, {"SPH", sph_s}}, t0, t1, T, js[q]);
+    compare_all(ctx, "Orbital velocity " + q + ", wave " + w.wave->name, "m/s", recs, t0, t1, T,
+                js[q]);
   }
 }
 
@@ -173,8 +205,8 @@ void section_reflection(Context& ctx, WaveState& w) {
   double xmin = f.gauge_x;
   for (double x : f.reflection_gauges) xmin = std::min(xmin, x);
   const double T = th.paddle.period;
-  auto one = [&](const std::string& label, const std::map<double, analysis::Signal>& recs,
-                 double length) {
+  auto one = [&](const std::string& label, const std::string& key, Role role, bool synthetic,
+                 const std::map<double, analysis::Signal>& recs, double length) {
     const double back = length > 0.0 ? (2.0 * length - xmin) / th.stokes.wave.group_celerity +
                                            th.paddle.ramp_periods * T
                                      : 0.0;
@@ -206,21 +238,36 @@ void section_reflection(Context& ctx, WaveState& w) {
     t.rows.push_back({label, std::to_string(g.size()), num(a0, 3) + " to " + num(a1, 3),
                       num(r.kr, 3), num(r.kr_raw, 3), num(r.incident_height, 3),
                       num(r.reflected_height, 3)});
-    js[label] = {{"kr", r.kr},
-                 {"kr_raw", r.kr_raw},
-                 {"incident_height", r.incident_height},
-                 {"window", {a0, a1}}};
+    js[key] = {{"label", label},
+               {"synthetic", synthetic},
+               {"method", "healy"},
+               {"kr", r.kr},
+               {"kr_raw", r.kr_raw},
+               {"incident_height", r.incident_height},
+               {"reflected_height", r.reflected_height},
+               {"window", {a0, a1}}};
     analysis::Curve pts{label + " gauges", {}, r.gauge_heights, "points"};
     for (const auto& gg : g) pts.x.push_back(gg.x);
-    fig.add(pts).add({label + " envelope fit", r.envelope_x, r.envelope_h, "lines"});
+    fig.add(styled(role, pts))
+        .add(styled(role, {label + " envelope fit", r.envelope_x, r.envelope_h, "lines"}));
     for (const auto& s : r.validity) notes.push_back(label + ": " + s);
     for (const auto& s : r.warnings) notes.push_back(label + ": " + s);
   };
-  if (w.sph) one("numerical (SPH)", w.sph->eta, f.numerical_length);
-  if (!w.exp.eta_array.empty()) one("physical (experiment)", w.exp.eta_array, f.length);
+  if (w.sph)
+    one("numerical (SPH)", "numerical_sph", Role::sph, false, w.sph->eta, f.numerical_length);
+  const bool syn = w.wave->experiment && w.wave->experiment->synthetic;
+  if (!w.exp.eta_array.empty())
+    one(syn ? "physical (experiment, synthetic)" : "physical (experiment)", "physical_experiment",
+        Role::experiment, syn, w.exp.eta_array, f.length);
   ctx.report.add_section("Reflection, wave " + w.wave->name,
-                         "Incident and reflected heights from the gauges along the flume. Seed: "
-                         "K_R < 4.5 % in the 2D numerical flume, < 10 % in all runs.");
+                         "Incident and reflected heights from the gauges along the flume by "
+                         "Healy's (1953) envelope method, the study's: K_R = (H_max - H_min) / "
+                         "(H_max + H_min) of the envelope fitted to the gauges' heights "
+                         "(`wavetank reflection --method healy`). Seed: K_R < 4.5 % in the 2D "
+                         "numerical flume, < 10 % in all runs." +
+                             std::string(syn ? " The physical flume's gauges are SYNTHETIC here: "
+                                               "their K_R checks the pipeline, not the flume."
+                                             : ""));
   if (!t.rows.empty()) {
     ctx.report.add_table(t);
     ctx.report.add_figure(fig);

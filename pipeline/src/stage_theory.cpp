@@ -1,5 +1,6 @@
 // Stage "theory": the wave from the paddle settings (Biesel, dispersion, Stokes 2nd order,
 // Madsen's paddle, the regime), and the wave-table section of the report.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -18,6 +19,56 @@ std::string num(double v, int digits) {
 
 analysis::Curve curve(const std::string& label, const analysis::Signal& s) {
   return analysis::Curve{label, s.t, s.x, "lines"};
+}
+
+analysis::Curve styled(Role role, analysis::Curve c) {
+  switch (role) {
+    case Role::theory:
+      c.color = "#000000";
+      break;
+    case Role::recommended:
+      c.color = "#CC79A7";
+      c.dash = 2;
+      break;
+    case Role::sph:
+      c.color = "#0072B2";
+      break;
+    case Role::experiment:
+      c.color = "#D55E00";
+      break;
+    case Role::tracked:
+      c.color = "#009E73";
+      break;
+  }
+  return c;
+}
+
+Named named(Role role, analysis::Signal s, bool synthetic, std::string name, std::string key) {
+  static const char* names[] = {"theory", "theory (recommended)", "SPH", "experiment",
+                                "tracked video"};
+  static const char* keys[] = {"theory", "recommended_theory", "sph", "experiment", "tracked"};
+  const auto i = static_cast<std::size_t>(role);
+  Named n{role, std::move(s), synthetic, name.empty() ? names[i] : std::move(name),
+          key.empty() ? keys[i] : std::move(key)};
+  if (synthetic) n.label += " (synthetic)";
+  return n;
+}
+
+analysis::Curve curve(const Named& r, double t0, double t1) {
+  return styled(r.role, curve(r.label, clip(r.s, t0, t1)));
+}
+
+std::string identifier(const std::string& text) {
+  std::string o;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u))
+      o += static_cast<char>(std::tolower(u));
+    else if (!o.empty() && o.back() != '_')
+      o += '_';
+  }
+  while (!o.empty() && o.back() == '_') o.pop_back();
+  return o;
 }
 
 analysis::Signal clip(const analysis::Signal& s, double t0, double t1) {
@@ -42,6 +93,18 @@ void stage_theory(Context& ctx, WaveState& w) {
   th.stroke = th.paddle.stroke;
   th.stokes = wavetheory::make_stokes2(th.height, wave.period, d);
   th.regime = wavetheory::classify_regime(th.height, wave.period, d);
+  // Le Mehaute's chart puts the wave above Stokes 2: the stream function (Fenton 1988) is
+  // drawn beside it. A closed flume has no net mass transport (Stokes's second definition).
+  const std::string& rec = th.regime.recommended_theory;
+  if (rec == "stokes3" || rec == "stokes4" || rec == "stream-function") {
+    try {
+      wavetheory::StreamFunctionOptions so;
+      so.criterion = wavetheory::CurrentCriterion::mass_transport;
+      th.stream = wavetheory::solve_stream_function(th.height, wave.period, d, so);
+    } catch (const std::exception& e) {
+      th.stream_error = e.what();
+    }
+  }
   // nanoCIEM machine limit (REFERENCE.md sec. 4.2): S0_max = 0.1 T - 0.01 m up to T = 1.1 s.
   th.max_stroke = (wave.period <= 1.1) ? 0.1 * wave.period - 0.01 : 0.10;
   w.theory = th;
@@ -51,14 +114,22 @@ analysis::Signal theory_eta(const WaveTheory& th, double x, const std::vector<do
   // Piston displacement (S0/2) sin(wt) makes eta = (H/2) cos(kx - wt) far from the paddle
   // (Dean & Dalrymple 1991, sec. 6.2: the surface follows the paddle's velocity).
   analysis::Signal s{t, std::vector<double>(t.size())};
-  const double front = x / th.stokes.wave.group_celerity;
-  const double ramp = th.paddle.ramp_periods * th.paddle.period;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double tau = t[i] - front;
-    const double r = tau <= 0.0 ? 0.0 : (ramp > 0.0 && tau < ramp ? tau / ramp : 1.0);
-    s.x[i] = r * th.stokes.eta(x, t[i]);
-  }
+  for (std::size_t i = 0; i < t.size(); ++i)
+    s.x[i] = switch_on(th, x, t[i]) * th.stokes.eta(x, t[i]);
   return s;
+}
+
+analysis::Signal stream_eta(const WaveTheory& th, double x, const std::vector<double>& t) {
+  analysis::Signal s{t, std::vector<double>(t.size())};
+  for (std::size_t i = 0; i < t.size(); ++i)
+    s.x[i] = switch_on(th, x, t[i]) * th.stream->eta(x, t[i]);
+  return s;
+}
+
+double switch_on(const WaveTheory& th, double x, double t) {
+  const double tau = t - x / th.stokes.wave.group_celerity;
+  const double ramp = th.paddle.ramp_periods * th.paddle.period;
+  return tau <= 0.0 ? 0.0 : (ramp > 0.0 && tau < ramp ? tau / ramp : 1.0);
 }
 
 std::pair<double, double> comparison_window(const Context& ctx, const WaveState& w) {
@@ -79,8 +150,8 @@ void section_wave_table(Context& ctx) {
   analysis::Table t;
   t.caption =
       "The waves from the paddle settings: H from the stroke (Biesel 1951), L from linear "
-      "dispersion, the regime on Le Mehaute's chart, Madsen's (1971) second-order paddle "
-      "and its validity H L^2/d^3 < 8 pi^2/3 = " +
+      "dispersion, the regime on Le Mehaute's chart (read to some 5-10 % in H), Madsen's (1971) "
+      "second-order paddle and its validity: the Ursell number H L^2/d^3 < 8 pi^2/3 = " +
       num(wavetheory::kMadsenLimit, 4);
   t.header = {"wave",
               "T [s]",
@@ -90,9 +161,8 @@ void section_wave_table(Context& ctx) {
               "kd [-]",
               "d/L [-]",
               "depth",
-              "Ursell [-]",
+              "Ursell H L^2/d^3 [-]",
               "theory (Le Mehaute)",
-              "Madsen HL^2/d^3 [-]",
               "Madsen valid",
               "2nd-order stroke [m]",
               "S0 <= S0_max"};
@@ -107,8 +177,8 @@ void section_wave_table(Context& ctx) {
     t.rows.push_back(
         {w.wave->name, num(w.wave->period), num(th.stroke), num(th.height), num(lw.wavelength),
          num(lw.kd, 3), num(th.regime.relative_depth, 3), th.regime.depth_regime,
-         num(th.regime.ursell, 3), th.regime.recommended_theory, num(th.paddle.validity, 3),
-         th.paddle.valid ? "yes" : "NO", num(2.0 * th.paddle.second_amp, 3),
+         num(th.regime.ursell, 3), th.regime.recommended_theory, th.paddle.valid ? "yes" : "NO",
+         num(2.0 * th.paddle.second_amp, 3),
          th.stroke <= th.max_stroke + 1e-12 ? "yes" : "NO (" + num(th.max_stroke, 3) + ")"});
     js[w.wave->name]["theory"] = {{"height", th.height},
                                   {"stroke", th.stroke},
@@ -116,19 +186,31 @@ void section_wave_table(Context& ctx) {
                                   {"kd", lw.kd},
                                   {"ursell", th.regime.ursell},
                                   {"regime", th.regime.depth_regime},
-                                  {"theory", th.regime.recommended_theory},
-                                  {"madsen_validity", th.paddle.validity},
+                                  {"recommended_theory", th.regime.recommended_theory},
                                   {"madsen_valid", th.paddle.valid}};
+    if (th.stream)
+      js[w.wave->name]["theory"]["stream_function"] = {{"wavelength", th.stream->wavelength},
+                                                       {"crest", th.stream->crest},
+                                                       {"trough", th.stream->trough}};
   }
   ctx.report.add_section("Wave table (theory)", "From the campaign's paddle settings in d = " +
                                                     num(ctx.campaign->flume.depth) +
                                                     " m of water.");
   ctx.report.add_table(t);
   std::vector<std::string> warn;
-  for (const auto& w : ctx.waves)
-    if (w.theory)
-      for (const auto& s : w.theory->regime.warnings)
-        warn.push_back("wave " + w.wave->name + ": " + s);
+  for (const auto& w : ctx.waves) {
+    if (!w.theory) continue;
+    for (const auto& s : w.theory->regime.warnings)
+      warn.push_back("wave " + w.wave->name + ": " + s);
+    if (w.theory->stream)
+      warn.push_back("wave " + w.wave->name +
+                     ": the free surface and the orbital velocities show the stream function "
+                     "(Fenton 1988, no mass transport) beside Stokes 2nd order, which the study "
+                     "uses; the metrics are given for both");
+    else if (!w.theory->stream_error.empty())
+      warn.push_back("wave " + w.wave->name + ": the recommended stream function failed (" +
+                     w.theory->stream_error + "): Stokes 2nd order only");
+  }
   if (!warn.empty()) ctx.report.add_list(warn);
 }
 

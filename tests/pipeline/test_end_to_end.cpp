@@ -7,8 +7,11 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -29,7 +32,7 @@ namespace {
 
 constexpr double kD = 0.13, kT = 0.9, kH = 0.0267, kXg = 1.035, kZp = -0.05, kXb = 0.9;
 constexpr double kDatOffset = 1.5, kVideoOffset = 0.8, kKr = 0.2, kLnum = 3.0;
-constexpr double kTd = 0.35, kZeta = 0.05, kTension = 0.7;
+constexpr double kTd = 0.35, kZeta = 0.05, kTension = 0.7, kXbSph = 1.0;
 const double kGauges[] = {0.5, 0.6, 0.7, 0.8, 0.9, 1.035};
 
 fs::path fresh(const std::string& name) {
@@ -131,6 +134,16 @@ std::string write_inputs(const fs::path& d, bool broken_sph) {
       o << tv << ",0," << surge << ',' << w.eta_exp(kXb, t) << ",ok,outline\n";
     }
   }
+  {  // The free buoy's SPH run: it starts at kXbSph, not at the campaign's kXb, and follows the
+     // surface there (a phase of 2 pi (kXbSph - kXb) / L = 40 degrees from the campaign's x).
+    std::ofstream o(d / "free_bodies.csv");
+    o.precision(10);
+    write_bodies_header(o, 62);
+    for (int i = 0; i <= 500; ++i) {
+      const double t = i * 0.02;
+      write_body_row(o, t, kXbSph, 0.015 + w.eta_exp(kXbSph, t));
+    }
+  }
   {  // Decay: released at t = 0.2 s from 2 cm, T_d = kTd, zeta = kZeta (bodies.csv, mk 61).
     std::ofstream o(d / "decay_bodies.csv");
     o.precision(10);
@@ -178,6 +191,9 @@ height = 0.0267
   dat_columns = "time=0,paddle=1:m,g050=2:m,g060=3:m,g070=4:m,g080=5:m,g090=6:m,eta=7:m"
   reflection_columns = ["g050", "g060", "g070", "g080", "g090", "eta"]
   trajectory = "buoy.csv"
+  [wave.free_buoy]
+  sph_bodies = "free_bodies.csv"
+  mk = 62
   [wave.moored_buoy]
   synthetic = true
   sph_bodies = "moored_bodies.csv"
@@ -240,45 +256,122 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   const auto js = nlohmann::json::parse(slurp(r.summary));
   // Clock offsets within three standard uncertainties (and a few ms).
   const auto& off = js["offsets"];
-  const double ud = off["wave C wavemaker .dat"]["uncertainty"];
-  EXPECT_NEAR(off["wave C wavemaker .dat"]["offset"].get<double>(), kDatOffset,
+  const double ud = off["wave_c_wavemaker_dat"]["uncertainty"];
+  EXPECT_NEAR(off["wave_c_wavemaker_dat"]["offset"].get<double>(), kDatOffset,
               std::max(3 * ud, 0.005));
-  const double uv = off["wave C video"]["uncertainty"];
-  EXPECT_NEAR(off["wave C video"]["offset"].get<double>(), kVideoOffset, std::max(3 * uv, 0.01));
+  const double uv = off["wave_c_video"]["uncertainty"];
+  EXPECT_NEAR(off["wave_c_video"]["offset"].get<double>(), kVideoOffset, std::max(3 * uv, 0.01));
   // SPH against theory: 0.9 of the incident wave plus the reflected one at the gauge.
   const wt::LinearWave lw = wt::linear_wave(kT, kD);
   const std::complex<double> local =
       0.9 * (1.0 + kKr * std::exp(std::complex<double>(0, 2 * lw.k * (kLnum - kXg))));
   const auto& fsm = js["waves"]["C"]["free_surface"]["metrics"];
-  EXPECT_NEAR(fsm["theory vs SPH"]["amplitude_ratio"].get<double>(), std::abs(local), 0.01);
-  EXPECT_NEAR(fsm["theory vs experiment"]["amplitude_ratio"].get<double>(), 1.0, 0.02);
-  EXPECT_GT(fsm["theory vs experiment"]["skill"].get<double>(), 0.98);
+  EXPECT_NEAR(fsm["theory_vs_sph"]["amplitude_ratio"].get<double>(), std::abs(local), 0.01);
+  EXPECT_NEAR(fsm["theory_vs_experiment"]["amplitude_ratio"].get<double>(), 1.0, 0.02);
+  EXPECT_GT(fsm["theory_vs_experiment"]["skill"].get<double>(), 0.98);
   // Orbital velocities: 0.9 of linear theory (= Stokes 2's first harmonic).
-  EXPECT_NEAR(js["waves"]["C"]["orbital"]["u"]["theory vs SPH"]["amplitude_ratio"].get<double>(),
+  EXPECT_NEAR(js["waves"]["C"]["orbital"]["u"]["theory_vs_sph"]["amplitude_ratio"].get<double>(),
               0.9, 0.01);
-  EXPECT_NEAR(js["waves"]["C"]["orbital"]["w"]["theory vs SPH"]["amplitude_ratio"].get<double>(),
+  EXPECT_NEAR(js["waves"]["C"]["orbital"]["w"]["theory_vs_sph"]["amplitude_ratio"].get<double>(),
               0.9, 0.01);
   // Reflection: the numerical flume's K_R = 0.2 and H_i = 0.9 H; the physical flume none.
   const auto& refl = js["waves"]["C"]["reflection"];
-  EXPECT_NEAR(refl["numerical (SPH)"]["kr"].get<double>(), kKr, 0.02);
-  EXPECT_NEAR(refl["numerical (SPH)"]["incident_height"].get<double>(), 0.9 * kH, 0.001);
-  EXPECT_LT(refl["physical (experiment)"]["kr"].get<double>(), 0.03);
+  EXPECT_NEAR(refl["numerical_sph"]["kr"].get<double>(), kKr, 0.02);
+  EXPECT_NEAR(refl["numerical_sph"]["incident_height"].get<double>(), 0.9 * kH, 0.001);
+  EXPECT_LT(refl["physical_experiment"]["kr"].get<double>(), 0.03);
   // Decay: the period and damping written into bodies.csv.
-  EXPECT_NEAR(js["decay"]["SPH (synthetic)"]["damped_period"].get<double>(), kTd, 0.002);
-  EXPECT_NEAR(js["decay"]["SPH (synthetic)"]["damping_ratio"].get<double>(), kZeta, 0.005);
-  // Free buoy: the tracked heave against theory on the SPH clock.
-  EXPECT_GT(js["waves"]["C"]["free_buoy"]["heave"]["theory vs experiment (synthetic)"]["skill"]
-                .get<double>(),
-            0.9);
-  // Moored: the line's peak.
-  EXPECT_NEAR(js["waves"]["C"]["moored_buoy"]["tension"]["line0 fairlead"]["max"].get<double>(),
-              0.02 + kTension, 0.01);
-  EXPECT_NEAR(js["waves"]["C"]["moored_buoy"]["tension"]["line0 fairlead"]["peak"].get<double>(),
-              1.5 * (0.02 + kTension), 0.015);
-  // The interval peaks are drawn beside the samples.
-  EXPECT_NE(
-      slurp(d / "out" / "figures" / "tension_waveC.csv").find("line0 fairlead, interval peaks"),
-      std::string::npos);
+  EXPECT_NEAR(js["decay"]["sph"]["damped_period"].get<double>(), kTd, 0.002);
+  EXPECT_NEAR(js["decay"]["sph"]["damping_ratio"].get<double>(), kZeta, 0.005);
+  // One datum and one clock in the decay figure: each record from its release (0.2 s in the
+  // file) about its equilibrium.
+  EXPECT_NEAR(js["decay"]["sph"]["release_time"].get<double>(), 0.2, 0.006);
+  // heave is z - z(t = 0): the release 2 cm above the equilibrium puts it at -0.02 m.
+  EXPECT_NEAR(js["decay"]["sph"]["equilibrium"].get<double>(), -0.02, 0.001);
+  {
+    std::ifstream dc(d / "out" / "figures" / "decay.csv");
+    std::string line;
+    std::getline(dc, line);
+    std::getline(dc, line);  // the first row: t = 0 at the release, z = the 2 cm release
+    double t0 = 0, z0 = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf", &t0, &z0), 2) << line;
+    EXPECT_NEAR(t0, 0.0, 1e-9);
+    EXPECT_NEAR(z0, 0.02, 0.001);
+  }
+  // Free buoy: the tracked heave against theory on the SPH clock; the theory evaluated where
+  // the SPH buoy starts (kXbSph), not at the campaign's x: the SPH heave then follows it.
+  const auto& fb = js["waves"]["C"]["free_buoy"];
+  EXPECT_GT(fb["heave"]["theory_campaign_x_vs_tracked"]["skill"].get<double>(), 0.9);
+  EXPECT_NEAR(fb["theory_x"].get<double>(), kXbSph, 1e-6);
+  EXPECT_GT(fb["heave"]["theory_vs_sph"]["correlation"].get<double>(), 0.97);
+  // The tracked buoy at kXb against the theory at kXbSph: 40 degrees apart.
+  EXPECT_NEAR(std::abs(fb["heave"]["theory_vs_tracked"]["phase_error_deg"].get<double>()),
+              360.0 * (kXbSph - kXb) / lw.wavelength, 5.0);
+  // Moored: the line's peak, and its peaks per period (one snap of 1.5 (0.02 + kTension) in
+  // every period).
+  const auto& ten = js["waves"]["C"]["moored_buoy"]["tension"]["line0_fairlead"];
+  EXPECT_NEAR(ten["max"].get<double>(), 0.02 + kTension, 0.01);
+  EXPECT_NEAR(ten["peak"].get<double>(), 1.5 * (0.02 + kTension), 0.015);
+  EXPECT_NEAR(ten["peak_per_period"]["mean"].get<double>(), 1.5 * (0.02 + kTension), 0.03);
+  // The interval peaks are drawn beside the samples, only where they stand above them.
+  const std::string tcsv = slurp(d / "out" / "figures" / "tension_waveC.csv");
+  EXPECT_NE(tcsv.find("line0 fairlead, interval peaks"), std::string::npos);
+
+  // Every synthetic record says so: in summary.json (each comparison with a synthetic side
+  // carries "synthetic": true and its label ends in "(synthetic)"), and in the figures' data.
+  // This campaign's experiment and its tracked trajectory are synthetic; the SPH records of the
+  // free surface are not.
+  EXPECT_TRUE(fsm["theory_vs_experiment"]["synthetic"].get<bool>());
+  EXPECT_FALSE(fsm["theory_vs_sph"]["synthetic"].get<bool>());
+  EXPECT_TRUE(refl["physical_experiment"]["synthetic"].get<bool>());
+  EXPECT_TRUE(fb["heave"]["theory_campaign_x_vs_tracked"]["synthetic"].get<bool>());
+  std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& j,
+                                                                            const std::string& at) {
+    if (!j.is_object()) return;
+    for (const char* side : {"reference", "model", "label"})
+      if (j.contains(side)) {
+        const std::string l = j[side];
+        const bool says = l.find("(synthetic)") != std::string::npos ||
+                          l.find(", synthetic)") != std::string::npos;
+        if (says) {
+          EXPECT_TRUE(j["synthetic"].get<bool>()) << at << ": " << l;
+        }
+        if (l.find("experiment") != std::string::npos || l.find("tracked") != std::string::npos) {
+          EXPECT_TRUE(says) << at << ": " << l << " is synthetic in this campaign";
+        }
+      }
+    for (const auto& [k, v] : j.items()) walk(v, at + "/" + k);
+  };
+  walk(js["waves"], "waves");
+  walk(js["decay"], "decay");
+  EXPECT_NE(slurp(d / "out" / "figures" / "eta_waveC.csv").find("experiment (synthetic)"),
+            std::string::npos);
+  EXPECT_EQ(js["schema_version"].get<int>(), 2);
+  EXPECT_EQ(js["units"]["kr"].get<std::string>(), "-");
+
+  // One colour per role in every figure (docs/pipeline.md, "Figures"): from each gnuplot
+  // script, the colour of every curve by its legend's role.
+  const std::map<std::string, std::string> palette = {{"theory", "#000000"},
+                                                      {"SPH", "#0072B2"},
+                                                      {"experiment", "#D55E00"},
+                                                      {"tracked video", "#009E73"}};
+  std::size_t styled_curves = 0;
+  for (const auto& e : fs::directory_iterator(d / "out" / "figures")) {
+    if (e.path().extension() != ".gp") continue;
+    std::istringstream gp(slurp(e.path()));
+    for (std::string line; std::getline(gp, line);) {
+      const auto at = line.find(" title '");
+      if (at == std::string::npos || line.find(" using ") == std::string::npos) continue;
+      const std::string title = line.substr(at + 8, line.rfind('\'') - at - 8);
+      const auto lc = line.find("lc rgb '");
+      const std::string colour = lc == std::string::npos ? "" : line.substr(lc + 8, 7);
+      for (const auto& [role, c] : palette)
+        if (title.rfind(role, 0) == 0 && title.find("theory (stream") != 0) {
+          EXPECT_EQ(colour, c) << e.path().filename() << ": '" << title << "'";
+          ++styled_curves;
+        }
+    }
+  }
+  EXPECT_GE(styled_curves, 15u);
 
   // Headless Chromium: the page's figures render (coloured curves), the page with the same
   // figures hidden does not.
@@ -304,6 +397,43 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   // The control keeps the text (its blue links are coloured too): the figures add the rest.
   EXPECT_GT(with, without + 20000u)
       << "the figures did not render (" << with << " vs " << without << ")";
+
+  // The layout at 1400 px wide, measured by the browser itself: a script appended to a copy of
+  // the page lists every table wider than its box (cut, or scrolled) and every figure narrower
+  // than 90 % of the text column, and the DOM after it ran is dumped.
+  std::string probe = html;
+  probe.insert(probe.rfind("</body>"), R"(<script>
+var bad = [];
+var col = document.body.clientWidth;
+document.querySelectorAll('table').forEach(function (t, i) {
+  var w = t.scrollWidth;
+  if (w > col - 32 + 1) bad.push('table ' + i + ' ' + w + ' > ' + (col - 32));
+});
+document.querySelectorAll('figure svg').forEach(function (s, i) {
+  var w = s.getBoundingClientRect().width;
+  if (w < 0.9 * (col - 32)) bad.push('figure ' + i + ' ' + Math.round(w) + ' of ' + col);
+});
+var p = document.createElement('pre'); p.id = 'layout';
+p.textContent = 'LAYOUT[' + bad.join(';') + ']';
+document.body.appendChild(p);
+</script>
+)");
+  std::ofstream(d / "out" / "probe.html") << probe;
+  const fs::path dom = d / "dom.html";
+  const std::string cmd = "timeout 120 " + chromium() +
+                          " --headless --no-sandbox --disable-gpu --no-first-run"
+                          " --disable-background-networking --disable-component-update"
+                          " --disable-sync --user-data-dir=" +
+                          (d / "prof_dom").string() +
+                          " --window-size=1400,3000 --dump-dom file://" +
+                          fs::absolute(d / "out" / "probe.html").string() + " > " + dom.string() +
+                          " 2> " + (d / "chromium_dom.log").string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(d / "chromium_dom.log");
+  const std::string after = slurp(dom);
+  const auto lb = after.find("<pre id=\"layout\">LAYOUT[") + 17;
+  ASSERT_NE(lb, std::string::npos + 17) << "the layout probe did not run";
+  EXPECT_EQ(after.substr(lb, after.find(']', lb) - lb + 1), "LAYOUT[]")
+      << "tables cut or figures narrow at 1400 px";
   if (!HasFailure()) fs::remove_all(d);
 }
 

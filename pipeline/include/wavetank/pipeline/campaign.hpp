@@ -85,8 +85,11 @@ struct BuoyRun {
   std::filesystem::path sph_mooring;        ///< mooring.csv (ours) or MoorDynPlus_tension.csv
   std::filesystem::path experiment;         ///< trajectory CSV (surge, heave columns)
   std::optional<double> experiment_offset;  ///< experiment clock offset [s] (manual)
-  std::string published;   ///< what the reference study reports (free text, for the report)
-  bool synthetic = false;  ///< both records are synthetic stand-ins
+  std::string published;  ///< what the reference study reports (free text, for the report)
+  /// The study's peak fairlead tension per wave period [N] (0: none): compared with the SPH
+  /// line's peaks per period.
+  double published_peak = 0.0;
+  bool synthetic = false;             ///< both records are synthetic stand-ins
   bool experiment_synthetic = false;  ///< only the experiment's record is synthetic
   std::string sph_about;  ///< what the SPH run is (resolution, backend, caveats), for the report
 };
