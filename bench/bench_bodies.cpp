@@ -22,8 +22,7 @@ using namespace wavetank::solver;
 using clk = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-  std::string file = "data/decay/decay_ci.xml",
-              moor = "data/seed/nanociem_moored_waveC.xml";
+  std::string file = "data/decay/decay_ci.xml", moor = "data/seed/nanociem_moored_waveC.xml";
   int steps = 50, threads = 2;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -144,7 +144,8 @@ FigureFiles render_figure(const Figure& fig, const fs::path& dir, const std::str
        // the figure's full width.
        << "set grid\nset key inside right top opaque box noenhanced samplen 2\n"
        // Headroom above the data for the key's lines, so that it covers none of the curves.
-       << fmt::format("set offsets 0, 0, graph {:.2f}, 0\n", 0.06 + 0.075 * static_cast<double>(fig.curves.size()))
+       << fmt::format("set offsets 0, 0, graph {:.2f}, 0\n",
+                      0.06 + 0.075 * static_cast<double>(fig.curves.size()))
        << (fig.logy ? "set logscale y\nset format y '%.0e'\n" : "")
        << fmt::format("set terminal svg size {},{} dynamic font 'sans,12' background '#ffffff'\n",
                       fig.width, fig.height)
