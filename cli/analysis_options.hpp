@@ -23,6 +23,7 @@ struct SeriesInput {
   std::string dat_columns;      ///< mapping for .dat files
   std::string time_column;      ///< generic CSV: time column name or index
   std::string window;           ///< "t0,t1" [s]
+  bool decimal_comma = false;   ///< CSV: ',' is the decimal mark (';' or tab between columns)
 };
 
 inline void add_series_input_options(CLI::App* sub, SeriesInput& in) {
@@ -32,6 +33,9 @@ inline void add_series_input_options(CLI::App* sub, SeriesInput& in) {
                   "Wavemaker .dat column mapping, e.g. time=0,paddle=1:m,eta=2:cm*0.01");
   sub->add_option("--time-column", in.time_column, "CSV: time column (name or 0-based index)");
   sub->add_option("--window", in.window, "Time window t0,t1 [s] (skip the ramp / reflections)");
+  sub->add_flag("--decimal-comma", in.decimal_comma,
+                "CSV: ',' is the decimal mark (a Spanish or German spreadsheet; columns split at "
+                "';' or tabs)");
 }
 
 inline analysis::TimeSeries load_series(const std::string& path, const SeriesInput& in) {
@@ -42,6 +46,7 @@ inline analysis::TimeSeries load_series(const std::string& path, const SeriesInp
   if (in.format == "dat") f = an::FileFormat::dat;
   an::CsvOptions csv;
   csv.time_column = in.time_column;
+  csv.decimal_comma = in.decimal_comma;
   an::DatOptions dat;
   const bool is_dat =
       f == an::FileFormat::dat ||

@@ -30,8 +30,12 @@ const Channel& TimeSeries::channel(const std::string& name) const {
   const std::string ln = lower(name);
   for (const auto& c : channels)
     if (lower(c.name) == ln || lower(c.name + " [" + c.unit + "]") == ln) return c;
-  throw std::invalid_argument(source + ": no channel named '" + name +
-                              "'; available: " + names_of(*this));
+  // A reader that left a text column out says so in the notes: repeat it here.
+  std::string why;
+  for (const auto& n : notes)
+    if (n.find("column '" + name + "' holds text") != std::string::npos) why = " (" + n + ")";
+  throw std::invalid_argument(source + ": no channel named '" + name + "'" + why +
+                              "; available: " + names_of(*this));
 }
 
 const Channel& TimeSeries::channel(std::size_t index) const {

@@ -141,7 +141,7 @@ bool iequals(const std::string& a, const std::string& b) {
 
 void parse_rows(const std::string& name, const std::vector<Line>& lines, std::size_t first,
                 char delim, bool comma_decimal, bool sentinel_check, Table& table,
-                std::size_t bool_col) {
+                std::size_t bool_col, const std::vector<bool>* numeric) {
   const std::size_t ncol = table.names.size();
   std::vector<std::size_t> starts;
   for (std::size_t li = first; li < lines.size(); ++li) {
@@ -178,9 +178,19 @@ void parse_rows(const std::string& name, const std::vector<Line>& lines, std::si
         continue;
       }
       const auto v = parse_number(fields[c], comma_decimal);
+      if (!v && numeric && !(*numeric)[c]) {  // a text column nobody reads
+        row[c] = std::nan("");
+        continue;
+      }
       const std::string where =
           " in column " + std::to_string(c + 1) + " ('" + table.names[c] + "')";
-      if (!v) fail(name, line.number, c + 1, "'" + fields[c] + "' is not a number" + where);
+      if (!v)
+        fail(name, line.number, c + 1,
+             "'" + fields[c] + "' is not a number" + where +
+                 (!comma_decimal && parse_number(fields[c], true)
+                      ? " (a decimal comma? the file's numbers need the decimal-comma option, "
+                        "--decimal-comma on the command line)"
+                      : ""));
       if (!std::isfinite(*v))
         fail(name, line.number, c + 1, "'" + fields[c] + "' is not a finite number" + where);
       if (sentinel_check && *v <= -3.4e38) {

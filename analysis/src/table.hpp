@@ -49,9 +49,12 @@ struct Table {
 /// Parses the numeric rows of lines[first..] into `table` (names already set), checking field
 /// counts, numbers and finiteness. `sentinel_check` rejects DualSPHysics's no-data value.
 /// Column `bool_col` (if < names.size()) holds True/False, stored as 1/0.
+/// `numeric` (when given, one flag per column) marks the columns that must be numbers; the
+/// others are stored as NaN when they hold text.
 void parse_rows(const std::string& name, const std::vector<Line>& lines, std::size_t first,
                 char delim, bool comma_decimal, bool sentinel_check, Table& table,
-                std::size_t bool_col = static_cast<std::size_t>(-1));
+                std::size_t bool_col = static_cast<std::size_t>(-1),
+                const std::vector<bool>* numeric = nullptr);
 
 /// Builds the series from table column `time_col` and the channel columns `keep`, checking that
 /// time increases strictly (error at the offending line).

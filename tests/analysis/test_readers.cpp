@@ -58,6 +58,64 @@ TEST(CsvReader, TabWithParenthesisUnits) {
   EXPECT_NEAR(ts.time[2], 0.067, 1e-12);
 }
 
+TEST(CsvReader, TrackerOutputWithTextColumnsAndComments) {
+  // `wavetank track`'s layout: text status and method beside the numbers, '#' comments.
+  const std::string text =
+      "# tracked by a test\n"
+      "t [s],x [m],surge [m],heave [m],status,method\n"
+      "0,0.9,0,0.001,ok,outline\n"
+      "# a comment between rows\n"
+      "0.033,0.9,0.002,0.003,suspect,template\n"
+      "0.067,0.9,0.004,-0.002,ok,outline\n";
+  const auto all = an::read_csv_text("track.csv", text);
+  ASSERT_EQ(all.channels.size(), 3u);  // x, surge, heave: status and method are text
+  EXPECT_NEAR(all.channel("heave").values[2], -0.002, 1e-15);
+  EXPECT_NEAR(all.time[1], 0.033, 1e-15);
+  an::CsvOptions o;
+  o.columns = {"surge"};
+  const auto one = an::read_csv_text("track.csv", text, o);
+  ASSERT_EQ(one.channels.size(), 1u);
+  EXPECT_NEAR(one.channels[0].values[1], 0.002, 1e-15);
+  // Asking for a text column is an error naming it, at the file's own line numbers.
+  o.columns = {"status"};
+  const auto msg = error_of([&] { an::read_csv_text("track.csv", text, o); });
+  EXPECT_NE(msg.find("track.csv:3:5"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'ok' is not a number"), std::string::npos) << msg;
+}
+
+TEST(CsvReader, TheBundledDecayExperimentWithItsCommentLine) {
+  an::CsvOptions o;
+  o.columns = {"heave"};
+  const auto ts = an::read_csv(
+      std::string(WAVETANK_SOURCE_DIR) + "/data/nanociem/synthetic/decay_experiment.csv", o);
+  ASSERT_GT(ts.size(), 10u);
+  // Its first row (the file's line 3): t = 0, heave = 0.02010045 m, the 2 cm release.
+  EXPECT_NEAR(ts.time[0], 0.0, 1e-15);
+  EXPECT_NEAR(ts.channels[0].values[0], 0.02010045, 1e-12);
+}
+
+TEST(CsvReader, DecimalCommaWithSemicolons) {
+  // A spreadsheet saved in a Spanish or German locale.
+  an::CsvOptions o;
+  o.decimal_comma = true;
+  const auto ts = an::read_csv_text("es.csv", "tiempo [s];eta [m]\n0;0,0125\n0,02;-0,003\n", o);
+  o.time_column = "tiempo";
+  const auto named = an::read_csv_text("es.csv", "tiempo [s];eta [m]\n0;0,0125\n0,02;-0,003\n", o);
+  EXPECT_NEAR(named.time[1], 0.02, 1e-15);
+  EXPECT_NEAR(named.channel("eta").values[0], 0.0125, 1e-15);
+  EXPECT_NEAR(named.channel("eta").values[1], -0.003, 1e-15);
+  EXPECT_EQ(ts.channels.size(), 1u);
+  // Without the option the same file is refused where the comma is; with it, a ','-split
+  // header is refused (the comma cannot be both).
+  const auto msg =
+      error_of([&] { an::read_csv_text("es.csv", "t;eta\n0;0,0125\n1;0,5\n", an::CsvOptions{}); });
+  EXPECT_NE(msg.find("es.csv:2:2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--decimal-comma"), std::string::npos) << msg;
+  const auto msg2 = error_of([&] { an::read_csv_text("c.csv", "t,eta\n0,1\n", o); });
+  EXPECT_NE(msg2.find("c.csv:1:1"), std::string::npos) << msg2;
+  EXPECT_NE(msg2.find("decimal comma"), std::string::npos) << msg2;
+}
+
 TEST(DsphReader, MeasureToolElevationWithPositions) {
   const auto ts = an::read_dualsphysics(data("measuretool_elevation.csv"));
   EXPECT_EQ(ts.format, "measuretool_elevation");

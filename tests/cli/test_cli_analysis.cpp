@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -166,4 +167,56 @@ TEST(CliSpectrum, JsonKeysOfASine) {
   const auto r = run_cli("spectrum " + p.string() + " --column nope");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("eta"), std::string::npos) << r.err;  // lists what is there
+}
+
+TEST(CliAnalysis, ReadTheTrackersOwnOutput) {
+  // `wavetank track`'s CSV layout: text status and method columns, a '#' comment line; the
+  // heave a damped sine T_d = 0.334 s, zeta = 0.05 (as write_decay), the surge a sine.
+  const double td = 0.334, z = 0.05, wn = 2 * kPi / (td * std::sqrt(1 - z * z));
+  const fs::path p = dir() / "track.csv";
+  {
+    std::ofstream f(p);
+    f.precision(10);
+    f << "# tracked by wavetank track (test layout)\n"
+      << "t [s],x [m],surge [m],heave [m],status,method\n";
+    for (int i = 0; i < 900; ++i) {
+      const double t = i / 300.0;
+      f << t << ",0.9," << 0.005 * std::sin(2 * kPi * t / 0.9) << ','
+        << 0.02 * std::exp(-z * wn * t) * std::cos(2 * kPi * t / td) << ','
+        << (i % 7 ? "ok" : "suspect") << ",outline\n";
+    }
+  }
+  const auto d = json_of("decay " + p.string() + " --column heave");
+  EXPECT_NEAR(d.value("damped_period", 0.0), td, td * 0.002);
+  const auto s = json_of("spectrum " + p.string() + " --column surge --method periodogram");
+  EXPECT_NEAR(s.value("tp", 0.0), 0.9, 0.05);
+  const auto c = json_of("compare " + p.string() + ":surge " + p.string() + ":surge --period 0.9");
+  EXPECT_NEAR(c["pairs"][0].value("amplitude_ratio", 0.0), 1.0, 1e-9);
+  // The status column is text: asking for it is an error that says so.
+  const auto r = run_cli("spectrum " + p.string() + " --column status");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("column 'status' holds text"), std::string::npos) << r.err;
+}
+
+TEST(CliAnalysis, DecimalCommaSpreadsheet) {
+  const fs::path p = dir() / "es.csv";
+  {
+    std::ofstream f(p);
+    f << "tiempo [s];eta [m]\n";
+    for (int i = 0; i < 4000; ++i) {
+      char row[64];
+      std::snprintf(row, sizeof row, "%.2f;%.6f\n", i * 0.02,
+                    0.01 * std::cos(2 * kPi * 0.8 * i * 0.02));
+      std::string r(row);
+      for (char& ch : r)
+        if (ch == '.') ch = ',';
+      f << r;
+    }
+  }
+  const auto j = json_of("spectrum " + p.string() + " --column eta --method periodogram " +
+                         "--decimal-comma --time-column tiempo");
+  EXPECT_NEAR(j.value("hm0", 0.0), 4 * std::sqrt(0.5e-4), 1e-5);
+  const auto r = run_cli("spectrum " + p.string() + " --column eta --time-column tiempo");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--decimal-comma"), std::string::npos) << r.err;
 }

@@ -26,9 +26,16 @@ struct CsvOptions {
   /// the header is non-numeric.
   UnitsRow units_row = UnitsRow::detect;
   double time_scale = 1.0;  ///< multiplies the time column to give seconds (e.g. 1e-3 for ms)
+  /// ',' is the decimal mark (spreadsheets of Spanish or German locale); the delimiter must
+  /// then be ';' or a tab.
+  bool decimal_comma = false;
 };
 
-/// Reads a delimited text file with one header line ("name" or "name [unit]" cells).
+/// Reads a delimited text file with one header line ("name" or "name [unit]" cells). Lines
+/// whose first non-blank character is '#' are comments, skipped wherever they are. Columns
+/// that are not read (neither the time nor an asked-for channel) may hold text (a tracker's
+/// status and method); with no columns asked for, a column whose first row is text is left
+/// out, with a note.
 TimeSeries read_csv(const std::string& path, const CsvOptions& options = {});
 /// The same from text in memory; `name` is used in messages.
 TimeSeries read_csv_text(const std::string& name, const std::string& text,
