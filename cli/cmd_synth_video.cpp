@@ -92,7 +92,12 @@ void add_synth_video(CLI::App& app) {
   sub->add_option("--period", o.period, "Wave period T [s]")->capture_default_str();
   sub->add_option("--heave", o.heave_amplitude, "Heave amplitude [m]")->capture_default_str();
   sub->add_option("--surge", o.surge_amplitude, "Surge amplitude [m]")->capture_default_str();
-  sub->add_option("--drift", o.surge_drift, "Surge drift velocity [m/s]")->capture_default_str();
+  sub->add_option("--drift", o.surge_drift, "Surge drift velocity, away from the paddle [m/s]")
+      ->capture_default_str();
+  sub->add_option("--paddle", o.paddle,
+                  "Side of the image the paddle is on: the wave travels away from it")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->capture_default_str();
   sub->add_option("--pitch", o.pitch_amplitude, "Pitch amplitude [rad]")->capture_default_str();
   sub->add_option("--wavelength", o.wavelength, "Wavelength of the drawn water line [m]")
       ->capture_default_str();

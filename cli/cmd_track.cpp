@@ -29,6 +29,7 @@ namespace tk = wavetank::tracking;
 struct Job {
   std::string video, output, overlay, figure, calibration;
   std::string method = "auto";
+  std::string paddle = "left";
   std::optional<double> diameter, capture_fps;
   std::string roi, colour, colour_from, rest, rest_xz;
   bool pitch = false, scale_per_frame = false;
@@ -49,6 +50,7 @@ constexpr FieldFlag kTrackFlags[] = {
     {"TrackOptions::rest_window", "--rest"},
     {"TrackOptions::rest_position", "--rest-xz"},
     {"TrackOptions::capture_fps", "--capture-fps"},
+    {"TrackOptions::paddle", "--paddle"},
     {"TrackOptions::max_frames", "--max-frames"},
     {"TrackOptions::overlay", "--overlay"},
 };
@@ -70,6 +72,7 @@ tk::TrackOptions to_options(const Job& j) {
   }
   o.diameter = j.diameter;
   o.capture_fps = j.capture_fps;
+  o.paddle = j.paddle;
   o.pitch = j.pitch;
   o.scale_per_frame = j.scale_per_frame;
   o.max_frames = j.max_frames;
@@ -91,25 +94,28 @@ tk::TrackOptions to_options(const Job& j) {
 
 nlohmann::json summary(const Job& j, const tk::TrackResult& r) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
-  nlohmann::json d = {{"video", j.video},
-                      {"output", j.output},
-                      {"frames", r.frames},
-                      {"tracked", r.tracked},
-                      {"lost", r.lost},
-                      {"reacquisitions", r.reacquisitions},
-                      {"width", r.video.width},
-                      {"height", r.video.height},
-                      {"nominal_fps", r.video.fps},
-                      {"median_dt", r.time.median_dt},
-                      {"variable_frame_rate", r.time.variable_rate},
-                      {"repaired_timestamps", r.time.repaired},
-                      {"scale_source", r.scale_source},
-                      {"metres_per_px", num(r.metres_per_px)},
-                      {"rest_x", num(r.rest.x)},
-                      {"rest_z", num(r.rest.y)},
-                      {"seconds", r.seconds},
-                      {"processing_fps", static_cast<double>(r.frames) / r.seconds},
-                      {"warnings", r.warnings}};
+  nlohmann::json d = {
+      {"video", j.video},
+      {"output", j.output},
+      {"frames", r.frames},
+      {"tracked", r.tracked},
+      {"lost", r.lost},
+      {"reacquisitions", r.reacquisitions},
+      {"width", r.video.width},
+      {"height", r.video.height},
+      {"nominal_fps", r.video.fps},
+      {"median_dt", r.time.median_dt},
+      {"variable_frame_rate", r.time.variable_rate},
+      {"repaired_timestamps", r.time.repaired},
+      {"scale_source", r.scale_source},
+      {"metres_per_px", num(r.metres_per_px)},
+      {"paddle", j.paddle},
+      {"clip_fps", r.time.median_dt > 0 ? num(1.0 / r.time.median_dt) : nlohmann::json()},
+      {"rest_x", num(r.rest.x)},
+      {"rest_z", num(r.rest.y)},
+      {"seconds", r.seconds},
+      {"processing_fps", static_cast<double>(r.frames) / r.seconds},
+      {"warnings", r.warnings}};
   if (r.diameter_scale) {
     d["diameter_scale"] = *r.diameter_scale;
     d["diameter_scale_spread"] = r.diameter_scale_spread;
@@ -154,10 +160,24 @@ nlohmann::json run_job(const Job& j, bool quiet) {
 }
 
 void print_summary(const nlohmann::json& d) {
-  fmt::print("{}: {} frames, {} tracked, {} lost, {} re-acquired; scale {} ; {:.1f} fps\n",
-             d["video"].get<std::string>(), d["frames"].get<long>(), d["tracked"].get<long>(),
-             d["lost"].get<long>(), d["reacquisitions"].get<long>(),
-             d["scale_source"].get<std::string>(), d["processing_fps"].get<double>());
+  // The clip's own rate (from its timestamps) and the scale in mm/px; the processing rate
+  // apart, so that neither is taken for the other.
+  const std::string scale =
+      d["metres_per_px"].is_number()
+          ? fmt::format("{:.4f} mm/px ({})", 1e3 * d["metres_per_px"].get<double>(),
+                        d["scale_source"].get<std::string>())
+          : std::string("none");
+  const std::string rate =
+      d["clip_fps"].is_number()
+          ? fmt::format("{:.3f} fps{}", d["clip_fps"].get<double>(),
+                        d["variable_frame_rate"].get<bool>() ? " (variable)" : "")
+          : std::string("n/a");
+  fmt::print(
+      "{}: {} frames at {}, {} tracked, {} lost, {} re-acquired; scale {}; surge positive "
+      "away from the paddle ({}); processed at {:.1f} frames/s\n",
+      d["video"].get<std::string>(), d["frames"].get<long>(), rate, d["tracked"].get<long>(),
+      d["lost"].get<long>(), d["reacquisitions"].get<long>(), scale, d["paddle"].get<std::string>(),
+      d["processing_fps"].get<double>());
   if (d.contains("surge_range")) {
     fmt::print("  surge {:.4f} .. {:.4f} m, heave {:.4f} .. {:.4f} m\n",
                d["surge_range"][0].get<double>(), d["surge_range"][1].get<double>(),
@@ -220,6 +240,8 @@ void apply_toml(const toml::table& t, Job& j, const std::filesystem::path& base,
       j.diameter = num();
     else if (key == "capture_fps")
       j.capture_fps = num();
+    else if (key == "paddle")
+      j.paddle = str();
     else if (key == "roi")
       j.roi = list();
     else if (key == "colour" || key == "color")
@@ -237,7 +259,7 @@ void apply_toml(const toml::table& t, Job& j, const std::filesystem::path& base,
     else
       throw UsageError(where(v) + ": unknown key '" + key +
                        "' (expected file, output, overlay, figure, calibration, method, diameter, "
-                       "capture_fps, roi, colour, colour_from, rest, rest_xz, pitch, "
+                       "capture_fps, paddle, roi, colour, colour_from, rest, rest_xz, pitch, "
                        "scale_per_frame)");
   }
 }
@@ -304,6 +326,10 @@ void add_track(CLI::App& app) {
   sub->add_option("--rest", j->rest, "Still-water segment t0,t1 [s] for the rest position");
   sub->add_option("--rest-xz", j->rest_xz, "Rest position x,z [m] (instead of --rest)");
   sub->add_option("--capture-fps", j->capture_fps, "Real capture rate of a slow-motion file [1/s]");
+  sub->add_option("--paddle", j->paddle,
+                  "Side of the image the paddle is on: surge is positive away from it")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->capture_default_str();
   sub->add_option("-o,--output", j->output, "Trajectory CSV");
   sub->add_option("--overlay", j->overlay, "Overlay video (.mp4): outline, centre, trail");
   sub->add_option("--figure", j->figure, "Trajectory figure (.png)");

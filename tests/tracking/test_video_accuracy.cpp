@@ -50,6 +50,30 @@ TEST(TrackingVideo, OutlineCentreWithinPointFifteenPixelRms) {
   EXPECT_LT(std::sqrt(se / static_cast<double>(truth.size())), 1e-4);
 }
 
+TEST(TrackingVideo, SurgeIsPositiveAwayFromThePaddleOnEitherSide) {
+  for (const char* side : {"left", "right"}) {
+    SynthOptions o = blurred_noisy_720p();
+    o.duration = 1.5;
+    o.paddle = side;
+    const auto clip = make_clip(o, std::string("paddle_") + side);
+    TrackOptions t;
+    t.method = Method::outline;
+    t.diameter = 2.0 * o.radius;
+    t.paddle = side;
+    const TrackResult r = track_video(clip, t);
+    const auto truth = synth_truth(o);
+    ASSERT_EQ(r.samples.size(), truth.size());
+    // The truth's surge is positive away from the paddle (tests/tracking/test_synth_truth.cpp):
+    // the tracked surge follows it, not its mirror image.
+    double se = 0.0, ss = 0.0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      se += std::pow(r.samples[i].surge - truth[i].surge, 2);
+      ss += truth[i].surge * truth[i].surge;
+    }
+    EXPECT_LT(std::sqrt(se / ss), 0.05) << side;
+  }
+}
+
 TEST(TrackingVideo, ColourCentreWithinPointTwoPixelRms) {
   SynthOptions o = blurred_noisy_720p();
   o.marker = "offset";  // a red disc 0.55 R above the centre (no pitch: moves with the buoy)

@@ -33,9 +33,13 @@ void validate(const SynthOptions& o) {
         "marker: expected none, centre or offset, got '" + o.marker + "'");
   check(o.marker_radius > 0.0 && o.marker_radius < 0.5, "marker radius: expected 0 < m < 0.5 R");
   check(o.submergence >= 0.0 && o.submergence <= 1.0, "submergence: expected 0..1 (of D)");
+  check(o.paddle == "left" || o.paddle == "right",
+        "paddle: expected left or right, got '" + o.paddle + "'");
 }
 
 double rest_x(const SynthOptions& o) { return o.x0 > 0.0 ? o.x0 : 0.5 * o.width; }
+/// +1 when the wave travels to the image's right (paddle on the left), else -1.
+double away(const SynthOptions& o) { return o.paddle == "right" ? -1.0 : 1.0; }
 double rest_z(const SynthOptions& o) { return o.z0 > 0.0 ? o.z0 : 0.5 * o.height; }
 
 /// Smooth start of the motion over one period: 0 before `still`, 1 after still + T.
@@ -56,7 +60,7 @@ double waterline_row(const SynthOptions& o, double u, double t) {
   const double w = 2.0 * kPi / o.period, k = 2.0 * kPi / o.wavelength;
   const double xr = rest_x(o);
   const double eta = ramp(tau, o.period) * o.heave_amplitude *
-                     std::sin(w * std::max(tau, 0.0) + 0.3 - k * (u - xr) / o.scale);
+                     std::sin(w * std::max(tau, 0.0) + 0.3 - k * away(o) * (u - xr) / o.scale);
   const double rest = rest_z(o) + o.scale * o.radius * (2.0 * o.submergence - 1.0);
   return rest - o.scale * eta;
 }
@@ -74,11 +78,11 @@ std::vector<SynthTruth> synth_truth(const SynthOptions& o) {
     const double tau = s.t - o.still;
     const double rp = ramp(tau, o.period), ph = w * std::max(tau, 0.0);
     s.heave = rp * o.heave_amplitude * std::sin(ph);
-    s.surge = rp * o.surge_amplitude * std::cos(ph) + o.surge_drift * std::max(tau, 0.0) -
-              o.surge_amplitude * rp;  // starts at 0, oscillates about the drift
+    // Zero at rest; then -A cos(phi) about the drift: forward (d surge/dt > 0) while eta > 0.
+    s.surge = -rp * o.surge_amplitude * std::cos(ph) + o.surge_drift * std::max(tau, 0.0);
     s.pitch = rp * o.pitch_amplitude * std::sin(ph + 0.25 * kPi);
     s.radius_px = o.scale * o.radius;
-    s.x_px = rest_x(o) + o.scale * s.surge;
+    s.x_px = rest_x(o) + away(o) * o.scale * s.surge;
     s.z_px = rest_z(o) - o.scale * s.heave;
     // Marker: at angle 90 deg (straight up) at rest, turned by the pitch (counter-clockwise).
     const double ang = 0.5 * kPi + s.pitch;

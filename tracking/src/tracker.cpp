@@ -345,6 +345,8 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
   if (o.rest_window && !(o.rest_window->second > o.rest_window->first))
     throw std::invalid_argument("TrackOptions::rest_window " + num(o.rest_window->first) + "," +
                                 num(o.rest_window->second) + ": expected t0 < t1 [s]");
+  if (o.paddle != "left" && o.paddle != "right")
+    throw std::invalid_argument("TrackOptions::paddle '" + o.paddle + "': expected left or right");
   if (o.method == Method::template_match && !o.roi)
     throw std::invalid_argument(
         "TrackOptions::method template needs the key template's box: TrackOptions::roi");
@@ -542,8 +544,9 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
           "heave are relative to the first tracked frame");
     }
   }
+  const double away = o.paddle == "right" ? -1.0 : 1.0;
   for (auto& s : res.samples) {
-    s.surge = s.x - res.rest.x;
+    s.surge = away * (s.x - res.rest.x);
     s.heave = s.z - res.rest.y;
   }
 

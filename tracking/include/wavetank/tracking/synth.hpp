@@ -1,6 +1,10 @@
 // Synthetic flume clips with a known buoy trajectory: a shaded sphere (optional colour marker,
 // on or off the centre), a water line with a travelling wave, a textured background, Gaussian
 // blur, sensor noise and H.264 compression. The true trajectory is written beside the clip.
+// The buoy moves as a small body at the surface of a progressive wave travelling away from the
+// paddle (linear theory, Dean & Dalrymple 1991 sec. 4.6): its heave is the surface elevation
+// eta = a sin(phi), its surge the horizontal particle excursion -A cos(phi), whose velocity is in
+// phase with eta (forward under a crest), plus the drift; both start from rest.
 #pragma once
 
 #include <cstdint>
@@ -29,12 +33,14 @@ struct SynthOptions {
   double period = 0.9;             ///< wave period T [s]
   double heave_amplitude = 0.013;  ///< [m]
   double surge_amplitude = 0.010;  ///< [m]
-  double surge_drift = 0.004;      ///< mean surge velocity (drift) [m/s]
-  double pitch_amplitude = 0.0;    ///< [rad]
-  double wavelength = 0.9065;      ///< of the drawn water line [m]
-  double submergence = 0.5;        ///< rest waterline below the top of the sphere, in D [-]
-  std::string marker = "none";     ///< "none", "centre" or "offset" (a disc 0.55 R off centre)
-  double marker_radius = 0.2;      ///< marker disc radius, in R [-]
+  double surge_drift = 0.004;      ///< mean surge velocity (drift) [m/s], away from the paddle
+  /// Where the paddle is in the image: "left" (the wave travels to the right) or "right".
+  std::string paddle = "left";
+  double pitch_amplitude = 0.0;  ///< [rad]
+  double wavelength = 0.9065;    ///< of the drawn water line [m]
+  double submergence = 0.5;      ///< rest waterline below the top of the sphere, in D [-]
+  std::string marker = "none";   ///< "none", "centre" or "offset" (a disc 0.55 R off centre)
+  double marker_radius = 0.2;    ///< marker disc radius, in R [-]
   cv::Scalar sphere_bgr{200, 215, 235};                ///< albedo of the sphere (BGR, 0..255)
   cv::Scalar marker_bgr{30, 30, 210};                  ///< marker colour (BGR), red by default
   double blur = 1.0;                                   ///< Gaussian blur sigma [px] (0: none)
@@ -50,8 +56,8 @@ struct SynthTruth {
   double x_px = 0.0;         ///< centre column [px]
   double z_px = 0.0;         ///< centre row [px] (downwards)
   double radius_px = 0.0;    ///< [px]
-  double surge = 0.0;        ///< [m]
-  double heave = 0.0;        ///< [m]
+  double surge = 0.0;        ///< from rest, positive away from the paddle [m]
+  double heave = 0.0;        ///< from rest, positive up [m]
   double pitch = 0.0;        ///< counter-clockwise in the image [rad]
   double marker_x_px = 0.0;  ///< marker centre column [px]
   double marker_z_px = 0.0;  ///< marker centre row [px]

@@ -42,6 +42,9 @@ struct TrackOptions {
   std::optional<std::pair<double, double>> rest_window;  ///< still segment [s, s]
   std::optional<cv::Point2d> rest_position;              ///< given rest position (x, z) [m]
   std::optional<double> capture_fps;  ///< real capture rate of a slow-motion file [1/s]
+  /// Where the paddle is in the image: surge is positive away from it ("left": to the image's
+  /// right; "right": to its left).
+  std::string paddle = "left";
   OutlineParams outline;
   double min_template_score = 0.6;  ///< NCC below this is no match [-]
   int max_lost_local = 10;          ///< lost frames searched near the last position [-]
@@ -58,7 +61,8 @@ struct Sample {
   double radius_px = 0.0;    ///< fitted radius [px] (outline) or NaN
   double x = 0.0;            ///< [m] (x right / along the flume)
   double z = 0.0;            ///< [m] (z up)
-  double surge = 0.0;        ///< x - x_rest [m]
+  double surge = 0.0;        ///< x - x_rest [m], sign turned so that it is positive away from
+                             ///< the paddle (TrackOptions::paddle)
   double heave = 0.0;        ///< z - z_rest [m]
   double pitch = 0.0;        ///< marker angle about the centre minus its rest angle,
                              ///< counter-clockwise in the image [rad] (NaN without a marker)
