@@ -149,6 +149,7 @@ void CudaSimulation::import_state(const CheckpointState& c) {
   if (m.bodies.moorings() && nb > 0 && c.lines.empty())
     throw std::runtime_error("checkpoint: has no mooring lines, this case has");
   m.cur = 0;
+  m.cells_valid = false;  // the loaded order is not the cell list's
   m.read_control();
   Control& k = *m.h_ctl;
   const Diagnostics& d = c.diagnostics;

@@ -329,6 +329,7 @@ PassExtrema CudaSimulation::interact() {
   launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, m.mdbc_lanes, true, s);
   m.interact(to, 0, true, s);
   m.cur = 1 - m.cur;
+  m.cells_valid = true;
   m.read_control();
   PassExtrema e;
   float v[3];

@@ -67,6 +67,8 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
 
 void CudaSimulation::measure_gauges() {
   Impl& m = *impl_;
+  // At t = 0 (and right after a load) no step has built the cell list the gauges search.
+  if (!m.cells_valid) m.sort_cells();
   launch_gauges(m.p, m.g, m.f[m.cur], m.w, m.gs, m.d_ctl, true, true, m.stream);
   WT_CUDA(cudaStreamSynchronize(m.stream));
 }

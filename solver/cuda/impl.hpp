@@ -54,6 +54,9 @@ struct CudaSimulation::Impl {
   double* h_table = nullptr;
   MotionTables mt{};
   bool has_motion = false;
+  /// The cell list (Work::start) describes f[cur]: false from construction or a loaded state
+  /// until the first step's sort. The gauges read it; sort_cells() makes it valid.
+  bool cells_valid = false;
   Gauges gs{};
   std::vector<Gauge> gauge_defs;
   std::vector<void*> gauge_allocs;
@@ -378,6 +381,15 @@ struct CudaSimulation::Impl {
       if (kind[i] == kExcluded) recorded[id[i]] = 1;
   }
 
+  /// Sorts f[cur] into f[1 - cur] and builds the cell list, as a step starts: the state is
+  /// the same particles in cell order (a step after it sorts them again).
+  void sort_cells() {
+    launch_sort(p, g, f[cur], f[1 - cur], w, sort, stream);
+    cur = 1 - cur;
+    WT_CUDA(cudaStreamSynchronize(stream));
+    cells_valid = true;
+  }
+
   std::uint64_t advance(std::uint64_t n, double t_stop) {
     std::uint64_t done = 0;
     read_control();
@@ -394,6 +406,7 @@ struct CudaSimulation::Impl {
       }
       write_bounds(t_stop, steps0 + batch, t, 4.0 * double(batch + 1) * dt);
       for (std::uint64_t k = 0; k < batch; ++k) launch_step();
+      cells_valid = true;  // every step sorts
       read_control();
       drain_records();  // a device-to-host copy only after a batch that excluded particles
       done += h_ctl->steps - steps0;

@@ -68,10 +68,13 @@ void expect_carried_over(Backend& from, Backend& to, const Case& c) {
   EXPECT_NEAR(d0.x_rms, 0.0, 0.0);  // positions are double on both backends
   EXPECT_LT(d0.v_rel, 1e-6);        // float rounding of the GPU's velocities
   EXPECT_LT(d0.rho_rel, 1e-7);      // and densities
+  const double dt = from.next_dt();
   from.advance(5, 1e300);
   to.advance(5, 1e300);
   EXPECT_EQ(to.diagnostics().steps, from.diagnostics().steps);
-  EXPECT_NEAR(to.time(), from.time(), 1e-9 * from.time());
+  // Each step's dt comes from the backend's own extrema of forces and speeds (the GPU's in
+  // float): five steps' times agree to the float rounding of five dt, not to double's.
+  EXPECT_NEAR(to.time(), from.time(), 5.0 * 1e-6 * dt);
   const StateDiff d5 = diff(from.state(), to.state());
   EXPECT_LT(d5.x_rms, 1e-5 * c.dp);
   EXPECT_LT(d5.rho_rel, 1e-5);

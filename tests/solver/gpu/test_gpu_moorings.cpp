@@ -167,7 +167,7 @@ TEST(GpuMoorings, RestoredRunContinuesBitwise) {
   EXPECT_GT(std::abs(ea.fairlead - t0), 1e-6 * t0);
 }
 
-TEST(GpuMoorings, CheckpointWithoutTheLinesFormatIsRefused) {
+TEST(GpuMoorings, CheckpointOfAnotherFormatVersionIsRefused) {
   WT_REQUIRE_CUDA();
   const Case c = moored_box();
   CudaSimulation a(c, with_bodies());
@@ -175,7 +175,7 @@ TEST(GpuMoorings, CheckpointWithoutTheLinesFormatIsRefused) {
   std::stringstream ck;
   a.save(ck);
   std::string bytes = ck.str();
-  const std::uint32_t old = 2;  // the version before the lines' state (after the magic)
+  const std::uint32_t old = 2;  // a version this build does not write (after the magic)
   std::memcpy(bytes.data() + 8, &old, sizeof old);
   CudaSimulation b(c, with_bodies());
   std::stringstream in(bytes);
@@ -185,7 +185,7 @@ TEST(GpuMoorings, CheckpointWithoutTheLinesFormatIsRefused) {
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("version 2"), std::string::npos) << m;
-    EXPECT_NE(m.find("mooring"), std::string::npos) << m;
+    EXPECT_NE(m.find("this build reads version"), std::string::npos) << m;
   }
 }
 
