@@ -1,7 +1,9 @@
 // The files every run keeps in its output folder (include/wavetank/solver/io/run_files.hpp).
 #include "wavetank/solver/io/run_files.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -10,6 +12,8 @@
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "wavetank/solver/io/excluded_series.hpp"
 
@@ -79,19 +83,31 @@ void check_series(const fs::path& out, std::initializer_list<const std::ofstream
 
 void write_run_status(const fs::path& out, const char* status, double t, double t_end,
                       std::uint64_t steps, const std::string& reason) {
-  std::string r;
-  for (const char ch : reason) {
-    if (ch == '"' || ch == '\\') r += '\\';
-    r += ch == '\n' ? ' ' : ch;
-  }
+  // JSON has no NaN or infinity: such a time is written as null, with a note that says why
+  // (docs/json.md).
+  nlohmann::json notes = nlohmann::json::array();
+  auto number = [&](const char* key, double v) -> nlohmann::json {
+    if (std::isfinite(v)) return v;
+    notes.push_back(std::string(key) + " was " + (std::isnan(v) ? "NaN" : "infinite") +
+                    ", written as null (JSON has no such number)");
+    return nullptr;
+  };
+  std::string r = reason;
+  std::replace(r.begin(), r.end(), '\n', ' ');
+  nlohmann::json doc = {{"schema_version", kRunStatusSchemaVersion},
+                        {"status", status},
+                        {"completed", std::strcmp(status, "completed") == 0},
+                        {"t", number("t", t)},
+                        {"t_end", number("t_end", t_end)},
+                        {"steps", steps},
+                        {"reason", r},
+                        {"units", {{"t", "s"}, {"t_end", "s"}, {"steps", "1"}}}};
+  if (!notes.empty()) doc["notes"] = notes;
   const fs::path tmp = out / "run_status.json.tmp";
   {
     std::ofstream f(tmp, std::ios::trunc);
-    f.precision(17);
-    f << "{\"status\": \"" << status
-      << "\", \"completed\": " << (std::strcmp(status, "completed") == 0 ? "true" : "false")
-      << ", \"t\": " << t << ", \"t_end\": " << t_end << ", \"steps\": " << steps
-      << ", \"reason\": \"" << r << "\"}\n";
+    // Invalid UTF-8 in a reason (a file name) is replaced, not thrown: the status must be written.
+    f << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     if (!f) return;  // the status is advisory: a full disk is reported by the writes it stops
   }
   std::error_code ec;

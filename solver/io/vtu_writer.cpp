@@ -8,6 +8,8 @@
 
 #include <fmt/core.h>
 
+#include "wavetank/solver/physics/eos.hpp"
+
 namespace wavetank::solver::io {
 
 namespace {
@@ -98,7 +100,8 @@ void data_array(std::ostream& os, const std::string& name, int components, std::
 
 void write_vtu(const std::filesystem::path& path, std::span<const Vec3> positions,
                const std::vector<VtuScalarField>& scalars,
-               const std::vector<VtuVectorField>& vectors, VtuEncoding encoding) {
+               const std::vector<VtuVectorField>& vectors, VtuEncoding encoding,
+               const double* time) {
   const std::size_t n = positions.size();
   for (const auto& f : scalars) {
     const std::size_t m = std::visit([](auto s) { return s.size(); }, f.values);
@@ -119,8 +122,14 @@ void write_vtu(const std::filesystem::path& path, std::span<const Vec3> position
   if (!os)
     throw std::runtime_error(fmt::format("write_vtu: cannot open '{}' for writing", path.string()));
   os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
-     << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n<PointData>\n";
+        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n";
+  if (time) {
+    // Field data need NumberOfTuples (VTK's XML readers read no tuple without it).
+    os << "<FieldData>\n<DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+          "format=\"ascii\">\n"
+       << fmt::format("{:.17g}", *time) << "\n</DataArray>\n</FieldData>\n";
+  }
+  os << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n<PointData>\n";
   for (const auto& f : scalars)
     std::visit(
         [&](auto s) {
@@ -148,17 +157,28 @@ void write_vtu(const std::filesystem::path& path, std::span<const Vec3> position
 }
 
 void write_particles_vtu(const std::filesystem::path& path, const InitialParticles& p,
-                         VtuEncoding encoding) {
+                         VtuEncoding encoding, std::span<const double> pressure) {
+  namespace nm = vtu_names;
   std::vector<std::uint8_t> kind(p.kind.size());
   for (std::size_t i = 0; i < kind.size(); ++i) kind[i] = static_cast<std::uint8_t>(p.kind[i]);
-  std::vector<VtuScalarField> scalars{
-      {"Rhop", std::span<const double>(p.density)},
-      {"Type", std::span<const std::uint8_t>(kind)},
-      {"Mk", std::span<const std::uint32_t>(p.mk)},
-  };
-  std::vector<VtuVectorField> vectors{{"Vel", p.velocity}};
-  if (!p.normal.empty()) vectors.push_back({"Normal", p.normal});
+  std::vector<std::uint32_t> id(p.kind.size());
+  for (std::size_t i = 0; i < id.size(); ++i) id[i] = static_cast<std::uint32_t>(i);
+  std::vector<VtuScalarField> scalars{{nm::kId, std::span<const std::uint32_t>(id)},
+                                      {nm::kDensity, std::span<const double>(p.density)}};
+  if (!pressure.empty()) scalars.push_back({nm::kPressure, pressure});
+  scalars.push_back({nm::kType, std::span<const std::uint8_t>(kind)});
+  scalars.push_back({nm::kMk, std::span<const std::uint32_t>(p.mk)});
+  std::vector<VtuVectorField> vectors{{nm::kVelocity, p.velocity}};
+  if (!p.normal.empty()) vectors.push_back({nm::kNormal, p.normal});
   write_vtu(path, p.position, scalars, vectors, encoding);
+}
+
+void write_case_vtu(const std::filesystem::path& path, const Case& c, VtuEncoding encoding) {
+  const auto& k = c.constants;
+  const physics::TaitEos<double> eos(k.rho0, k.c0, k.gamma, k.b);
+  std::vector<double> press(c.particles.density.size());
+  for (std::size_t i = 0; i < press.size(); ++i) press[i] = eos.pressure(c.particles.density[i]);
+  write_particles_vtu(path, c.particles, encoding, press);
 }
 
 }  // namespace wavetank::solver::io

@@ -13,6 +13,7 @@
 
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/io/excluded_series.hpp"
+#include "wavetank/solver/io/pvd_collection.hpp"
 #include "wavetank/solver/io/run_files.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
@@ -168,7 +169,10 @@ Schedule read_checkpoint_file(const fs::path& out, Backend& b) {
   return sch;
 }
 
-void write_snapshot(const fs::path& out, const Backend& b, std::uint64_t index) {
+/// Writes snapshots/part_NNNN.vtu at the backend's time and lists it in `pvd` with that time.
+void write_snapshot(const fs::path& out, const Backend& b, std::uint64_t index,
+                    io::PvdCollection& pvd) {
+  namespace nm = io::vtu_names;
   const ParticleState& s = b.state();
   const std::size_t n = s.size();
   std::vector<Vec3> pos(n), vel(n);
@@ -187,14 +191,16 @@ void write_snapshot(const fs::path& out, const Backend& b, std::uint64_t index) 
   // Written under a temporary name and renamed: a snapshot cut short (signal, full disk) never
   // looks like a complete one.
   const fs::path file = out / "snapshots" / name, tmp = file.string() + ".tmp";
+  const double t = b.time();
   io::write_vtu(tmp, pos,
-                {{"density", std::span<const double>(s.rho)},
-                 {"pressure", std::span<const double>(press)},
-                 {"kind", std::span<const std::uint8_t>(kind)},
-                 {"mk", std::span<const std::uint32_t>(s.mk)},
-                 {"id", std::span<const std::uint32_t>(s.id)}},
-                {{"velocity", vel}});
+                {{nm::kId, std::span<const std::uint32_t>(s.id)},
+                 {nm::kDensity, std::span<const double>(s.rho)},
+                 {nm::kPressure, std::span<const double>(press)},
+                 {nm::kType, std::span<const std::uint8_t>(kind)},
+                 {nm::kMk, std::span<const std::uint32_t>(s.mk)}},
+                {{nm::kVelocity, vel}}, io::VtuEncoding::base64, &t);
   fs::rename(tmp, file);
+  pvd.add(index, t, std::string("snapshots/") + name);
 }
 
 /// The run's CSV files, opened for a new run (headers) or a resumed one (rows after the
@@ -256,6 +262,7 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   Schedule sch;
   if (o.resume) sch = read_checkpoint_file(o.out, b);
   Outputs out(o.out, se, b, o.resume, b.time());
+  io::PvdCollection pvd(o.out / "snapshots.pvd", o.resume, sch.snapshot);
   const FloatingBodies& bodies = b.bodies();
   const bool with_bodies = !bodies.empty(), with_lines = bodies.moorings() != nullptr;
   const fs::path xfile = o.out / "excluded.csv";
@@ -296,7 +303,7 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
       b.reset_mooring_peaks();
     }
     b.reset_peaks();
-    if (o.snapshots) write_snapshot(o.out, b, sch.snapshot);
+    if (o.snapshots) write_snapshot(o.out, b, sch.snapshot, pvd);
     ++sch.snapshot;
     ++res.outputs;
     // The next output time: the first multiple of TimeOut after t (as JDsOutputTime).

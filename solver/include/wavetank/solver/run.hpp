@@ -6,7 +6,10 @@
 //   mooring.csv  mooring line end tensions and their peaks per interval, with moorings
 //   excluded.csv every fluid particle excluded (out of the domain or density range): when,
 //                which, why, and its state (io/excluded_series.hpp); rows flushed at once
-//   snapshots/part_NNNN.vtu   the particles every TimeOut (ParaView)
+//   snapshots/part_NNNN.vtu   the particles every TimeOut (ParaView; DualSPHysics's field
+//                             names Idp, Vel, Rhop, Press, Type, Mk; TimeValue = t [s])
+//   snapshots.pvd             ParaView collection of the snapshots with their physical times
+//                             (io/pvd_collection.hpp), each listed once after a resume
 //   checkpoint.bin            restart file (every `checkpoint_minutes` of wall time, at exit
 //                             and before stopping on an error): io/checkpoint.hpp's block of
 //                             the backend's state, then the run's own block (the output

@@ -16,10 +16,15 @@ namespace wavetank::solver::io {
 /// run, not after it. Throws std::runtime_error naming the folder and what was expected.
 void check_output_folder(const std::filesystem::path& out);
 
-/// Writes OUT/run_status.json, replaced atomically (temporary file, then rename): status
-/// ("running", "completed", "interrupted" or "failed"), the simulated time t and end time
-/// t_end [s], the steps done and the reason (empty unless interrupted or failed). Advisory:
-/// a write that fails (full disk) is left to the series writes to report.
+/// The "schema_version" of run_status.json (docs/json.md): raised when a key changes meaning
+/// or goes away.
+inline constexpr int kRunStatusSchemaVersion = 1;
+
+/// Writes OUT/run_status.json with the JSON library, replaced atomically (temporary file, then
+/// rename): schema_version, status ("running", "completed", "interrupted" or "failed"),
+/// completed, the simulated time t and end time t_end [s] (null, with a line in "notes", where
+/// not finite), the steps done, the reason (empty unless interrupted or failed) and "units".
+/// Advisory: a write that fails (full disk) is left to the series writes to report.
 void write_run_status(const std::filesystem::path& out, const char* status, double t, double t_end,
                       std::uint64_t steps, const std::string& reason);
 

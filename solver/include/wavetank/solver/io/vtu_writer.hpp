@@ -33,17 +33,38 @@ struct VtuVectorField {
 
 enum class VtuEncoding { ascii, base64 };
 
+/// The point-data names of every particle file we write (`case --vtu`, the run's snapshots):
+/// DualSPHysics's, as its PartVTK tool writes them (PartVTK's JPartVtk: Idp, Vel, Rhop, Type,
+/// Press, Mk), so a DualSPHysics user's ParaView state files and filters work unchanged.
+namespace vtu_names {
+inline constexpr const char* kId = "Idp";          ///< particle id (UInt32)
+inline constexpr const char* kVelocity = "Vel";    ///< velocity [m/s]
+inline constexpr const char* kDensity = "Rhop";    ///< density [kg/m^3]
+inline constexpr const char* kPressure = "Press";  ///< pressure from the equation of state [Pa]
+inline constexpr const char* kType = "Type";       ///< 0 fixed, 1 moving, 2 floating, 3 fluid
+inline constexpr const char* kMk = "Mk";           ///< GenCase mk
+inline constexpr const char* kNormal = "Normal";   ///< mDBC normal [m] (DualSPHysics's name)
+}  // namespace vtu_names
+
 /// Writes PATH (parent folders created). Every field must have positions.size() entries,
 /// otherwise std::invalid_argument names the field; I/O failures throw std::runtime_error
-/// with the path. Positions in [m].
+/// with the path. Positions in [m]. With `time` [s] the file carries it as the field data
+/// TimeValue (VTK's convention: ParaView shows it as the time of a lone file).
 void write_vtu(const std::filesystem::path& path, std::span<const Vec3> positions,
                const std::vector<VtuScalarField>& scalars,
                const std::vector<VtuVectorField>& vectors,
-               VtuEncoding encoding = VtuEncoding::base64);
+               VtuEncoding encoding = VtuEncoding::base64, const double* time = nullptr);
 
-/// The initial particles of a case: positions, velocity, density, kind (0 fixed, 1 moving,
-/// 2 floating, 3 fluid, as ParticleKind), mk and, when present, the mDBC normal.
+/// The initial particles of a case: Idp (the particle's index), Vel, Rhop, Press (where
+/// `pressure` [Pa] is given, one per particle), Type (0 fixed, 1 moving, 2 floating, 3 fluid, as
+/// ParticleKind), Mk and, when present, the mDBC Normal.
 void write_particles_vtu(const std::filesystem::path& path, const InitialParticles& particles,
-                         VtuEncoding encoding = VtuEncoding::base64);
+                         VtuEncoding encoding = VtuEncoding::base64,
+                         std::span<const double> pressure = {});
+
+/// A case's initial particles (`wavetank case --vtu`), Press from the case's equation of state
+/// (Tait, with its rho0, c0, gamma and B), so that the file has a run snapshot's fields.
+void write_case_vtu(const std::filesystem::path& path, const Case& c,
+                    VtuEncoding encoding = VtuEncoding::base64);
 
 }  // namespace wavetank::solver::io
