@@ -114,7 +114,15 @@ void run_bench(const BenchOptions& o) {
     results.push_back(bench_case("block3d_dp0.01", sv::make_tank_case(t), o));
   }
   if (o.json) {
-    print_json({{"device", o.device}, {"results", results}});
+    print_json({{"device", o.device}, {"results", results}}, {{"dimensions", "1"},
+                                                              {"particles", "1"},
+                                                              {"steps", "1"},
+                                                              {"threads", "1"},
+                                                              {"wall_seconds", "s"},
+                                                              {"h_over_dp", "1"},
+                                                              {"ns_per_particle_step", "ns"},
+                                                              {"ms_per_step", "ms"},
+                                                              {"phases_sum_ms", "ms"}});
     return;
   }
   for (const auto& r : results)

@@ -96,7 +96,15 @@ void run(const CalibrateCli& c) {
                  {"views", cal.lens->views}};
   }
   if (c.json) {
-    print_json(d);
+    print_json(d, {{"metres_per_px", "m/px"},
+                   {"parallax_factor", "1"},
+                   {"fx", "px"},
+                   {"fy", "px"},
+                   {"cx", "px"},
+                   {"cy", "px"},
+                   {"distortion", "1"},
+                   {"rms_px", "px"},
+                   {"views", "1"}});
     return;
   }
   fmt::print("wrote {}\n", c.out);

@@ -54,8 +54,8 @@ void run_case_summary(const CaseOptions& o) {
   const auto& p = c.parameters;
 
   if (!o.vtu.empty()) {
-    sv::io::write_particles_vtu(o.vtu, c.particles,
-                                o.ascii ? sv::io::VtuEncoding::ascii : sv::io::VtuEncoding::base64);
+    sv::io::write_case_vtu(o.vtu, c,
+                           o.ascii ? sv::io::VtuEncoding::ascii : sv::io::VtuEncoding::base64);
     fmt::print(stderr, "case: wrote {}\n", o.vtu);
   }
   nlohmann::json bodies = nlohmann::json::array();
@@ -102,7 +102,40 @@ void run_case_summary(const CaseOptions& o) {
                           {"bodies", bodies},
                           {"mooring_lines", c.moorings ? c.moorings->lines.size() : 0},
                           {"warnings", c.warnings}};
-    print_json(doc);
+    print_json(doc, {{"dimensions", "1"},
+                     {"total", "1"},
+                     {"fixed", "1"},
+                     {"moving", "1"},
+                     {"floating", "1"},
+                     {"fluid", "1"},
+                     {"mk", "1"},
+                     {"mkfluid", "1"},
+                     {"mkbound", "1"},
+                     {"count", "1"},
+                     {"particles", "1"},
+                     {"dp", "m"},
+                     {"h", "m"},
+                     {"c0", "m/s"},
+                     {"b", "Pa"},
+                     {"hswl", "m"},
+                     {"massfluid", "kg"},
+                     {"massbound", "kg"},
+                     {"mass", "kg"},
+                     {"centre", "m"},
+                     {"inertia", "kg m^2"},
+                     {"translation_free", "1"},
+                     {"rotation_free", "1"},
+                     {"dt", "s"},
+                     {"dt_ini", "s"},
+                     {"dt_min", "s"},
+                     {"domain_min", "m"},
+                     {"domain_max", "m"},
+                     {"time_max", "s"},
+                     {"time_out", "s"},
+                     {"motions", "1"},
+                     {"damping_zones", "1"},
+                     {"gauges", "1"},
+                     {"mooring_lines", "1"}});
     return;
   }
   fmt::print("case {} ({}D), dp = {} m\n", c.name, c.two_d ? 2 : 3, c.dp);

@@ -122,7 +122,22 @@ void run_compare(const CompareCmd& o) {
         .write(o.report, {an::default_gnuplot()});
   }
   if (o.json) {
-    print_json({{"reference", series[0].label}, {"pairs", pairs}});
+    // The metrics in the reference series' unit (rmse) and per second (drift rates).
+    const std::string u = series[0].unit.empty() ? "unit of the series" : series[0].unit;
+    print_json({{"reference", series[0].label}, {"pairs", pairs}},
+               {{"window", "s"},
+                {"samples", "1"},
+                {"period", "s"},
+                {"lag", "s"},
+                {"amplitude_ratio", "1"},
+                {"phase_error_deg", "deg"},
+                {"phase_error_fraction", "1"},
+                {"rmse", u},
+                {"nrmse", "1"},
+                {"correlation", "1"},
+                {"skill", "1"},
+                {"drift_rate_reference", u + "/s"},
+                {"drift_rate_model", u + "/s"}});
     return;
   }
   for (const auto& m : ms) print_warnings(m.warnings);

@@ -183,7 +183,43 @@ void run_decay(const DecayCmd& o) {
         {"natural_period", model->decay.natural_period}};
   }
   if (o.json) {
-    print_json(doc);
+    // The record's unit for its amplitudes (a tracked heave: m).
+    const std::string u = ch->unit.empty() ? "unit of the series" : ch->unit;
+    print_json(doc, {{"damped_period", "s"},
+                     {"damping_ratio", "1"},
+                     {"natural_period", "s"},
+                     {"log_decrement", "1"},
+                     {"damping_ratio_log_decrement", "1"},
+                     {"equilibrium", u},
+                     {"extrema", "1"},
+                     {"peak_to_peak", "s"},
+                     {"zero_crossings", "s"},
+                     {"methods.fit", "s"},
+                     {"t0", "s"},
+                     {"fit.amplitude.value", u},
+                     {"fit.amplitude.ci95", u},
+                     {"fit.decay_rate.value", "1/s"},
+                     {"fit.decay_rate.ci95", "1/s"},
+                     {"fit.omega_d.value", "rad/s"},
+                     {"fit.omega_d.ci95", "rad/s"},
+                     {"fit.phase.value", "rad"},
+                     {"fit.phase.ci95", "rad"},
+                     {"fit.offset.value", u},
+                     {"fit.offset.ci95", u},
+                     {"fit.damped_period.value", "s"},
+                     {"fit.damped_period.ci95", "s"},
+                     {"fit.damping_ratio.value", "1"},
+                     {"fit.damping_ratio.ci95", "1"},
+                     {"fit.natural_period.value", "s"},
+                     {"fit.natural_period.ci95", "s"},
+                     {"rms_residual", u},
+                     {"mass", "kg"},
+                     {"added_mass", "kg"},
+                     {"critical_damping", "kg/s"},
+                     {"damping_coefficient", "kg/s"},
+                     {"stiffness", "N/m"},
+                     {"draft", "m"},
+                     {"release", "m"}});
     return;
   }
   print_warnings(warnings);

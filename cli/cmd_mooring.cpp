@@ -186,7 +186,24 @@ void run_mooring(const MooringOptions& o) {
       {"notes", mc.notes},
       {"warnings", warnings}};
   if (o.json) {
-    print_json(doc);
+    print_json(doc, {{"t_max", "s"},
+                     {"body", "1"},
+                     {"dt_out", "s"},
+                     {"dt_m", "s"},
+                     {"stability_limit", "s"},
+                     {"time", "s"},
+                     {"ea", "N"},
+                     {"length", "m"},
+                     {"segments", "1"},
+                     {"ba", "N s"},
+                     {"omega_axial", "rad/s"},
+                     {"zeta_axial", "1"},
+                     {"relaxed_fairlead_tension", "N"},
+                     {"fairlead_tension_max", "N"},
+                     {"fairlead_tension_max_time", "s"},
+                     {"anchor_tension_max", "N"},
+                     {"anchor_tension_max_time", "s"},
+                     {"samples", "1"}});
     return;
   }
   for (const auto& w : warnings) warn(w);
@@ -229,8 +246,8 @@ void add_mooring(CLI::App& app) {
   sub->add_flag("--json", opts->json, "Print one JSON summary (SI units)");
   sub->footer(
       "Example:\n"
-      "  wavetank mooring cases/nanociem_moored_waveC.xml --motion surge.csv -o out/mooring "
-      "--tmax 5\n");
+      "  wavetank mooring data/buoy3d/nanociem_moored_waveC.xml \\\n"
+      "      --motion data/mooring/moored_waveC_motion.csv -o out/mooring --tmax 5\n");
   sub->callback([opts] { run_mooring(*opts); });
 }
 

@@ -1,6 +1,7 @@
 // `wavetank pipeline`: one campaign file -> theory, SPH, tracking and analysis -> one report
 // (docs/pipeline.md). A shell over wavetank::pipeline: progress per stage on stderr, the
 // summary as JSON with --json, exit 1 when a stage failed (the report says which and why).
+#include <iostream>
 #include <memory>
 #include <string>
 
@@ -52,7 +53,8 @@ void run_pipeline_cmd(const PipelineCmd& o) {
   for (const auto& s : r.stages) failed += s.state == pl::StageState::failed;
   if (o.json) {
     std::ifstream in(r.summary);
-    print_json(nlohmann::json::parse(in));
+    // summary.json is the pipeline's document (docs/pipeline.md): printed as written.
+    std::cout << nlohmann::json::parse(in).dump(2) << "\n";
   }
   fmt::print(stderr, "pipeline: report {}{}\n", r.report.string(),
              failed ? fmt::format(" ({} stage(s) FAILED: see the report)", failed) : "");

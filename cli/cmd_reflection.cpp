@@ -168,7 +168,23 @@ void run_reflection(const ReflectionCmd& o) {
     doc["kr_fit"] = r.kr_fit;
   }
   if (o.json) {
-    print_json(doc);
+    // Heights in the gauges' unit (m for our series and DualSPHysics's).
+    const std::string u = chans.front()->unit.empty() ? "unit of the series" : chans.front()->unit;
+    print_json(doc, {{"kr", "1"},
+                     {"incident_height", u},
+                     {"reflected_height", u},
+                     {"period", "s"},
+                     {"wavelength", "m"},
+                     {"gauges", "m"},
+                     {"frequency", "Hz"},
+                     {"incident_amplitude", u},
+                     {"reflected_amplitude", u},
+                     {"gauge_heights", u},
+                     {"hmax", u},
+                     {"hmin", u},
+                     {"kr_raw", "1"},
+                     {"kr_fit", "1"},
+                     {"validity", "1"}});
     return;
   }
   print_warnings(warnings);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -28,7 +29,7 @@ namespace {
 struct RunCliOptions {
   std::string case_file;
   std::string out;
-  double tmax = -1.0;
+  std::optional<double> tmax;  ///< [s]; absent: the case's TimeMax
   int threads = 2;
   std::string device = "cpu";
   std::string resume;
@@ -51,9 +52,8 @@ void run_run(const RunCliOptions& o) {
     if (sv::cuda_device_count(&why) == 0) throw UsageError("run: --device cuda: " + why);
   }
   if (o.threads < 1) throw UsageError("run: --threads must be >= 1");
-  // -1 is the "not given" value of --tmax; any other value must be a real end time.
-  if (o.tmax != -1.0 && !(o.tmax > 0.0))
-    throw UsageError(fmt::format("run: --tmax must be > 0 s, got {}", o.tmax));
+  if (o.tmax && !(*o.tmax > 0.0 && std::isfinite(*o.tmax)))
+    throw UsageError(fmt::format("run: --tmax must be a time > 0 s, got {}", *o.tmax));
   if (!(o.checkpoint_minutes >= 0.0))
     throw UsageError(
         fmt::format("run: --checkpoint-every must be >= 0 minutes (0: only at the end), got {}",
@@ -66,7 +66,7 @@ void run_run(const RunCliOptions& o) {
   sv::RunOptions ro;
   ro.out = o.resume.empty() ? o.out : o.resume;
   ro.resume = !o.resume.empty();
-  ro.t_max = o.tmax;
+  if (o.tmax) ro.t_max = *o.tmax;  // else the library's default: the case's TimeMax
   ro.threads = o.threads;
   ro.device = sv::parse_device(o.device);
   ro.snapshots = !o.no_snapshots;
@@ -112,7 +112,15 @@ void run_run(const RunCliOptions& o) {
                 {"excluded", r.diagnostics.excluded()},
                 {"dt_min_hits", r.diagnostics.dt_min_hits},
                 {"outputs", r.outputs},
-                {"out", ro.out.string()}});
+                {"out", ro.out.string()}},
+               {{"t_end", "s"},
+                {"steps", "1"},
+                {"wall_seconds", "s"},
+                {"particles", "1"},
+                {"ns_per_particle_step", "ns"},
+                {"excluded", "1"},
+                {"dt_min_hits", "1"},
+                {"outputs", "1"}});
     return;
   }
   fmt::print("run: {} to t = {:.4f} s in {} steps, {:.1f} s wall ({:.0f} ns per particle-step)\n",

@@ -24,7 +24,7 @@ struct SpectrumOptions {
   SeriesInput in;
   std::string method = "welch";
   std::string window_function = "hann";
-  std::size_t segment = 0;
+  std::optional<std::size_t> segment;  ///< [samples]; absent: N/4 (at least 16)
   double overlap = 0.5;
   double fmin = 0.0;
   double fmax = INFINITY;
@@ -35,13 +35,19 @@ struct SpectrumOptions {
 };
 
 void run_spectrum(const SpectrumOptions& o) {
+  // 0 is the library's "N/4"; a length the user gives is taken as written.
+  if (o.segment && *o.segment < 8)
+    throw UsageError(fmt::format("spectrum: --segment must be >= 8 samples, got {}", *o.segment));
+  if (o.segment && o.method == "periodogram")
+    throw UsageError("spectrum: --segment is for --method welch (a periodogram has one segment)");
   const an::TimeSeries ts = load_series(o.file, o.in);
   const an::Channel* ch = nullptr;
   const an::Signal s = signal_of(ts, o.column, parse_window(o.in.window), &ch);
   const std::string unit = unit_or(*ch, "unit");
   const an::Window w = an::parse_window(o.window_function);
-  const an::Spectrum sp =
-      o.method == "periodogram" ? an::periodogram(s, w) : an::welch(s, o.segment, w, o.overlap);
+  const an::Spectrum sp = o.method == "periodogram"
+                              ? an::periodogram(s, w)
+                              : an::welch(s, o.segment.value_or(0), w, o.overlap);
   const an::SpectralParameters p = an::spectral_parameters(sp, o.fmin, o.fmax);
   std::vector<std::string> warnings = sp.warnings;
   nlohmann::json waves = nullptr;
@@ -127,7 +133,26 @@ void run_spectrum(const SpectrumOptions& o) {
                         {"harmonics", harmonics},
                         {"warnings", warnings}};
   if (o.json) {
-    print_json(doc);
+    const std::string u = ch->unit.empty() ? "unit of the series" : ch->unit;
+    print_json(doc, {{"segments", "1"},
+                     {"df", "Hz"},
+                     {"hm0", u},
+                     {"tp", "s"},
+                     {"fp", "Hz"},
+                     {"tm01", "s"},
+                     {"tm02", "s"},
+                     {"m0", u + "^2"},
+                     {"count", "1"},
+                     {"mean_height", u},
+                     {"h13", u},
+                     {"hmax", u},
+                     {"h_rms", u},
+                     {"tz", "s"},
+                     {"t13", "s"},
+                     {"order", "1"},
+                     {"frequency", "Hz"},
+                     {"amplitude", u},
+                     {"phase", "rad"}});
     return;
   }
   print_warnings(warnings);

@@ -102,7 +102,28 @@ void run_sphere(const SphereOptions& o) {
                 {"damped_frequency", f.damped_frequency},
                 {"damped_period", f.damped_period},
                 {"release_model", rj},
-                {"warnings", f.warnings}});
+                {"warnings", f.warnings}},
+               {{"radius", "m"},
+                {"mass", "kg"},
+                {"rho", "kg/m^3"},
+                {"gravity", "m/s^2"},
+                {"draft", "m"},
+                {"submerged_volume", "m^3"},
+                {"waterplane_area", "m^2"},
+                {"stiffness", "N/m"},
+                {"added_mass", "kg"},
+                {"added_mass_low_freq", "kg"},
+                {"added_mass_high_freq", "kg"},
+                {"radiation_damping", "kg/s"},
+                {"damping_ratio", "1"},
+                {"natural_frequency", "rad/s"},
+                {"natural_period", "s"},
+                {"kr", "1"},
+                {"damped_frequency", "rad/s"},
+                {"damped_period", "s"},
+                {"release", "m"},
+                {"t_max", "s"},
+                {"extrema", "1"}});
     return;
   }
   for (const std::string& w : f.warnings) warn(w);

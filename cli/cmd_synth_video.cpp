@@ -1,5 +1,6 @@
 // `wavetank synth-video`: a synthetic flume clip with a known buoy trajectory (tests, set-up
 // checks). The truth CSV is written beside the clip.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,8 @@ struct SynthCli {
   std::string out;
   std::string size = "1280x720";
   std::vector<std::string> occlude, hide;
-  double diameter = 0.0;
+  std::optional<double> diameter;  ///< [m]; absent: the library's (nanoCIEM buoy)
+  std::optional<double> x0, z0;    ///< [px]; absent: the frame's middle
   bool json = false;
 };
 
@@ -39,7 +41,24 @@ void run(SynthCli& c) {
   const auto wh = parse_numbers(c.size.substr(0, x) + "," + c.size.substr(x + 1), 2, "--size");
   c.o.width = static_cast<int>(wh[0]);
   c.o.height = static_cast<int>(wh[1]);
-  if (c.diameter > 0.0) c.o.radius = 0.5 * c.diameter;
+  if (c.diameter) {
+    if (!(*c.diameter > 0.0))
+      throw UsageError(fmt::format("--diameter must be > 0 m, got {}", *c.diameter));
+    c.o.radius = 0.5 * *c.diameter;
+  }
+  // The library reads 0 as "the middle"; a given centre must lie inside the frame.
+  if (c.x0) {
+    if (!(*c.x0 > 0.0 && *c.x0 < c.o.width))
+      throw UsageError(
+          fmt::format("--x0 must lie inside the frame, 0 < x0 < {} px, got {}", c.o.width, *c.x0));
+    c.o.x0 = *c.x0;
+  }
+  if (c.z0) {
+    if (!(*c.z0 > 0.0 && *c.z0 < c.o.height))
+      throw UsageError(
+          fmt::format("--z0 must lie inside the frame, 0 < z0 < {} px, got {}", c.o.height, *c.z0));
+    c.o.z0 = *c.z0;
+  }
   for (const auto& s : c.occlude) c.o.occlusions.push_back(interval(s, "--occlude"));
   for (const auto& s : c.hide) c.o.out_of_view.push_back(interval(s, "--hide"));
   const auto truth = tracking::truth_path_for(c.out);
@@ -61,7 +80,13 @@ void run(SynthCli& c) {
                 {"height", c.o.height},
                 {"fps", c.o.fps},
                 {"scale_px_per_m", c.o.scale},
-                {"radius_px", c.o.scale * c.o.radius}});
+                {"radius_px", c.o.scale * c.o.radius}},
+               {{"frames", "1"},
+                {"width", "px"},
+                {"height", "px"},
+                {"fps", "1/s"},
+                {"scale_px_per_m", "px/m"},
+                {"radius_px", "px"}});
     return;
   }
   fmt::print("wrote {} ({} frames, {}x{} at {} fps, R = {:.2f} px) and {}\n", c.out, total,
@@ -86,8 +111,8 @@ void add_synth_video(CLI::App& app) {
   sub->add_option("--scale", o.scale, "Image scale in the buoy's plane [px/m]")
       ->capture_default_str();
   sub->add_option("--diameter", c->diameter, "Buoy diameter [m] (default 0.06159, nanoCIEM)");
-  sub->add_option("--x0", o.x0, "Rest centre column [px] (default: middle)");
-  sub->add_option("--z0", o.z0, "Rest centre row [px] (default: middle)");
+  sub->add_option("--x0", c->x0, "Rest centre column [px] (default: middle)");
+  sub->add_option("--z0", c->z0, "Rest centre row [px] (default: middle)");
   sub->add_option("--still", o.still, "Still water before the motion [s]")->capture_default_str();
   sub->add_option("--period", o.period, "Wave period T [s]")->capture_default_str();
   sub->add_option("--heave", o.heave_amplitude, "Heave amplitude [m]")->capture_default_str();

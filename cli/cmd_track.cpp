@@ -89,6 +89,30 @@ tk::TrackOptions to_options(const Job& j) {
   return o;
 }
 
+// The unit of every number of a track summary (docs/json.md).
+const nlohmann::json& track_units() {
+  static const nlohmann::json u = {{"frames", "1"},
+                                   {"tracked", "1"},
+                                   {"lost", "1"},
+                                   {"reacquisitions", "1"},
+                                   {"width", "px"},
+                                   {"height", "px"},
+                                   {"nominal_fps", "1/s"},
+                                   {"fps", "1/s"},
+                                   {"median_dt", "s"},
+                                   {"repaired_timestamps", "1"},
+                                   {"metres_per_px", "m/px"},
+                                   {"rest_x", "m"},
+                                   {"rest_z", "m"},
+                                   {"seconds", "s"},
+                                   {"processing_fps", "1/s"},
+                                   {"diameter_scale", "m/px"},
+                                   {"diameter_scale_spread", "1"},
+                                   {"surge_range", "m"},
+                                   {"heave_range", "m"}};
+  return u;
+}
+
 nlohmann::json summary(const Job& j, const tk::TrackResult& r) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
   nlohmann::json d = {{"video", j.video},
@@ -271,7 +295,7 @@ void run_batch(const std::string& file, const Job& defaults, bool json, bool qui
     if (!json) print_summary(d);
     all.push_back(d);
   }
-  if (json) print_json(all);
+  if (json) print_json({{"videos", all}}, track_units());
 }
 #endif
 }  // namespace
@@ -324,7 +348,8 @@ void add_track(CLI::App& app) {
                     {"width", d["width"]},
                     {"height", d["height"]},
                     {"seconds", d["seconds"]},
-                    {"fps", d["processing_fps"]}});
+                    {"fps", d["processing_fps"]}},
+                   track_units());
       else
         fmt::print("{}: {}x{}, {} frames in {:.3f} s: {:.1f} fps\n", j->video,
                    d["width"].get<int>(), d["height"].get<int>(), d["frames"].get<long>(),
@@ -332,7 +357,7 @@ void add_track(CLI::App& app) {
       return;
     }
     if (*json)
-      print_json(d);
+      print_json(d, track_units());
     else
       print_summary(d);
   });

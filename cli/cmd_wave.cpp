@@ -1,6 +1,6 @@
 // `wavetank wave`: the wave a paddle makes. Linear dispersion, Biesel transfer, Madsen (1971)
-// second-order piston motion, Stokes 2nd-order surface and kinematics, regime checks; a
-// time series of all of them with --series.
+// second-order piston motion, the surface and kinematics of the chosen theory (Airy, Stokes 2nd
+// order or Fenton's stream function), regime checks; a time series of all of them with --series.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -11,11 +11,13 @@
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "wavetank/wavetheory/airy.hpp"
 #include "wavetank/wavetheory/biesel.hpp"
 #include "wavetank/wavetheory/dispersion.hpp"
 #include "wavetank/wavetheory/madsen.hpp"
 #include "wavetank/wavetheory/regime.hpp"
 #include "wavetank/wavetheory/stokes2.hpp"
+#include "wavetank/wavetheory/stream_function.hpp"
 
 namespace wavetank::cli {
 
@@ -35,8 +37,67 @@ struct WaveOptions {
   std::optional<double> duration;
   std::optional<double> dt;
   double ramp = 0.0;
+  std::string theory = "stokes2";
   bool json = false;
 };
+
+// The theory that gives eta, u and w at a point: the one the user chose (or the regime's).
+struct Theory {
+  std::string name;  ///< airy | stokes2 | stream
+  std::optional<wt::Airy> airy;
+  std::optional<wt::Stokes2> stokes2;
+  std::optional<wt::StreamFunctionWave> stream;
+  double period = 0.0;  ///< [s]
+
+  double eta(double x, double t) const {
+    return airy ? airy->eta(x, t) : stokes2 ? stokes2->eta(x, t) : stream->eta(x, t);
+  }
+  double u(double x, double z, double t) const {
+    return airy ? airy->u(x, z, t) : stokes2 ? stokes2->u(x, z, t) : stream->u(x, z, t);
+  }
+  double w(double x, double z, double t) const {
+    return airy ? airy->w(x, z, t) : stokes2 ? stokes2->w(x, z, t) : stream->w(x, z, t);
+  }
+  double crest() const {
+    return airy ? 0.5 * airy->height : stokes2 ? stokes2->crest() : stream->crest;
+  }
+  double trough() const {
+    return airy ? -0.5 * airy->height : stokes2 ? stokes2->trough() : stream->trough;
+  }
+};
+
+// --theory auto: the regime's recommendation where we have it; the stream function for every
+// nonlinear one beyond Stokes 2 (Stokes 3-5 and cnoidal included: Fenton 1990, "Nonlinear wave
+// theories", recommends the Fourier method over both, valid up to near the highest wave).
+std::string theory_for_regime(const std::string& recommended) {
+  if (recommended == "linear") return "airy";
+  if (recommended == "stokes2") return "stokes2";
+  return "stream";
+}
+
+Theory make_theory(const std::string& name, double height, double period, double depth) {
+  Theory th;
+  th.name = name;
+  th.period = period;
+  if (name == "airy") {
+    th.airy = wt::make_airy(height, period, depth);
+  } else if (name == "stokes2") {
+    th.stokes2 = wt::make_stokes2(height, period, depth);
+  } else {
+    // A closed flume carries no net mass flux: Stokes's second definition of the celerity with
+    // a zero depth-mean mass-transport velocity (Fenton 1988, eq. 6), not a zero Eulerian
+    // current (that holds only where a return flow is allowed to leave the flume).
+    wt::StreamFunctionOptions so;
+    so.criterion = wt::CurrentCriterion::mass_transport;
+    so.current = 0.0;
+    try {
+      th.stream = wt::solve_stream_function(height, period, depth, so);
+    } catch (const std::domain_error& e) {
+      throw UsageError(std::string("--theory stream: ") + e.what());
+    }
+  }
+  return th;
+}
 
 struct Extremes {
   double u_max, u_min, w_max;
@@ -44,9 +105,9 @@ struct Extremes {
 
 // u and w are sums of cos/sin of theta and 2 theta: sample one period densely, then refine
 // each extreme by golden-section on the bracketing interval.
-Extremes kinematic_extremes(const wt::Stokes2& s, double x, double z) {
+Extremes kinematic_extremes(const Theory& s, double x, double z) {
   const int n = 3600;
-  const double T = s.wave.period;
+  const double T = s.period;
   auto refine = [&](auto f, double t0) {
     double a = t0 - T / n, b = t0 + T / n;
     const double r = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -99,15 +160,22 @@ void check_inputs(const WaveOptions& o) {
   }
 }
 
-void write_series(const WaveOptions& o, const wt::Stokes2& s2, const wt::MadsenPiston& m, double x,
-                  double z) {
+// The paddle's ramp reaches a point x [m] from the paddle as the envelope of a slowly
+// modulated wave train travels, at the group velocity c_g (Mei 1989, "The applied dynamics of
+// ocean surface waves", sec. 2.5): eta, u and w at x carry the paddle's ramp factor delayed by
+// x / c_g, so the surface there is still until the front arrives and full after the ramp.
+void write_series(const WaveOptions& o, const Theory& th, const wt::MadsenPiston& m,
+                  double group_celerity, double x, double z) {
   auto out = open_csv(o.series);
   out << "t [s],paddle [m],eta [m],u [m/s],w [m/s]\n";
   const auto n = static_cast<long>(std::floor(*o.duration / *o.dt + 1e-9));
+  const double delay = std::max(x, 0.0) / group_celerity;
   for (long i = 0; i <= n; ++i) {
     const double t = static_cast<double>(i) * *o.dt;
-    out << t << ',' << wt::madsen_displacement(m, t) << ',' << s2.eta(x, t) << ',' << s2.u(x, z, t)
-        << ',' << s2.w(x, z, t) << '\n';
+    const double r = o.ramp > 0.0 ? wt::madsen_ramp(m, t - delay) : 1.0;
+    // + 0.0: a still surface is written 0, not -0.
+    out << t << ',' << wt::madsen_displacement(m, t) << ',' << r * th.eta(x, t) + 0.0 << ','
+        << r * th.u(x, z, t) + 0.0 << ',' << r * th.w(x, z, t) + 0.0 << '\n';
   }
   if (!out.flush()) throw std::runtime_error("write failed: " + o.series);
 }
@@ -132,6 +200,9 @@ void run_wave(const WaveOptions& o) {
                     height, o.depth, o.period, regime.breaking_limit_height,
                     regime.mccowan_limit_height, regime.miche_limit_height));
   const wt::Stokes2 s2 = wt::make_stokes2(height, o.period, o.depth);
+  const Theory th =
+      make_theory(o.theory == "auto" ? theory_for_regime(regime.recommended_theory) : o.theory,
+                  height, o.period, o.depth);
   const wt::MadsenPiston m =
       wt::madsen_from_height(height, o.period, o.depth, 0.0, o.ramp, order == 2);
 
@@ -164,7 +235,22 @@ void run_wave(const WaveOptions& o) {
                         {"stokes2_trough", s2.trough()},
                         {"stokes2_second_harmonic", s2.second_amp},
                         {"stokes_drift_surface", s2.stokes_drift(0.0)},
-                        {"return_current", s2.return_current()}};
+                        {"return_current", s2.return_current()},
+                        {"theory", th.name},
+                        {"theory_option", o.theory},
+                        {"crest", th.crest()},
+                        {"trough", th.trough()}};
+  if (th.stream) {
+    const auto& sf = *th.stream;
+    doc["stream_function"] = {{"criterion", "mass_transport"},
+                              {"mass_transport_velocity", sf.mass_transport_velocity},
+                              {"eulerian_current", sf.eulerian_current},
+                              {"wavelength", sf.wavelength},
+                              {"celerity", sf.celerity},
+                              {"modes", sf.modes},
+                              {"residual", sf.residual}};
+    warnings.insert(warnings.end(), sf.warnings.begin(), sf.warnings.end());
+  }
   if (paddle == wt::Paddle::piston) {
     doc["madsen_second_order_amplitude"] = order == 2 ? m.second_amp : 0.0;
     doc["madsen_parameter"] = m.validity;
@@ -182,22 +268,54 @@ void run_wave(const WaveOptions& o) {
     z = xz[1];
     if (z < -o.depth)
       throw UsageError(fmt::format("--at: z = {} m is below the bed (z = -{} m)", z, o.depth));
-    if (z > s2.trough())
+    if (z > th.trough())
       warnings.push_back(fmt::format(
-          "--at: z = {} m is above the Stokes trough ({:.4f} m): the point is dry for part of the "
+          "--at: z = {} m is above the {} trough ({:.4f} m): the point is dry for part of the "
           "period and the kinematics there are extrapolated",
-          z, s2.trough()));
-    ext = kinematic_extremes(s2, x, z);
+          z, th.name, th.trough()));
+    ext = kinematic_extremes(th, x, z);
     doc["at"] = {{"x", x}, {"z", z}};
     doc["u_max"] = ext->u_max;
     doc["u_min"] = ext->u_min;
     doc["w_max"] = ext->w_max;
   }
   doc["warnings"] = warnings;
-  if (!o.series.empty()) write_series(o, s2, m, x, z);
+  if (!o.series.empty()) write_series(o, th, m, lw.group_celerity, x, z);
 
   if (o.json) {
-    print_json(doc);
+    print_json(doc, {{"period", "s"},
+                     {"depth", "m"},
+                     {"order", "1"},
+                     {"k", "rad/m"},
+                     {"wavelength", "m"},
+                     {"kd", "1"},
+                     {"celerity", "m/s"},
+                     {"group_celerity", "m/s"},
+                     {"height", "m"},
+                     {"stroke", "m"},
+                     {"biesel_ratio", "1"},
+                     {"ursell", "1"},
+                     {"relative_depth", "1"},
+                     {"miche_limit_height", "m"},
+                     {"mccowan_limit_height", "m"},
+                     {"stokes2_crest", "m"},
+                     {"stokes2_trough", "m"},
+                     {"stokes2_second_harmonic", "m"},
+                     {"stokes_drift_surface", "m/s"},
+                     {"return_current", "m/s"},
+                     {"crest", "m"},
+                     {"trough", "m"},
+                     {"mass_transport_velocity", "m/s"},
+                     {"eulerian_current", "m/s"},
+                     {"modes", "1"},
+                     {"residual", "1"},
+                     {"madsen_second_order_amplitude", "m"},
+                     {"madsen_parameter", "1"},
+                     {"x", "m"},
+                     {"z", "m"},
+                     {"u_max", "m/s"},
+                     {"u_min", "m/s"},
+                     {"w_max", "m/s"}});
     return;
   }
   for (const auto& w : warnings) warn(w);
@@ -220,6 +338,8 @@ void run_wave(const WaveOptions& o) {
                order == 2 ? m.second_amp : 0.0, m.validity, wt::kMadsenLimit);
   fmt::print("  Stokes drift (surface){:10.5f} m/s, return current {:.5f} m/s\n",
              s2.stokes_drift(0.0), s2.return_current());
+  fmt::print("  theory at the point    {:>10}   (crest {:.5f} m, trough {:.5f} m{})\n", th.name,
+             th.crest(), th.trough(), o.theory == "auto" ? ", --theory auto" : "");
   if (ext)
     fmt::print("  at x = {} m, z = {} m: u in [{:.5f}, {:.5f}] m/s, w_max {:.5f} m/s\n", x, z,
                ext->u_min, ext->u_max, ext->w_max);
@@ -230,7 +350,9 @@ void run_wave(const WaveOptions& o) {
 void add_wave(CLI::App& app) {
   auto opts = std::make_shared<WaveOptions>();
   CLI::App* sub = app.add_subcommand(
-      "wave", "Wave theory for a paddle-generated wave: L, H or S0, regime, Stokes 2, Madsen");
+      "wave",
+      "Wave theory for a paddle-generated wave: L, H or S0, regime, Airy / Stokes 2 / stream "
+      "function, Madsen");
   sub->add_option("--depth", opts->depth, "Still-water depth d [m]")->required();
   sub->add_option("--period", opts->period, "Wave period T [s]")->required();
   auto* h = sub->add_option("--height", opts->height, "Wave height H [m]");
@@ -244,7 +366,14 @@ void add_wave(CLI::App& app) {
       ->check(CLI::IsMember({1, 2}));
   sub->add_option("--max-stroke", opts->max_stroke,
                   "The machine's stroke limit [m]: refuse beyond");
-  sub->add_option("--ramp", opts->ramp, "Ramp of the paddle motion in --series [periods]");
+  sub->add_option("--ramp", opts->ramp,
+                  "Linear ramp of the --series over N periods [periods]: the paddle from t = 0, "
+                  "eta, u, w at X from the arrival of the front, t = X / c_g");
+  sub->add_option("--theory", opts->theory,
+                  "Theory of eta, u, w in --at and --series: airy, stokes2 (default), stream "
+                  "(Fenton's stream function, zero mass transport: a closed flume) or auto (the "
+                  "regime's recommended theory)")
+      ->check(CLI::IsMember({"airy", "stokes2", "stream", "auto"}));
   sub->add_option("--at", opts->at,
                   "X,Z: point for u_max, u_min, w_max (z up from still water) [m]");
   sub->add_option("--series", opts->series, "Write a CSV time series to this file");
@@ -256,7 +385,9 @@ void add_wave(CLI::App& app) {
       "  wavetank wave --depth 0.13 --period 0.9 --stroke 0.03        # nanoCIEM wave C\n"
       "  wavetank wave --depth 0.13 --period 0.7 --stroke 0.035 --json --at 1.035,-0.05\n"
       "  wavetank wave --depth 0.13 --period 0.9 --height 0.0267 --at 1.035,-0.05 \\\n"
-      "      --series waveC.csv --duration 12 --dt 0.01 --ramp 1\n");
+      "      --series waveC.csv --duration 12 --dt 0.01 --ramp 1\n"
+      "  wavetank wave --depth 0.13 --period 0.7 --height 0.0422 --at 1.035,-0.05 --theory auto "
+      "--json\n");
   sub->callback([opts] { run_wave(*opts); });
 }
 

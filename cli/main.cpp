@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "parse_errors.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -35,17 +36,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // `wavetank flibble`: CLI11 would say only "A subcommand is required"; name the word.
-    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
-      std::string names;
-      for (const CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
-        names += (names.empty() ? "" : ", ") + s->get_name();
-      fmt::print(stderr, "wavetank: error: unknown subcommand '{}'; expected one of: {}\n", argv[1],
-                 names);
-      return 2;
-    }
-    // CLI11 prints the message (or the help); any real parse error is a usage error: exit 2.
-    return app.exit(e) == 0 ? 0 : 2;
+    return wavetank::cli::report_parse_error(app, e);
   } catch (const wavetank::cli::UsageError& e) {
     fmt::print(stderr, "wavetank: error: {}\n", e.what());
     return 2;

@@ -8,7 +8,31 @@
 
 namespace wavetank::cli {
 
-void print_json(const nlohmann::json& doc) { std::cout << doc.dump(2) << "\n"; }
+namespace {
+void null_non_finite(nlohmann::json& j, const std::string& key, std::vector<std::string>& notes) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    notes.push_back(fmt::format("{} was {}, written as null", key.empty() ? "a value" : key,
+                                std::isnan(j.get<double>()) ? "NaN" : "infinite"));
+    j = nullptr;
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) null_non_finite(it.value(), it.key(), notes);
+  } else if (j.is_array()) {
+    for (auto& v : j) null_non_finite(v, key, notes);
+  }
+}
+}  // namespace
+
+void print_json(nlohmann::json doc, const nlohmann::json& units) {
+  std::vector<std::string> notes;
+  null_non_finite(doc, "", notes);
+  doc["schema_version"] = kJsonSchemaVersion;
+  doc["units"] = units;
+  if (!notes.empty()) {
+    if (!doc.contains("notes") || !doc["notes"].is_array()) doc["notes"] = nlohmann::json::array();
+    for (const auto& n : notes) doc["notes"].push_back(n);
+  }
+  std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+}
 
 void warn(const std::string& msg) { fmt::print(stderr, "wavetank: warning: {}\n", msg); }
 

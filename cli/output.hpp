@@ -21,8 +21,15 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Prints a JSON document on stdout (indented, one trailing newline).
-void print_json(const nlohmann::json& doc);
+/// The "schema_version" of every `--json` document (docs/json.md): raised when a key changes
+/// meaning or goes away; new keys do not raise it.
+inline constexpr int kJsonSchemaVersion = 1;
+
+/// Prints a JSON document on stdout (indented, one trailing newline) with "schema_version"
+/// and "units": the SI unit of every numeric key, by key name at any depth ("1" for a
+/// dimensionless number or a count; docs/json.md). A NaN or infinite number becomes null, with
+/// a line in "notes" naming its key (JSON has no such numbers).
+void print_json(nlohmann::json doc, const nlohmann::json& units);
 
 /// Prints "wavetank: warning: MSG" on stderr.
 void warn(const std::string& msg);

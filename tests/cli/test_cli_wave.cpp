@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "run_cli.hpp"
 
@@ -130,4 +134,87 @@ TEST(CliWave, HelpShowsExamples) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("Example"), std::string::npos);
   EXPECT_NE(r.out.find("wavetank wave --depth"), std::string::npos);
+}
+
+namespace {
+struct Row {
+  double t, paddle, eta, u, w;
+};
+std::vector<Row> read_series(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<Row> rows;
+  Row r{};
+  while (std::getline(in, line))
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &r.t, &r.paddle, &r.eta, &r.u, &r.w) == 5)
+      rows.push_back(r);
+  return rows;
+}
+}  // namespace
+
+// A ramped paddle: every column ramps, the point's from the arrival of the front at the group
+// velocity (x / c_g), the paddle's from t = 0; after the ramp all equal the unramped series.
+TEST(CliWave, RampAppliesToEveryColumnFromTheFrontsArrival) {
+  const std::string base =
+      "wave --depth 0.13 --period 0.9 --height 0.0267 --at 1.035,-0.05 "
+      "--duration 6 --dt 0.01 --series ";
+  const std::string a = ::testing::TempDir() + "ramped.csv", b = ::testing::TempDir() + "full.csv";
+  ASSERT_EQ(run_cli(base + a + " --ramp 1").exit_code, 0);
+  ASSERT_EQ(run_cli(base + b).exit_code, 0);
+  const auto j = wave_json("--depth 0.13 --period 0.9 --height 0.0267");
+  const double arrival = 1.035 / j["group_celerity"].get<double>();  // [s]
+  const auto ramped = read_series(a), full = read_series(b);
+  ASSERT_EQ(ramped.size(), full.size());
+  ASSERT_EQ(ramped.size(), 601u);
+  for (std::size_t i = 0; i < ramped.size(); ++i) {
+    const Row &r = ramped[i], &f = full[i];
+    const double paddle_ramp = std::min(1.0, r.t / 0.9);
+    EXPECT_NEAR(r.paddle, paddle_ramp * f.paddle, 1e-9) << r.t;
+    const double ramp = std::clamp((r.t - arrival) / 0.9, 0.0, 1.0);
+    EXPECT_NEAR(r.eta, ramp * f.eta, 1e-9) << r.t;
+    EXPECT_NEAR(r.u, ramp * f.u, 1e-9) << r.t;
+    EXPECT_NEAR(r.w, ramp * f.w, 1e-9) << r.t;
+  }
+  EXPECT_DOUBLE_EQ(ramped.front().eta, 0.0);  // still water at t = 0, not full amplitude
+}
+
+// The stream function (Fenton 1988) of a low wave approaches Stokes 2nd order: crest and
+// trough within 1 % of H, the orbital velocity's range within 1 %; its closed-flume mean current
+// (zero mass transport) is the return current -g H^2 / (8 c d) of the wave's mass flux.
+TEST(CliWave, StreamFunctionOfALowWaveApproachesStokes2) {
+  const std::string args = "--depth 0.13 --period 0.9 --height 0.002 --at 1.0,-0.05";
+  const auto s2 = wave_json(args + " --theory stokes2");
+  const auto sf = wave_json(args + " --theory stream");
+  EXPECT_EQ(s2["theory"], "stokes2");
+  EXPECT_EQ(sf["theory"], "stream");
+  const double H = 0.002;
+  EXPECT_NEAR(sf["crest"].get<double>(), s2["crest"].get<double>(), 0.01 * H);
+  EXPECT_NEAR(sf["trough"].get<double>(), s2["trough"].get<double>(), 0.01 * H);
+  const double range_s2 = s2["u_max"].get<double>() - s2["u_min"].get<double>();
+  const double range_sf = sf["u_max"].get<double>() - sf["u_min"].get<double>();
+  EXPECT_NEAR(range_sf, range_s2, 0.01 * range_s2);
+  // (u_max + u_min) / 2 is the second harmonic plus the mean current; the harmonics agree, so
+  // the difference is the stream function's mean current.
+  const double mean_sf = 0.5 * (sf["u_max"].get<double>() + sf["u_min"].get<double>());
+  const double mean_s2 = 0.5 * (s2["u_max"].get<double>() + s2["u_min"].get<double>());
+  const double c = s2["celerity"].get<double>();
+  const double return_current = -9.81 * H * H / (8.0 * c * 0.13);  // [m/s]
+  EXPECT_NEAR(mean_sf - mean_s2, return_current, 0.05 * std::abs(return_current));
+  EXPECT_EQ(sf["stream_function"]["criterion"], "mass_transport");
+  EXPECT_NEAR(sf["stream_function"]["mass_transport_velocity"].get<double>(), 0.0, 1e-9);
+}
+
+// Airy's surface is symmetric (crest = H/2); --theory auto picks the regime's recommendation.
+TEST(CliWave, TheoryAiryAndAuto) {
+  const auto airy = wave_json("--depth 0.13 --period 0.9 --height 0.0267 --theory airy");
+  EXPECT_NEAR(airy["crest"].get<double>(), 0.0267 / 2, 1e-12);
+  EXPECT_NEAR(airy["trough"].get<double>(), -0.0267 / 2, 1e-12);
+  const auto a = wave_json("--depth 0.13 --period 0.9 --height 0.0267 --theory auto");
+  EXPECT_EQ(a["theory_option"], "auto");
+  const std::string rec = a["recommended_theory"];
+  const std::string expect = rec == "linear" ? "airy" : rec == "stokes2" ? "stokes2" : "stream";
+  EXPECT_EQ(a["theory"], expect);
+  // Without --theory: Stokes 2nd order, as before the option existed.
+  EXPECT_EQ(wave_json("--depth 0.13 --period 0.9 --height 0.0267")["theory"], "stokes2");
 }

@@ -1,0 +1,113 @@
+// Every `--json` output of `wavetank` follows docs/json.md: a "schema_version", a "units"
+// object giving the unit of every numeric key (by key name, "1" for a dimensionless number or
+// a count), keys that are identifiers (no spaces or prose), and no NaN (JSON has none: null).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "run_cli.hpp"
+
+using wavetank::test::run_cli;
+
+namespace {
+
+const std::string kData = std::string(WAVETANK_SOURCE_DIR) + "/data/";
+
+// Walks `j`: every key must be an identifier; every number must have a unit, under its dotted
+// path (objects' keys; arrays are transparent) or, failing that, its key (docs/json.md).
+void check_keys(const nlohmann::json& j, const std::string& path, const std::string& key,
+                const nlohmann::json& units, std::set<std::string>& bad_keys,
+                std::set<std::string>& no_unit) {
+  static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!std::regex_match(it.key(), ident)) bad_keys.insert(it.key());
+      if (path.empty() && it.key() == "units") continue;
+      check_keys(it.value(), path.empty() ? it.key() : path + "." + it.key(), it.key(), units,
+                 bad_keys, no_unit);
+    }
+  } else if (j.is_array()) {
+    for (const auto& v : j) check_keys(v, path, key, units, bad_keys, no_unit);
+  } else if (j.is_number() && path != "schema_version") {
+    const bool by_path = units.contains(path) && units[path].is_string();
+    const bool by_key = units.contains(key) && units[key].is_string();
+    if (!by_path && !by_key) no_unit.insert(path);
+  }
+}
+
+void expect_schema(const std::string& args) {
+  const auto r = run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+  nlohmann::json j;
+  ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << args << "\n" << r.out;
+  ASSERT_TRUE(j.is_object()) << args;
+  ASSERT_TRUE(j.contains("schema_version")) << args;
+  EXPECT_EQ(j["schema_version"].get<int>(), 1) << args;
+  ASSERT_TRUE(j.contains("units") && j["units"].is_object()) << args;
+  for (auto it = j["units"].begin(); it != j["units"].end(); ++it)
+    EXPECT_TRUE(it.value().is_string()) << args << ": units." << it.key();
+  std::set<std::string> bad_keys, no_unit;
+  check_keys(j, "", "", j["units"], bad_keys, no_unit);
+  for (const auto& k : bad_keys) ADD_FAILURE() << args << ": key '" << k << "' is no identifier";
+  for (const auto& k : no_unit) ADD_FAILURE() << args << ": number '" << k << "' has no unit";
+}
+
+std::string temp(const std::string& name) {
+  const auto d = std::filesystem::path(::testing::TempDir()) / "wavetank-json";
+  std::filesystem::create_directories(d);
+  return (d / name).string();
+}
+
+}  // namespace
+
+TEST(CliJson, Wave) {
+  expect_schema("wave --depth 0.13 --period 0.9 --stroke 0.03 --at 1.035,-0.05 --json");
+  expect_schema(
+      "wave --depth 0.13 --period 0.7 --stroke 0.035 --at 1.035,-0.05 --theory stream "
+      "--json");
+}
+
+TEST(CliJson, Sphere) {
+  expect_schema("sphere --radius 0.030795 --mass 0.06078 --json");
+  expect_schema("sphere --radius 0.030795 --mass 0.06078 --release 0.02 --json");
+}
+
+TEST(CliJson, CaseRunAndBench) {
+  const std::string flume = kData + "flume2d/flume2d_waveC_dp0.01.xml";
+  expect_schema("case " + flume + " --json");
+  expect_schema("run " + flume + " -o " + temp("run") + " --tmax 0.01 --no-snapshots --json");
+  expect_schema("bench --case " + flume + " --steps 2 --warmup 0 --json");
+}
+
+TEST(CliJson, Analysis) {
+  const std::string g = kData + "flume2d/recorded/waveC_dp0.005/gauges.csv";
+  expect_schema("spectrum " + g + " --column 1 --period 0.9 --json");
+  expect_schema("reflection " + g +
+                " --columns 3,5,7 --gauges 0.5,0.6,0.7 --depth 0.13 --period 0.9 --window 4,12 "
+                "--json");
+  const std::string d = kData + "decay/recorded/decay_ci/bodies.csv";
+  expect_schema("decay " + d +
+                " --column 'z(mk50) [m]' --sphere-radius 0.030795 --mass 0.06078 --json");
+  expect_schema("compare " + g + ":1 " + g + ":3 --period 0.9 --window 4,12 --json");
+}
+
+TEST(CliJson, Mooring) {
+  expect_schema("mooring " + kData + "nanociem/nanociem_moored_waveC.xml --motion " + kData +
+                "mooring/moored_waveC_motion.csv -o " + temp("moor") + " --tmax 0.2 --json");
+}
+
+#ifdef WAVETANK_HAVE_TRACKING
+TEST(CliJson, TrackingCommands) {
+  const std::string clip = temp("clip.mp4");
+  expect_schema("synth-video -o " + clip + " --duration 0.4 --json");
+  expect_schema("track " + kData +
+                "tracking/nanociem_waveC_synthetic.mp4 --diameter 0.06159 --rest 0,0.9 "
+                "--max-frames 40 -o " +
+                temp("traj.csv") + " --json");
+  expect_schema("calibrate -o " + temp("cal.toml") + " --two-points 0,0,100,0 --length 0.1 --json");
+}
+#endif
