@@ -16,6 +16,7 @@ option(WAVETANK_REQUIRE_CUDA "Fail the configure step when no CUDA compiler is f
 option(WAVETANK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(WAVETANK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WAVETANK_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(WAVETANK_PTXAS_VERBOSE "Print ptxas's register and spill report of every CUDA kernel" OFF)
 option(WAVETANK_NATIVE "Compile the CPU pair pass for this machine's vector unit (-march=native)" ON)
 option(WAVETANK_UNIT_TESTS_ONLY "Build only the libraries and unit tests (sanitizer build)" OFF)
 

@@ -11,8 +11,10 @@ cd "$(dirname "$0")/.."
 out=${1:-out/nanociem}
 profile=${2:-quick}
 
-scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Only what the main job needs (no test or developer tools: scripts/test.sh installs those).
+scripts/install-deps.sh --run
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DWAVETANK_BUILD_TESTS=OFF \
+      -DWAVETANK_BUILD_BENCH=OFF >/dev/null
 cmake --build build -j "$(nproc)" --target wavetank
 
 # A rerun skips the stages whose inputs are unchanged (the SPH run, the tracking).

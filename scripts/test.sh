@@ -16,10 +16,12 @@ jobs=${WAVETANK_JOBS:-$(nproc)}
 # core instead; results do not depend on it (the sums are thread-count independent).
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 
-scripts/install-deps.sh
+scripts/install-deps.sh --test
 
 echo "== build (Release) =="
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Tests and benchmarks on (a build/ configured by scripts/quickstart.sh has them off).
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DWAVETANK_BUILD_TESTS=ON \
+      -DWAVETANK_BUILD_BENCH=ON >/dev/null
 cmake --build build -j "$jobs"
 
 echo "== format check =="

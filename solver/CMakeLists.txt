@@ -51,7 +51,11 @@ if(TARGET wavetank_solver AND NOT WAVETANK_SOLVER_SOURCES STREQUAL "")
     target_link_libraries(wavetank_solver PRIVATE CUDA::cudart)
     target_compile_definitions(wavetank_solver PUBLIC WAVETANK_HAVE_CUDA=1)
     target_compile_options(wavetank_solver PRIVATE
-      $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo -Xptxas=-v>)
+      $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo>)
+    # ptxas's per-kernel register and spill lines: for tuning kernels, not for every build's log.
+    if(WAVETANK_PTXAS_VERBOSE)
+      target_compile_options(wavetank_solver PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-Xptxas=-v>)
+    endif()
     # The fast-math twin of the interaction kernel (CudaOptions::fast_math).
     set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cuda/interaction_fast.cu
                                 PROPERTIES COMPILE_OPTIONS "--use_fast_math")
