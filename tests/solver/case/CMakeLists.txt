@@ -1,9 +1,10 @@
 # Case reader tests: expressions, GenCase placement against GenCase outputs and hand-computed
-# lattice counts, every supported element, every unsupported or malformed input, the .vtu writer.
+# lattice counts, every supported element, every unsupported or malformed input, the .vtu writer,
+# the run's .pvd collection and run_status.json.
 wavetank_test(test_solver_case unit
   test_expression.cpp test_case_geometry.cpp test_case_elements.cpp test_case_errors.cpp
-  test_case_seed.cpp test_flume2d_data.cpp test_vtu_writer.cpp
-  LIBS wavetank::solver pugixml::pugixml)
+  test_case_seed.cpp test_flume2d_data.cpp test_vtu_writer.cpp test_run_output_files.cpp
+  LIBS wavetank::solver pugixml::pugixml nlohmann_json::nlohmann_json)
 
 # The reader's <parameter> table (solver/case/parameter_table.hpp, private to the solver, hence
 # the include folder) against Parameters' defaults, the reader's errors and the table of
