@@ -96,7 +96,7 @@ TEST(CliJson, Analysis) {
 }
 
 TEST(CliJson, Mooring) {
-  expect_schema("mooring " + kData + "nanociem/nanociem_moored_waveC.xml --motion " + kData +
+  expect_schema("mooring " + kData + "buoy3d/nanociem_moored_waveC.xml --motion " + kData +
                 "mooring/moored_waveC_motion.csv -o " + temp("moor") + " --tmax 0.2 --json");
 }
 
