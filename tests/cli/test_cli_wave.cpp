@@ -218,3 +218,39 @@ TEST(CliWave, TheoryAiryAndAuto) {
   // Without --theory: Stokes 2nd order, as before the option existed.
   EXPECT_EQ(wave_json("--depth 0.13 --period 0.9 --height 0.0267")["theory"], "stokes2");
 }
+
+// `--theory stream` against J.D. Fenton's own Fourier program (tests/data/wavetheory/
+// fenton_fourier_reference.csv, its criterion 1: zero Eulerian current). The same wave seen
+// from the frame without mass transport (our closed-flume criterion) moves at c - u2 = Q/d, so
+// given T = L / (Q/d) we must find Fenton's L, the Eulerian current -u2 and the celerity Q/d.
+// Rows given by wavelength, at d = 1 m; the table's 4 decimals set the tolerances.
+TEST(CliWave, StreamFunctionMatchesFentonsProgramInTheClosedFlumeFrame) {
+  std::ifstream in(std::string(WAVETANK_TEST_DATA) + "/wavetheory/fenton_fourier_reference.csv");
+  ASSERT_TRUE(in) << "fenton_fourier_reference.csv";
+  std::string line;
+  int rows = 0;
+  const double g = 9.81, sg = std::sqrt(g);
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("h_over_d", 0) == 0) continue;
+    std::vector<std::string> f;
+    std::size_t start = 0;
+    for (std::size_t c; (c = line.find(',', start)) != std::string::npos; start = c + 1)
+      f.push_back(line.substr(start, c - start));
+    f.push_back(line.substr(start));
+    ASSERT_EQ(f.size(), 12u) << line;
+    if (f[1] != "wavelength") continue;
+    const double h = std::stod(f[0]), l = std::stod(f[4]), u2 = std::stod(f[7]);
+    const double q = std::stod(f[8]);  // Q / sqrt(g d^3) = (c - u2) / sqrt(g d)
+    const double period = l / (q * sg);
+    char args[160];
+    std::snprintf(args, sizeof args, "--depth 1 --period %.12g --height %.12g --theory stream",
+                  period, h);
+    const auto j = wave_json(args);
+    const auto& sf = j["stream_function"];
+    EXPECT_NEAR(sf["wavelength"].get<double>(), l, 3e-4 * l) << line;
+    EXPECT_NEAR(sf["eulerian_current"].get<double>() / sg, -u2, 1.5e-4) << line;
+    EXPECT_NEAR(sf["celerity"].get<double>() / sg, q, 1.5e-4) << line;
+    ++rows;
+  }
+  EXPECT_GE(rows, 3);
+}
