@@ -85,7 +85,7 @@ Theory make_theory(const std::string& name, double height, double period, double
     th.stokes2 = wt::make_stokes2(height, period, depth);
   } else {
     // A closed flume carries no net mass flux: Stokes's second definition of the celerity with
-    // a zero depth-mean mass-transport velocity (Fenton 1988, eq. 6), not a zero Eulerian
+    // a zero depth-mean mass-transport velocity (Fenton 1988, sec. 2), not a zero Eulerian
     // current (that holds only where a return flow is allowed to leave the flume).
     wt::StreamFunctionOptions so;
     so.criterion = wt::CurrentCriterion::mass_transport;
@@ -162,7 +162,7 @@ void check_inputs(const WaveOptions& o) {
 
 // The paddle's ramp reaches a point x [m] from the paddle as the envelope of a slowly
 // modulated wave train travels, at the group velocity c_g (Mei 1989, "The applied dynamics of
-// ocean surface waves", sec. 2.5): eta, u and w at x carry the paddle's ramp factor delayed by
+// ocean surface waves", ch. 2): eta, u and w at x carry the paddle's ramp factor delayed by
 // x / c_g, so the surface there is still until the front arrives and full after the ramp.
 void write_series(const WaveOptions& o, const Theory& th, const wt::MadsenPiston& m,
                   double group_celerity, double x, double z) {
