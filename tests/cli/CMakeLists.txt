@@ -26,9 +26,14 @@ endif()
 
 # The run's ParaView files read by VTK itself (Debian's python3-vtk9, the system python, not
 # a virtual environment's): skipped, with the reason, where it is not installed.
-add_test(NAME CliParaView.RunSnapshotsPvdReadByVtk
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_pvd.py $<TARGET_FILE:wavetank>
-                 ${PROJECT_SOURCE_DIR}/data/flume2d/flume2d_waveC_dp0.01.xml
-                 ${CMAKE_CURRENT_BINARY_DIR}/pvd_check)
-set_tests_properties(CliParaView.RunSnapshotsPvdReadByVtk PROPERTIES LABELS unit SKIP_RETURN_CODE 77
-                     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+if(EXISTS /usr/bin/python3)
+  add_test(NAME CliParaView.RunSnapshotsPvdReadByVtk
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_pvd.py
+                   $<TARGET_FILE:wavetank> ${PROJECT_SOURCE_DIR}/data/flume2d/flume2d_waveC_dp0.01.xml
+                   ${CMAKE_CURRENT_BINARY_DIR}/pvd_check)
+  set_tests_properties(CliParaView.RunSnapshotsPvdReadByVtk PROPERTIES LABELS unit
+                       SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+else()
+  message(STATUS "wavetank: no /usr/bin/python3: the ParaView test (tests/cli/check_pvd.py) is "
+                 "not registered (scripts/install-deps.sh --test installs python3-vtk9)")
+endif()
