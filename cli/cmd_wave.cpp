@@ -338,7 +338,7 @@ void run_wave(const WaveOptions& o) {
                order == 2 ? m.second_amp : 0.0, m.validity, wt::kMadsenLimit);
   fmt::print("  Stokes drift (surface){:10.5f} m/s, return current {:.5f} m/s\n",
              s2.stokes_drift(0.0), s2.return_current());
-  fmt::print("  theory at the point    {:>10}   (crest {:.5f} m, trough {:.5f} m{})\n", th.name,
+  fmt::print("  theory (eta, u, w)    {:>10}   (crest {:.5f} m, trough {:.5f} m{})\n", th.name,
              th.crest(), th.trough(), o.theory == "auto" ? ", --theory auto" : "");
   if (ext)
     fmt::print("  at x = {} m, z = {} m: u in [{:.5f}, {:.5f}] m/s, w_max {:.5f} m/s\n", x, z,
