@@ -281,7 +281,7 @@ EOF
     ;;
   moored)
     # The seed's moored buoy: the unchanged copy in the repository (tests/solver/mooring/data,
-    # cmp-equal to ../shared/cases/) or MOORED_CASE. If a build refuses it for its periodic y
+    # cmp-equal to data/seed/) or MOORED_CASE. If a build refuses it for its periodic y
     # (YPeriodicIncZ; before 75e2e44 periodic boundaries were CPU-only), the same case without
     # that key (open lateral faces held by the damping zones, as
     # bench/cases/flume3d_seed_nofloat_*: fine for a short run) runs instead.

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Benchmark copy (bench/cases, issue 7) of /work/shared/cases/nanociem_moored_waveC.xml
+  Benchmark copy (bench/cases, issue 7) of data/seed/nanociem_moored_waveC.xml
   without the floating sphere (its two drawsphere blocks, <floatings>, its boundnormal_sphere)
   and without the <moorings> block: the solver's case reader refuses <floatings>, and the
   benchmark times the flume itself. Everything else is the seed's (dp 0.002, coefh 1.5, mDBC,
