@@ -12,6 +12,9 @@ endif()
 
 set(WAVETANK_WITH_TRACKING AUTO CACHE STRING "Build tracking/ (needs OpenCV): AUTO, ON or OFF")
 set_property(CACHE WAVETANK_WITH_TRACKING PROPERTY STRINGS AUTO ON OFF)
+set(WAVETANK_WITH_PYTHON AUTO CACHE STRING
+    "Build the Python module wavetank (pybind11, Python 3, NumPy): AUTO, ON or OFF")
+set_property(CACHE WAVETANK_WITH_PYTHON PROPERTY STRINGS AUTO ON OFF)
 option(WAVETANK_REQUIRE_CUDA "Fail the configure step when no CUDA compiler is found" OFF)
 option(WAVETANK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(WAVETANK_BUILD_TESTS "Build the GoogleTest suites" ON)
@@ -36,8 +39,12 @@ if(WAVETANK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The Python module (python/): after tests/ so that its pytest suites join ctest.
+if(NOT WAVETANK_UNIT_TESTS_ONLY)
+  add_subdirectory(python)
+endif()
 if(WAVETANK_BUILD_BENCH AND NOT WAVETANK_UNIT_TESTS_ONLY)
   add_subdirectory(bench)
 endif()
 
-message(STATUS "wavetank ${PROJECT_VERSION}: tracking=${WAVETANK_HAVE_TRACKING} cuda=${WAVETANK_HAVE_CUDA} sanitize=${WAVETANK_SANITIZE}")
+message(STATUS "wavetank ${PROJECT_VERSION}: tracking=${WAVETANK_HAVE_TRACKING} cuda=${WAVETANK_HAVE_CUDA} python=${WAVETANK_HAVE_PYTHON} sanitize=${WAVETANK_SANITIZE}")

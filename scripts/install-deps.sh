@@ -4,6 +4,7 @@
 #
 #   scripts/install-deps.sh            # everything, tracking (OpenCV) included
 #   WAVETANK_WITH_TRACKING=OFF scripts/install-deps.sh   # no OpenCV/FFmpeg
+#   WAVETANK_WITH_PYTHON=OFF scripts/install-deps.sh     # no Python module (pybind11, numpy...)
 set -euo pipefail
 
 pkgs=(build-essential cmake ninja-build pkg-config git
@@ -12,6 +13,13 @@ pkgs=(build-essential cmake ninja-build pkg-config git
       gnuplot-nox zlib1g-dev clang clang-format libclang-rt-14-dev)
 if [ "${WAVETANK_WITH_TRACKING:-ON}" != "OFF" ]; then
   pkgs+=(libopencv-dev ffmpeg)
+fi
+if [ "${WAVETANK_WITH_PYTHON:-ON}" != "OFF" ]; then
+  # The Python module (python/) for Debian's /usr/bin/python3: pybind11, NumPy, pytest for its
+  # tests, pandas (optional at import: TimeSeries.to_dataframe), matplotlib for examples/,
+  # setuptools and pip for `pip install --no-build-isolation .`.
+  pkgs+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
+         python3-setuptools python3-pip)
 fi
 if [ "${WAVETANK_WITH_BROWSER:-ON}" != "OFF" ]; then
   pkgs+=(chromium)
