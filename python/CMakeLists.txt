@@ -47,6 +47,11 @@ target_link_libraries(wavetank_python PRIVATE wavetank_options wavetank::wavethe
 set_target_properties(wavetank_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${WAVETANK_PYTHON_DIR}/wavetank)
 target_compile_definitions(wavetank_python PRIVATE WAVETANK_VERSION="${PROJECT_VERSION}")
+if(WAVETANK_HAVE_TRACKING)
+  target_sources(wavetank_python PRIVATE src/tracking.cpp)
+  target_link_libraries(wavetank_python PRIVATE wavetank::tracking)
+  target_compile_definitions(wavetank_python PRIVATE WAVETANK_PYTHON_TRACKING=1)
+endif()
 
 file(GLOB WAVETANK_PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/wavetank
      ${CMAKE_CURRENT_SOURCE_DIR}/wavetank/*.py ${CMAKE_CURRENT_SOURCE_DIR}/wavetank/*.pyi
@@ -56,13 +61,19 @@ foreach(f ${WAVETANK_PYTHON_FILES})
 endforeach()
 
 # `cmake --install BUILD` puts the package into WAVETANK_PYTHON_INSTALL_DIR: by default the
-# interpreter's site-packages for the install prefix (sysconfig's platlib with the prefix
-# replaced: /usr/local/lib/python3/dist-packages on Debian, which Debian's python3 searches).
+# interpreter's site folder under the install prefix, PREFIX/lib/python3.X/dist-packages on
+# Debian (/usr/local/lib/python3.11/dist-packages, which Debian's python3 searches), else
+# sysconfig's posix_prefix platlib for PREFIX.
 if(NOT DEFINED WAVETANK_PYTHON_INSTALL_DIR)
   execute_process(
-    COMMAND ${Python3_EXECUTABLE} -c
-      "import sysconfig,sys; print(sysconfig.get_path('platlib', vars={'platbase': sys.argv[1], 'base': sys.argv[1]}))"
-      ${CMAKE_INSTALL_PREFIX}
+    COMMAND ${Python3_EXECUTABLE} -c [=[
+import sys, sysconfig
+prefix = sys.argv[1]
+if "deb_system" in sysconfig.get_scheme_names():
+    print("%s/lib/python%d.%d/dist-packages" % (prefix, *sys.version_info[:2]))
+else:
+    print(sysconfig.get_path("platlib", "posix_prefix", {"platbase": prefix, "base": prefix}))
+]=] ${CMAKE_INSTALL_PREFIX}
     OUTPUT_VARIABLE WAVETANK_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(WAVETANK_PYTHON_INSTALL_DIR ${WAVETANK_PYTHON_PLATLIB} CACHE PATH
       "Where `cmake --install` puts the Python package wavetank")

@@ -152,6 +152,20 @@ void bind_series(py::module_& m) {
       "'time'/'t', else the first), columns to keep, units_row detect/present/absent,\n"
       "time_scale to seconds. Errors name FILE:LINE:COLUMN.");
   m.def(
+      "read_csv_text",
+      [](const std::string& text, const std::string& name, std::optional<std::string> delimiter,
+         const std::string& time_column, const std::vector<std::string>& columns,
+         const std::string& units_row, double time_scale) {
+        const an::CsvOptions o =
+            csv_options(delimiter, time_column, columns, units_row, time_scale);
+        py::gil_scoped_release nogil;
+        return an::read_csv_text(name, text, o);
+      },
+      "text"_a, py::kw_only(), "name"_a = "<text>", "delimiter"_a = py::none(),
+      "time_column"_a = "", "columns"_a = std::vector<std::string>{}, "units_row"_a = "detect",
+      "time_scale"_a = 1.0,
+      "As read_csv, from text in memory; `name` stands for the file in messages.");
+  m.def(
       "read_dualsphysics",
       [](const std::string& path, const std::string& kind) {
         const an::DsphKind k = parse_kind(kind);

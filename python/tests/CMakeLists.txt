@@ -21,7 +21,7 @@ function(wavetank_pytest file label)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${file}
            WORKING_DIRECTORY ${work})
   set_tests_properties(python.${stem} PROPERTIES LABELS ${label}
-    ENVIRONMENT "PYTHONPATH=${WAVETANK_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;WAVETANK_CLI=$<TARGET_FILE:wavetank>;WAVETANK_SOURCE_DIR=${PROJECT_SOURCE_DIR};WAVETANK_TEST_TMP=${work}")
+    ENVIRONMENT "PYTHONPATH=${WAVETANK_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;WAVETANK_CLI=$<TARGET_FILE:wavetank>;WAVETANK_SOURCE_DIR=${PROJECT_SOURCE_DIR};WAVETANK_TEST_TMP=${work};WAVETANK_BUILD_DIR=${CMAKE_BINARY_DIR};WAVETANK_CMAKE=${CMAKE_COMMAND}")
 endfunction()
 
 wavetank_pytest(test_theory.py unit)
@@ -29,3 +29,9 @@ wavetank_pytest(test_analysis.py unit)
 wavetank_pytest(test_errors.py unit)
 wavetank_pytest(test_solver.py unit)
 wavetank_pytest(test_pipeline.py unit)
+wavetank_pytest(test_stubs.py unit)
+wavetank_pytest(test_install.py unit)
+wavetank_pytest(test_example.py unit)
+if(WAVETANK_HAVE_TRACKING)  # the tracking module exists only with OpenCV
+  wavetank_pytest(test_tracking.py unit)
+endif()
