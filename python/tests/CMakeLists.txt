@@ -11,13 +11,14 @@ if(NOT WAVETANK_HAVE_PYTEST EQUAL 0)
 endif()
 
 # wavetank_pytest(FILE LABEL): python.<stem>, run from a scratch folder so that pytest writes
-# nothing into the source tree.
+# nothing into the source tree, with its own --basetemp so that suites running in parallel
+# (ctest -j) never share or clean up each other's temporary folders.
 function(wavetank_pytest file label)
   get_filename_component(stem ${file} NAME_WE)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${stem})
   file(MAKE_DIRECTORY ${work})
   add_test(NAME python.${stem}
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs --basetemp=${work}/tmp
                    ${CMAKE_CURRENT_SOURCE_DIR}/${file}
            WORKING_DIRECTORY ${work})
   set_tests_properties(python.${stem} PROPERTIES LABELS ${label}
