@@ -36,3 +36,4 @@ wavetank_pytest(test_example.py unit)
 if(WAVETANK_HAVE_TRACKING)  # the tracking module exists only with OpenCV
   wavetank_pytest(test_tracking.py unit)
 endif()
+wavetank_pytest(test_pip.py unit)

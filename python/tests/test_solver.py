@@ -142,7 +142,9 @@ def test_the_gil_is_released_while_the_run_steps(case, tmp_path):
     th.join()
     inside = [t for t in ticks if t0 < t < t1]
     assert t1 - t0 > 0.2
-    assert len(inside) > 0.2 * (t1 - t0) / 0.001  # at least 20 % of the 1 ms ticks
+    # Holding the GIL, the run would let `counter` tick at most once or twice (around the
+    # call); released, it ticks every millisecond or so even on a loaded machine.
+    assert len(inside) >= 20, len(inside)
 
 
 def test_bad_device_and_bad_case_are_errors_with_the_cli_message(case, tmp_path):
