@@ -147,10 +147,31 @@ def test_the_gil_is_released_while_the_run_steps(case, tmp_path):
     assert len(inside) >= 20, len(inside)
 
 
+def test_cuda_device_runs_or_says_why_not(case, cli_run, tmp_path):
+    out = str(tmp_path / "cuda")
+    try:
+        r = solver.run(case, out, t_max=T_END, device="cuda", snapshots=False)
+    except wavetank.RunError as e:
+        # A build without CUDA, or one with it on a machine without a usable device: the
+        # backend's own message, as `wavetank run --device cuda` prints it.
+        assert str(e).startswith("CUDA backend: ")
+        code, _, err = cli("run", CASE, "-o", tmp_path / "cli", "--tmax", T_END, "--device",
+                           "cuda", "--no-snapshots", check=False)
+        # The command checks --device itself first (a usage error, exit 2, its own words);
+        # both say the same thing.
+        assert code != 0 and "CUDA" in err
+        if not wavetank.have_cuda:
+            assert "no CUDA backend" in str(e) and "no CUDA backend" in err
+        return
+    assert wavetank.have_cuda and r["t_end"] >= T_END
+    # The GPU's gauge series against the CPU's (float interactions: not bitwise)
+    gpu = solver.read_outputs(out)["gauges"]
+    cpu = solver.read_outputs(cli_run)["gauges"]
+    np.testing.assert_allclose(gpu.time, cpu.time, atol=1e-4)
+    np.testing.assert_allclose(gpu.channels[0].values, cpu.channels[0].values, atol=2e-3)
+
+
 def test_bad_device_and_bad_case_are_errors_with_the_cli_message(case, tmp_path):
-    if not wavetank.have_cuda:
-        with pytest.raises(wavetank.Error, match="(?i)cuda"):
-            solver.run(case, str(tmp_path / "cuda"), t_max=0.001, device="cuda")
     with pytest.raises(wavetank.InputError, match="device"):
         solver.run(case, str(tmp_path / "x"), device="tpu")
     bad = tmp_path / "bad.xml"
