@@ -16,7 +16,10 @@ def run(campaign, out, *, profile="quick", force=False, threads=2, device="cpu",
     state). Returns a dict: ``ok`` (no stage failed), ``stages`` (name, state, message,
     seconds [s]), ``offsets`` (the time alignment of each record [s]), ``report`` and
     ``summary_path`` (paths) and ``summary`` (summary.json as a dict). A stage that fails does
-    not raise: it is in ``stages`` with its reason; a bad campaign file raises InputError."""
+    not raise: it is in ``stages`` with its reason; a bad campaign file raises InputError.
+    The GIL is released while it works. Ctrl-C (KeyboardInterrupt) stops an SPH stage in
+    progress at its next progress event (within about 5 s) with its checkpoint written; the
+    other stages and the report follow, then the KeyboardInterrupt is raised."""
     r = _pl.run_campaign(os.fspath(campaign), os.fspath(out), profile=profile, force=force,
                          threads=threads, device=device, progress=progress)
     r["summary"] = None

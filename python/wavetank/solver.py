@@ -27,7 +27,9 @@ def read_status(out):
 def read_outputs(out):
     """The outputs of a run folder ``out``: a dict with ``status`` (run_status.json as a
     dict) and one :class:`wavetank.analysis.TimeSeries` per series file present (``gauges``,
-    ``probes``, ``bodies``, ``mooring``: t [s] and the channels with units)."""
+    ``probes``, ``bodies``, ``mooring``: t [s] and the channels with units). A series of fewer
+    than two rows (a run stopped at its first output) raises RunError from the reader;
+    :func:`read_status` reads any run folder."""
     out = os.fspath(out)
     result = {"status": read_status(out)}
     for name in _SERIES:
