@@ -196,3 +196,20 @@ def test_reader_errors_carry_the_file_and_line():
     ts = an.read_csv(str(AN / "generic_units_row.csv"))
     with pytest.raises(wavetank.InputError, match="available|channel"):
         ts.channel("no_such_channel")
+
+
+def test_sphere_release_decay_matches_the_cli_and_the_linear_theory():
+    R, M, rel = 0.030795, 0.06078, 0.002
+    sphere = th.floating_sphere(R, M)
+    j = cli_json("sphere", "--radius", R, "--mass", M, "--release", rel, "--tmax", 2.0,
+                 "--sample", 0.002)
+    t = np.arange(0, 1001) * 0.002
+    tt, z, d = an.sphere_release_decay(sphere, rel, t, mass=M, added_mass=sphere.added_mass)
+    assert z[0] == pytest.approx(rel, rel=1e-6)
+    rm = j["release_model"]
+    assert d.damped_period == pytest.approx(rm["damped_period"], rel=1e-9)
+    assert d.damping_ratio == pytest.approx(rm["damping_ratio"], rel=1e-9)
+    # a small release (2 mm, a tenth of the draft) is the linear oscillator: T_d and zeta of
+    # the linear theory (Hulme's a and b at w_n)
+    assert d.damped_period == pytest.approx(sphere.damped_period, rel=5e-3)
+    assert d.damping_ratio == pytest.approx(sphere.damping_ratio, rel=0.05)
