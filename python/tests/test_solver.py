@@ -108,13 +108,23 @@ def test_stop_flag_and_ctrl_c_stop_with_a_checkpoint(case, cli_run, tmp_path):
     # Ctrl-C: SIGINT from another thread while the run steps without the GIL; Python's
     # handler runs at the next poll (PyErr_CheckSignals) and the run stops cleanly.
     out = str(tmp_path / "sigint")
-    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
-    timer.start()
+    stepping = os.path.join(out, "run_status.json")  # written as the time loop starts
+
+    def interrupt():
+        for _ in range(3000):
+            if os.path.exists(stepping):
+                break
+            time.sleep(0.01)
+        time.sleep(0.05)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    th = threading.Thread(target=interrupt)
+    th.start()
     try:
         with pytest.raises(KeyboardInterrupt, match="checkpoint written"):
             solver.run(case, out, t_max=T_END, snapshots=False)
     finally:
-        timer.cancel()
+        th.join()
     assert solver.read_status(out)["status"] == "interrupted"
     solver.run(case, out, t_max=T_END, snapshots=False, resume=True)
     assert_same_outputs(out, cli_run)
