@@ -263,11 +263,19 @@ void bind_reflection(py::module_& m) {
         // base shared by all gauges, or one per gauge.
         std::vector<std::vector<double>> etas, ts;
         for (py::handle e : eta) etas.push_back(to_vector(e.cast<Array>(), "eta"));
-        const Array t_arr = t.cast<Array>();
-        if (t_arr.ndim() == 1) {
-          ts.assign(etas.size(), to_vector(t_arr, "t"));
-        } else {
+        // One time base per gauge: a 2-D array, or a sequence whose items are arrays or
+        // sequences themselves (records of different lengths allowed).
+        bool per_gauge = false;
+        if (py::isinstance<py::array>(t)) {
+          per_gauge = t.cast<py::array>().ndim() == 2;
+        } else if (py::isinstance<py::sequence>(t) && py::len(t) > 0) {
+          const py::object first = t[py::int_(0)];
+          per_gauge = py::isinstance<py::array>(first) || py::isinstance<py::sequence>(first);
+        }
+        if (per_gauge) {
           for (py::handle ti : t) ts.push_back(to_vector(ti.cast<Array>(), "t"));
+        } else {
+          ts.assign(etas.size(), to_vector(t.cast<Array>(), "t"));
         }
         if (x.size() != etas.size() || ts.size() != etas.size())
           throw std::invalid_argument("reflection: " + std::to_string(x.size()) +

@@ -55,6 +55,11 @@ def test_reflection_recovers_a_known_kr_and_matches_the_cli(method, xs, scratch)
     # a list of records, each with its own time base, gives the same
     r2 = an.reflection(xs, [t] * len(xs), list(eta), depth=d, period=T, method=method)
     assert r2.kr == pytest.approx(r.kr, rel=1e-12)
+    # records of different lengths (one gauge sampled at 50 Hz, the others at 100 Hz)
+    ts = [t[::2]] + [t] * (len(xs) - 1)
+    es = [eta[0][::2]] + list(eta[1:])
+    r3 = an.reflection(xs, ts, es, depth=d, period=T, method=method)
+    assert r3.kr == pytest.approx(0.3, abs=0.01)
 
 
 def test_reflection_mismatched_inputs_name_what_is_wrong():
