@@ -10,6 +10,7 @@
 #                                    # files read by VTK) (scripts/test.sh); the default
 #   WAVETANK_WITH_TRACKING=OFF scripts/install-deps.sh ...   # no OpenCV/FFmpeg
 #   WAVETANK_WITH_BROWSER=OFF  scripts/install-deps.sh ...   # no chromium
+#   WAVETANK_WITH_PYTHON=OFF   scripts/install-deps.sh ...   # no Python module (pybind11...)
 #
 # Without root and without sudo it lists the missing packages, says how to build without the
 # optional ones, and exits 1.
@@ -43,6 +44,12 @@ test_pkgs=(git libgtest-dev libgmock-dev googletest libbenchmark-dev zlib1g-dev
            clang clang-format libclang-rt-14-dev python3-vtk9)
 # browser: the report's screenshot test (it skips without chromium).
 browser_pkgs=(chromium)
+# python: the Python module (python/) for Debian's /usr/bin/python3 and its tests: pybind11,
+# NumPy, pytest, pandas (optional at import: to_dataframe), matplotlib for examples/,
+# setuptools and pip for `pip install --no-build-isolation .` (cmake -DWAVETANK_WITH_PYTHON=OFF
+# builds without it).
+python_pkgs=(pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas
+             python3-matplotlib python3-setuptools python3-pip)
 
 pkgs=("${run_pkgs[@]}")
 optional=()
@@ -55,6 +62,10 @@ if [ "$mode" = test ]; then
   if [ "${WAVETANK_WITH_BROWSER:-ON}" != "OFF" ]; then
     pkgs+=("${browser_pkgs[@]}")
     optional+=("${browser_pkgs[@]}")
+  fi
+  if [ "${WAVETANK_WITH_PYTHON:-ON}" != "OFF" ]; then
+    pkgs+=("${python_pkgs[@]}")
+    optional+=("${python_pkgs[@]}")
   fi
 fi
 
@@ -87,6 +98,9 @@ if [ "$(id -u)" -ne 0 ]; then
           chromium)
             echo "  optional: $p (the report's screenshot test skips without it;" \
                  "WAVETANK_WITH_BROWSER=OFF $0)" ;;
+          pybind11-dev | python3-*)
+            echo "  optional: $p (the Python module; without it: cmake -DWAVETANK_WITH_PYTHON=OFF," \
+                 "and WAVETANK_WITH_PYTHON=OFF $0)" ;;
         esac
       done
       echo "  ask an administrator to run: apt-get install -y --no-install-recommends ${missing[*]}"
