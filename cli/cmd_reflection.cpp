@@ -209,7 +209,10 @@ void add_reflection(CLI::App& app) {
                   "Gauge columns, comma-separated (names or indices; default all)");
   sub->add_option("--depth", o->depth, "Still-water depth d [m]")->required();
   sub->add_option("--period", o->period, "Regular-wave period T [s] (absent: per frequency)");
-  sub->add_option("--method", o->method, "healy, goda, mansard-funke, zelt or auto")
+  sub->add_option("--method", o->method,
+                  "healy (the study's envelope method, as the pipeline's report), goda, "
+                  "mansard-funke, zelt, or auto (the default: Goda-Suzuki for 2 gauges, "
+                  "Mansard-Funke for 3, Zelt-Skjelbreia for 4 or more)")
       ->check(CLI::IsMember({"healy", "goda", "mansard-funke", "zelt", "auto"}));
   sub->add_flag("--healy-raw", o->raw,
                 "Healy: K_R from the raw max/min instead of the envelope fit");
