@@ -109,6 +109,7 @@ const nlohmann::json& track_units() {
                                    {"rest_z", "m"},
                                    {"seconds", "s"},
                                    {"processing_fps", "1/s"},
+                                   {"clip_fps", "1/s"},
                                    {"diameter_scale", "m/px"},
                                    {"diameter_scale_spread", "1"},
                                    {"surge_range", "m"},

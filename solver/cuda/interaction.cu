@@ -118,14 +118,17 @@ __global__ void interact_kernel(InteractArgs a) {
       if (a.w.wall && q.bj && !bi) {
         // SlipMode 2 and 3 (physics/mdbc.hpp): a wall's slip velocity for the viscosity, and
         // a dry wall weighs nothing; floating bodies keep their own velocity.
-        const float4 wj = __ldg(&a.w.wall[j]);
-        const physics::SlipNeighbour sn =
-            physics::slip_neighbour(__ldg(&a.f.kind[j]) == kFloating, vj4.x, vj4.y, vj4.z, q.mj,
-                                    wj.x, wj.y, wj.z, wj.w != 0.f);
-        q.tvx = vi4.x - sn.vx;
-        q.tvy = D == 3 ? vi4.y - sn.vy : 0.f;
-        q.tvz = vi4.z - sn.vz;
-        q.mj = sn.mass;
+        // A floating neighbour keeps the velocity and mass set above: its wall entry is not
+        // loaded at all (the pass is bound by these loads).
+        if (__ldg(&a.f.kind[j]) != kFloating) {
+          const float4 wj = __ldg(&a.w.wall[j]);
+          const physics::SlipNeighbour sn = physics::slip_neighbour(
+              false, vj4.x, vj4.y, vj4.z, q.mj, wj.x, wj.y, wj.z, wj.w != 0.f);
+          q.tvx = vi4.x - sn.vx;
+          q.tvy = D == 3 ? vi4.y - sn.vy : 0.f;
+          q.tvz = vi4.z - sn.vz;
+          q.mj = sn.mass;
+        }
       }
       return true;
     };
