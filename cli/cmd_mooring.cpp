@@ -1,6 +1,7 @@
 // `wavetank mooring`: the case's mooring lines alone, without fluid, their fairleads following
-// a prescribed body motion (CSV), after the same dynamic relaxation as a coupled run. Writes
-// OUT/mooring.csv (end tensions and their peaks per output interval) and OUT/mooring_nodes.csv.
+// a prescribed body motion (CSV), from the same static initial state as a coupled run. Writes
+// OUT/mooring.csv (MoorDyn's end tensions, end-node net forces and their peaks per output
+// interval; columns in tension_csv.hpp) and OUT/mooring_nodes.csv.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -15,10 +16,10 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "wavetank/analysis/readers.hpp"
-#include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/mooring/moorings_xml.hpp"
 #include "wavetank/solver/mooring/prescribed_motion.hpp"
+#include "wavetank/solver/mooring/tension_csv.hpp"
 
 namespace wavetank::cli {
 
@@ -60,7 +61,7 @@ mr::PrescribedMotion read_motion(const std::string& path) {
 }
 
 void write_header(std::ofstream& tens, std::ofstream& nodes, const mr::MooringSystem& sys) {
-  tens << solver::io::tensions_header(sys) << '\n';
+  tens << mr::tensions_header(sys) << '\n';
   nodes << "t [s]";
   for (std::size_t i = 0; i < sys.line_count(); ++i)
     for (int k = 0; k <= sys.line(i).segments(); ++k)
@@ -117,16 +118,12 @@ void run_mooring(const MooringOptions& o) {
   auto tens = open_csv(out / "mooring.csv");
   auto nodes = open_csv(out / "mooring_nodes.csv");
   write_header(tens, nodes, sys);
+  // on_sample runs with the system in the sample's state (before its peaks restart).
   const auto on_sample = [&](const mr::MooringSample& s) {
-    tens << s.t;
+    mr::write_tensions_row(tens, s.t, sys);
     nodes << s.t;
-    for (std::size_t i = 0; i < s.tensions.size(); ++i) {
-      const mr::EndTensions& e = s.tensions[i];
-      tens << ',' << e.fairlead << ',' << e.anchor << ',' << e.fairlead_peak << ','
-           << e.anchor_peak;
+    for (std::size_t i = 0; i < s.tensions.size(); ++i)
       for (const auto& p : s.nodes[i]) nodes << ',' << p[0] << ',' << p[1] << ',' << p[2];
-    }
-    tens << '\n';
     nodes << '\n';
   };
   double last_shown = -1.0;
@@ -140,10 +137,11 @@ void run_mooring(const MooringOptions& o) {
   if (!tens.flush() || !nodes.flush()) throw std::runtime_error("write failed in " + o.out);
   for (const auto& w : res.warnings) warnings.push_back(w);
   if (res.relaxation.ran && !res.relaxation.converged)
-    warnings.push_back(fmt::format(
-        "the dynamic relaxation did not converge within tmaxIC = {} s (threshIC = {}): the "
-        "initial state may still be moving",
-        mc.config.env.tmax_ic, mc.config.env.thresh_ic));
+    warnings.push_back(
+        fmt::format("the fallback dynamic relaxation did not converge within tmaxIC = {} s "
+                    "(threshIC = {}): the "
+                    "initial state may still be moving",
+                    mc.config.env.tmax_ic, mc.config.env.thresh_ic));
 
   const mr::StabilityReport& st = sys.stability();
   nlohmann::json lines = nlohmann::json::array();
@@ -161,7 +159,11 @@ void run_mooring(const MooringOptions& o) {
                      {"zeta_axial", s.zeta_axial},
                      {"may_touch_seabed", s.may_touch_seabed},
                      {"stability_limit", s.dt_limit},
-                     {"relaxed_fairlead_tension", res.relaxation.fairlead_tensions[i]},
+                     {"initial_fairlead_tension", res.relaxation.fairlead_tensions[i]},
+                     {"static_iterations", res.relaxation.static_lines[i].iterations},
+                     {"static_residual", res.relaxation.static_lines[i].residual},
+                     {"static_force_scale", res.relaxation.static_lines[i].scale},
+                     {"static_converged", res.relaxation.static_lines[i].converged},
                      {"fairlead_tension_max", mx.fairlead_peak},
                      {"fairlead_tension_max_time", mx.fairlead_peak_time},
                      {"anchor_tension_max", mx.anchor_peak},
@@ -176,6 +178,9 @@ void run_mooring(const MooringOptions& o) {
       {"dt_m", st.dt_m},
       {"dt_m_auto", st.dt_m_auto},
       {"stability_limit", st.limit},
+      {"initial_state",
+       {{"static_converged", res.relaxation.static_converged},
+        {"static_residual", res.relaxation.static_residual}}},
       {"relaxation",
        {{"ran", res.relaxation.ran},
         {"converged", res.relaxation.converged},
@@ -192,11 +197,19 @@ void run_mooring(const MooringOptions& o) {
   for (const auto& w : warnings) warn(w);
   fmt::print("Mooring: {} line(s), dtM = {:g} s{} (stability limit {:g} s)\n", sys.line_count(),
              st.dt_m, st.dt_m_auto ? " (auto)" : "", st.limit);
-  fmt::print("  relaxation: {} after {:g} s\n",
-             !res.relaxation.ran        ? "not run (tmaxIC = 0)"
-             : res.relaxation.converged ? "converged"
-                                        : "NOT converged",
-             res.relaxation.time);
+  const mr::RelaxationReport& ic = res.relaxation;
+  if (ic.static_converged) {
+    fmt::print("  initial state: static equilibrium, largest node residual {:.3g} N\n",
+               ic.static_residual);
+  } else {
+    fmt::print("  initial state: static solve NOT converged (largest node residual {:.3g} N); ",
+               ic.static_residual);
+    fmt::print("dynamic relaxation {} after {:g} s\n",
+               !ic.ran        ? "not run (tmaxIC = 0)"
+               : ic.converged ? "converged"
+                              : "NOT converged",
+               ic.time);
+  }
   for (std::size_t i = 0; i < sys.line_count(); ++i) {
     const auto& mx = res.max[i];
     fmt::print(

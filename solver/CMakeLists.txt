@@ -12,7 +12,7 @@ if(WAVETANK_SOLVER_SOURCES)
   wavetank_module(solver ${WAVETANK_SOLVER_SOURCES})
   target_include_directories(wavetank_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(wavetank_solver PUBLIC wavetank::wavetheory
-                        PRIVATE pugixml::pugixml fmt::fmt OpenMP::OpenMP_CXX)
+                        PRIVATE pugixml::pugixml fmt::fmt OpenMP::OpenMP_CXX Eigen3::Eigen)
   # The pair and mDBC passes are written to vectorise (cpu/interaction.cpp, cpu/mdbc.cpp,
   # cpu/candidates.hpp); the machine's own vector width (AVX2 / AVX-512) is what makes that
   # pay. Only those files, so that the rest of the build stays portable; WAVETANK_NATIVE=OFF

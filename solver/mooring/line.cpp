@@ -94,8 +94,29 @@ void Line::set_fairlead(const Vec3& r, const Vec3& v) {
   v_.back() = v;
 }
 
-double Line::fairlead_tension() const { return norm(force_.back()); }
-double Line::anchor_tension() const { return norm(force_.front()); }
+// MoorDyn's end tensions (Line::getNodeTen(N) / getNodeTen(0), MoorDyn_GetLineFairTen): the
+// axial force T + C of the end segment, not the net force on the end node.
+double Line::fairlead_tension() const { return std::abs(seg_axial_.back()); }
+double Line::anchor_tension() const { return std::abs(seg_axial_.front()); }
+
+double Line::potential_energy() const {
+  const LineProperties& p = config_.props;
+  double e = 0.0;
+  std::vector<double> wet(n_);
+  for (int i = 0; i < n_; ++i) {
+    const double stretch = std::max(norm(r_[i + 1] - r_[i]) - l_, 0.0);
+    e += 0.5 * p.ea / l_ * stretch * stretch;
+    wet[i] = wetted_fraction(r_[i][2], r_[i + 1][2], env_.free_surface);
+  }
+  for (int i = 0; i <= n_; ++i) {
+    const double len = (i == 0 || i == n_) ? 0.5 * l_ : l_;
+    const double wet_len = 0.5 * l_ * ((i > 0 ? wet[i - 1] : 0.0) + (i < n_ ? wet[i] : 0.0));
+    e += (p.mass_per_length * len - env_.rho_w * area_ * wet_len) * env_.gravity * r_[i][2];
+    const double pen = std::max(seabed_z_ - r_[i][2], 0.0);
+    e += 0.5 * env_.k_bot * p.diameter * len * pen * pen;
+  }
+  return e;
+}
 
 void Line::evaluate(std::vector<Vec3>& accel) {
   const LineProperties& p = config_.props;
@@ -115,11 +136,11 @@ void Line::evaluate(std::vector<Vec3>& accel) {
           config_.name, i, ls));
     const Vec3 u = (1.0 / ls) * dr;
     const double ls_dot = dot(u, v_[i + 1] - v_[i]);
-    // A slack segment carries neither tension nor damping (MoorDyn damps slack segments too,
-    // which lets a slack line push and pull through its damping).
-    const bool taut = ls > l_;
-    const double tension = taut ? p.ea * (ls - l_) / l_ : 0.0;
-    const double damping = taut ? ba_ * ls_dot / l_ : 0.0;
+    // A slack segment carries no tension, but its internal damping acts whatever the strain,
+    // as in MoorDyn v1/v2 and MoorDynPlus (Line::getStateDeriv: Td = BA ldstr / l qs for every
+    // segment), so that the model is MoorDyn's.
+    const double tension = ls > l_ ? p.ea * (ls - l_) / l_ : 0.0;
+    const double damping = ba_ * ls_dot / l_;
     seg_axial_[i] = tension + damping;
     seg_vec_[i] = seg_axial_[i] * u;
     seg_wet_[i] = wetted_fraction(r_[i][2], r_[i + 1][2], env_.free_surface);

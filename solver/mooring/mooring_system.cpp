@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "vec3.hpp"
+#include "wavetank/solver/mooring/static_solve.hpp"
 
 namespace wavetank::solver::mooring {
 
@@ -95,8 +96,12 @@ void MooringSystem::record(std::size_t i, double t) {
   EndTensions& e = tensions_[i];
   e.fairlead = broken_[i] ? 0.0 : lines_[i].fairlead_tension();
   e.anchor = broken_[i] ? 0.0 : lines_[i].anchor_tension();
+  e.fairlead_force = broken_[i] ? Vec3{} : lines_[i].fairlead_force();
+  e.anchor_force = broken_[i] ? Vec3{} : lines_[i].anchor_force();
   if (e.fairlead > e.fairlead_peak) e.fairlead_peak = e.fairlead, e.fairlead_peak_time = t;
   if (e.anchor > e.anchor_peak) e.anchor_peak = e.anchor, e.anchor_peak_time = t;
+  e.fairlead_force_peak = std::max(e.fairlead_force_peak, norm(e.fairlead_force));
+  e.anchor_force_peak = std::max(e.anchor_force_peak, norm(e.anchor_force));
   if (observer_) observer_(i, t, e.fairlead, e.anchor);
   const double brk = lines_[i].config().props.break_tension;
   if (!broken_[i] && brk > 0.0 && std::max(e.fairlead, e.anchor) >= brk) {
@@ -113,6 +118,8 @@ void MooringSystem::reset_peaks() {
     e.fairlead_peak = e.fairlead;
     e.anchor_peak = e.anchor;
     e.fairlead_peak_time = e.anchor_peak_time = last_time_;
+    e.fairlead_force_peak = norm(e.fairlead_force);
+    e.anchor_force_peak = norm(e.anchor_force);
   }
 }
 
@@ -191,8 +198,9 @@ std::vector<double> MooringSystem::state() const {
     for (const Vec3& r : l.positions()) s.insert(s.end(), r.begin(), r.end());
     for (const Vec3& v : l.velocities()) s.insert(s.end(), v.begin(), v.end());
     const EndTensions& e = tensions_[i];
-    s.insert(s.end(), {e.fairlead, e.anchor, e.fairlead_peak, e.anchor_peak, e.fairlead_peak_time,
-                       e.anchor_peak_time, double(broken_[i])});
+    s.insert(s.end(),
+             {e.fairlead, e.anchor, e.fairlead_peak, e.anchor_peak, e.fairlead_peak_time,
+              e.anchor_peak_time, e.fairlead_force_peak, e.anchor_force_peak, double(broken_[i])});
   }
   return s;
 }
@@ -225,7 +233,11 @@ void MooringSystem::set_state(const std::vector<double>& s) {
     e.anchor_peak = next();
     e.fairlead_peak_time = next();
     e.anchor_peak_time = next();
+    e.fairlead_force_peak = next();
+    e.anchor_force_peak = next();
     broken_[i] = next() != 0.0 ? 1 : 0;
+    e.fairlead_force = broken_[i] ? Vec3{} : lines_[i].fairlead_force();
+    e.anchor_force = broken_[i] ? Vec3{} : lines_[i].anchor_force();
   }
   last_time_ = last;
   if (k != s.size()) throw std::runtime_error("mooring state: longer than this configuration's");
@@ -234,7 +246,23 @@ void MooringSystem::set_state(const std::vector<double>& s) {
 RelaxationReport MooringSystem::relax() {
   RelaxationReport rep;
   const MooringEnvironment& env = config_.env;
-  rep.ran = env.tmax_ic > 0.0;
+  rep.static_converged = true;
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const StaticResult sr = solve_static(lines_[i], options_.static_solve);
+    rep.static_lines.push_back(sr);
+    rep.static_residual = std::max(rep.static_residual, sr.residual);
+    if (!sr.converged) {
+      rep.static_converged = false;
+      warnings_.push_back(fmt::format(
+          "mooring {}: the static solve did not converge in {} iterations (residual {:.3g} N, "
+          "{:.3g} of the force scale {:.3g} N): {}",
+          lines_[i].config().name, sr.iterations, sr.residual, sr.residual / sr.scale, sr.scale,
+          env.tmax_ic > 0.0 ? "dynamic relaxation follows"
+                            : "no dynamic relaxation (tmaxIC = 0): the run starts from the "
+                              "best state reached"));
+    }
+  }
+  rep.ran = !rep.static_converged && env.tmax_ic > 0.0;
   std::vector<BodyPose> poses(config_.bodies.size());
   for (std::size_t b = 0; b < poses.size(); ++b) poses[b].position = config_.bodies[b].centre;
   if (rep.ran) {

@@ -16,6 +16,7 @@
 #include "wavetank/solver/io/run_files.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
+#include "wavetank/solver/mooring/tension_csv.hpp"
 #include "wavetank/solver/physics/eos.hpp"
 #include "wavetank/solver/stop.hpp"
 
@@ -217,7 +218,7 @@ struct Outputs {
       std::ofstream(pfile, std::ios::trunc) << probe_header(se, two_d) << '\n';
       if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(fb) << '\n';
       if (with_lines)
-        std::ofstream(mfile, std::ios::trunc) << io::tensions_header(*fb.moorings()) << '\n';
+        std::ofstream(mfile, std::ios::trunc) << mooring::tensions_header(*fb.moorings()) << '\n';
     }
     gauges.open(gfile, std::ios::app);
     probes.open(pfile, std::ios::app);
@@ -292,7 +293,7 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     out.probes << '\n';
     if (with_bodies) io::write_bodies_row(out.bodies, t, b.bodies());
     if (with_lines) {
-      io::write_tensions_row(out.lines, t, *b.bodies().moorings());
+      mooring::write_tensions_row(out.lines, t, *b.bodies().moorings());
       b.reset_mooring_peaks();
     }
     b.reset_peaks();

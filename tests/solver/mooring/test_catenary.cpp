@@ -56,7 +56,9 @@ struct Catenary {
   }
 };
 
-TEST(MooringCatenary, RelaxedHangingLineMatchesElasticCatenary) {
+// The hanging line of 40 segments, at rest from the static solve and, separately, from
+// MoorDyn's dynamic relaxation alone (the fallback when the static solve fails).
+void check_hanging_line(bool dynamic) {
   mr::MooringEnvironment env = deep_env();
   env.tmax_ic = 60.0;
   env.dt_ic = 1.0;
@@ -70,25 +72,39 @@ TEST(MooringCatenary, RelaxedHangingLineMatchesElasticCatenary) {
   p.segments = 40;
   p.ba = -0.8;
   const Vec3 anchor{0.0, 0.0, 0.0}, fairlead{0.8, 0.0, 0.3};
-  mr::MooringSystem sys(single_line(env, p, anchor, fairlead));
+  mr::MooringOptions opt;
+  if (dynamic) opt.static_solve.max_iterations = 0;
+  mr::MooringSystem sys(single_line(env, p, anchor, fairlead), opt);
   const mr::RelaxationReport rep = sys.relax();
   std::string history;
   for (const auto& h : rep.history) {
     history += ' ';
     history += std::to_string(h[1]);
   }
-  ASSERT_TRUE(rep.converged) << "fairlead tension after each dtIC:" << history;
+  if (dynamic) {
+    ASSERT_TRUE(rep.ran);
+    ASSERT_TRUE(rep.converged) << "fairlead tension after each dtIC:" << history;
+  } else {
+    ASSERT_TRUE(rep.static_converged);
+    EXPECT_FALSE(rep.ran);
+    EXPECT_LE(rep.static_residual, 1e-9 * rep.static_lines[0].scale);
+  }
 
   Catenary cat{sys.line(0).wet_weight_per_length(), p.ea, p.length};
   ASSERT_TRUE(cat.solve(0.8, 0.3));
-  // Tensions at both ends within 1 % (the requirement).
+  const double l = p.length / p.segments;
   const auto t = sys.tensions()[0];
-  EXPECT_NEAR(t.fairlead, cat.tension(p.length), 0.01 * cat.tension(p.length));
-  EXPECT_NEAR(t.anchor, cat.tension(0.0), 0.01 * cat.tension(0.0));
+  // The net forces on the end nodes are the continuous cable's end tensions; MoorDyn's end
+  // tensions, those of the end segments, are its tensions half a segment inside. Within 1 %
+  // (0.1 % for the static solve, whose residual is 1e-9).
+  const double tol = dynamic ? 0.01 : 0.001;
+  EXPECT_NEAR(mag(t.fairlead_force), cat.tension(p.length), tol * cat.tension(p.length));
+  EXPECT_NEAR(mag(t.anchor_force), cat.tension(0.0), tol * cat.tension(0.0));
+  EXPECT_NEAR(t.fairlead, cat.tension(p.length - 0.5 * l), tol * cat.tension(p.length));
+  EXPECT_NEAR(t.anchor, cat.tension(0.5 * l), tol * cat.tension(0.0));
   // The shape: every node within 1.2 mm of the elastic catenary at its arc length (the
   // inextensible catenary is 2.5 mm away: the stretch of the line is resolved).
   const auto& r = sys.line(0).positions();
-  const double l = p.length / p.segments;
   double worst = 0.0;
   for (int i = 0; i <= p.segments; ++i) {
     const auto c = cat.at(i * l);
@@ -96,6 +112,12 @@ TEST(MooringCatenary, RelaxedHangingLineMatchesElasticCatenary) {
     EXPECT_NEAR(r[i][1], 0.0, 1e-9);
   }
   EXPECT_LT(worst, 1.2e-3);
+}
+
+TEST(MooringCatenary, StaticHangingLineMatchesElasticCatenary) { check_hanging_line(false); }
+
+TEST(MooringCatenary, DynamicallyRelaxedHangingLineMatchesElasticCatenary) {
+  check_hanging_line(true);
 }
 
 }  // namespace

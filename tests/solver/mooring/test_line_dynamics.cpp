@@ -35,12 +35,20 @@ TEST(MooringLine, VerticalLineCarriesItsWetWeight) {
   p.segments = 10;
   p.ba = -0.8;
   mr::MooringSystem sys(single_line(env, p, {0.0, 0.0, -1.0}, {0.0, 0.0, 0.0}));
-  ASSERT_TRUE(sys.relax().converged);
+  ASSERT_TRUE(sys.relax().static_converged);
   const double area = std::numbers::pi / 4.0 * p.diameter * p.diameter;
   const double w = (p.mass_per_length - 1000.0 * area) * 9.81;  // wet weight [N/m]
+  const double l = p.length / p.segments;
   const auto t = sys.tensions()[0];
-  EXPECT_NEAR(t.fairlead - t.anchor, w * p.length, 1e-4);
-  EXPECT_NEAR(t.anchor, p.ea * (1.0 / p.length - 1.0) - 0.5 * w * p.length, 1e-4);
+  // The lumped bar: the segments' stretches add up to span - L, so their mean tension is
+  // EA (1/L - 1); each interior node's weight w l is the step between its two segments.
+  // MoorDyn's end tensions are those of the end segments:
+  EXPECT_NEAR(t.fairlead - t.anchor, w * (p.length - l), 1e-6);
+  EXPECT_NEAR(t.anchor, p.ea * (1.0 / p.length - 1.0) - 0.5 * w * (p.length - l), 1e-6);
+  // and the net forces on the end nodes add their half-segment weights w l / 2.
+  const double net_f = mag(t.fairlead_force), net_a = mag(t.anchor_force);
+  EXPECT_NEAR(net_f - net_a, w * p.length, 1e-6);
+  EXPECT_NEAR(net_a, p.ea * (1.0 / p.length - 1.0) - 0.5 * w * p.length, 1e-6);
   // The force on the body points down, along the line.
   EXPECT_NEAR(sys.line(0).fairlead_force()[0], 0.0, 1e-9);
   EXPECT_LT(sys.line(0).fairlead_force()[2], 0.0);

@@ -11,12 +11,14 @@
 
 #include <pugixml.hpp>
 
+#include "helpers.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/mooring/moorings_xml.hpp"
 
 namespace {
 
 namespace mr = wavetank::solver::mooring;
+using mooring_test::mag;
 
 const std::string kSeed = std::string(MOORING_TEST_DATA) + "/nanociem_moored_waveC.xml";
 
@@ -59,20 +61,25 @@ TEST(MooringXml, SeedCaseLineHasEAFromYoungsModulusTimesArea) {
 
 TEST(MooringXml, SeedLineRelaxesToTheFloatingLineStatics) {
   // The seed's line is lighter than the water it displaces (0.77 g/m against rho_w A =
-  // 3.14 g/m): after the relaxation it floats up from the anchor, four segments taut and the
-  // top one slack below the fairlead. Statics of the lumped line with buoyancy b per length:
-  // segment k (k = 0..3) carries (4 - k) b l, so the anchor feels 4 b l plus its own node's
-  // b l / 2, and the fairlead only its node's b l / 2.
+  // 3.14 g/m): at rest it floats up from the anchor, four segments taut and the top one slack
+  // below the fairlead. Statics of the lumped line with buoyancy b per length: segment k
+  // (k = 0..3) carries (4 - k) b l, so MoorDyn's anchor tension (segment 0) is 4 b l and its
+  // fairlead tension (the slack segment 4) zero; the net force on the anchor node adds its own
+  // b l / 2, the fairlead node feels only its b l / 2.
   const mr::MooringCase mc = mr::read_mooring_case(kSeed);
   mr::MooringSystem sys(mc.config);
   const mr::RelaxationReport rep = sys.relax();
-  EXPECT_TRUE(rep.ran);
-  EXPECT_FALSE(rep.converged);  // one dtIC chunk (tmaxIC = dtIC = 1 s) cannot pass the test
+  ASSERT_TRUE(rep.static_converged)
+      << rep.static_lines[0].iterations << " iterations, residual " << rep.static_residual << " N";
+  EXPECT_FALSE(rep.ran);  // the dynamic relaxation runs only where the static solve fails
   const double b = -sys.line(0).wet_weight_per_length();
   ASSERT_GT(b, 0.0);
   const double l = 0.015;
-  EXPECT_NEAR(sys.tensions()[0].anchor, 4.5 * b * l, 1e-3 * 4.5 * b * l);
-  EXPECT_NEAR(sys.tensions()[0].fairlead, 0.5 * b * l, 1e-3 * 0.5 * b * l);
+  const mr::EndTensions t = sys.tensions()[0];
+  EXPECT_NEAR(t.anchor, 4.0 * b * l, 1e-6 * 4.0 * b * l);
+  EXPECT_NEAR(t.fairlead, 0.0, 1e-9 * b * l);
+  EXPECT_NEAR(mag(t.anchor_force), 4.5 * b * l, 1e-6 * 4.5 * b * l);
+  EXPECT_NEAR(mag(t.fairlead_force), 0.5 * b * l, 1e-6 * 0.5 * b * l);
   EXPECT_NEAR(sys.line(0).positions()[4][2], -0.1 + 4 * l, 1e-6);
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <vector>
 
@@ -64,7 +65,7 @@ TEST(MooringPeaks, PeakWithinEachIntervalIsTheFullResolutionMaximum) {
   ASSERT_EQ(samples.size(), static_cast<std::size_t>(kTmax / kDtOut + 1.5));
   ASSERT_GT(t_all.size(), static_cast<std::size_t>(kTmax / kDtM));  // every sub-step seen
 
-  double worst = 0.0, max_peak = 0.0, max_sampled = 0.0;
+  double worst = 0.0, max_peak = 0.0, max_sampled = 0.0, missed = 0.0;
   for (std::size_t k = 1; k < samples.size(); ++k) {
     const double t0 = samples[k - 1].t, t1 = samples[k].t;
     // From the value current at the previous sample to the last record before this one.
@@ -75,15 +76,20 @@ TEST(MooringPeaks, PeakWithinEachIntervalIsTheFullResolutionMaximum) {
     worst = std::max(worst, std::abs(peak - oracle));
     max_peak = std::max(max_peak, peak);
     max_sampled = std::max(max_sampled, samples[k].tensions[0].fairlead);
+    missed = std::max(missed, peak / std::max({samples[k - 1].tensions[0].fairlead,
+                                               samples[k].tensions[0].fairlead, 1e-300}));
     // The peak's time lies in the interval.
     EXPECT_GE(samples[k].tensions[0].fairlead_peak_time, t0 - 1e-12);
     EXPECT_LE(samples[k].tensions[0].fairlead_peak_time, t1 + 1e-12);
   }
   EXPECT_LT(worst, 1e-12);
-  // The snaps are real (newtons, where the slack line carries hundredths) and sampling at the
-  // interval ends misses them.
+  // The snaps are real (newtons, where the slack line carries hundredths), above anything
+  // sampled at the interval ends, and some interval's peak is more than five times the values
+  // at both of its ends: sampling misses it. (The damping of slack segments, as in MoorDyn,
+  // softens the snaps: without it they are tenfold the sampled values.)
   EXPECT_GT(max_peak, 3.0);
-  EXPECT_GT(max_peak, 10.0 * max_sampled);
+  EXPECT_GT(max_peak, max_sampled);
+  EXPECT_GT(missed, 5.0);
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ class Line {
   /// Wet weight per unit length, fully submerged: (w - rho_w A) g [N/m].
   double wet_weight_per_length() const;
   double seabed_z() const { return seabed_z_; }  ///< [m]
+  const MooringEnvironment& environment() const { return env_; }
 
   const std::vector<Vec3>& positions() const { return r_; }   ///< node positions [m]
   const std::vector<Vec3>& velocities() const { return v_; }  ///< node velocities [m/s]
@@ -50,11 +51,22 @@ class Line {
 
   /// Force the line exerts on its fairlead's body at the last evaluation: the net force on the
   /// fairlead node (end-segment tension and damping, the node's half-segment wet weight, drag,
-  /// seabed) [N]. The anchor force is the same at node 0.
+  /// seabed) [N], MoorDyn's Fnet[N]. The anchor force is the same at node 0 (Fnet[0]).
   const Vec3& fairlead_force() const { return force_.back(); }
   const Vec3& anchor_force() const { return force_.front(); }
-  double fairlead_tension() const;  ///< |fairlead_force()| [N]
-  double anchor_tension() const;    ///< |anchor_force()| [N]
+  /// MoorDyn's fairlead tension: |EA strain + BA strain rate| of the last segment, the value of
+  /// MoorDyn's FAIRTEN output and MoorDyn_GetLineFairTen [N].
+  double fairlead_tension() const;
+  /// MoorDyn's anchor tension: the same for the first segment (ANCHTEN) [N].
+  double anchor_tension() const;
+  /// Potential energy of the current node positions [J]: segment strain energy
+  /// EA/(2l) max(l_s - l, 0)^2, wet weight W_i z_i of every node (W_i with the wetted length
+  /// of this state) and seabed spring kBot d len max(z_bed - z, 0)^2 / 2. At rest the interior
+  /// node forces are minus its gradient (exactly where the wetted lengths do not change).
+  double potential_energy() const;
+  /// Net force on every node at the last evaluation (N+1; at rest, the interior ones are the
+  /// static residual) [N].
+  const std::vector<Vec3>& node_force() const { return force_; }
   /// Seabed contact force on each node at the last evaluation [N].
   const std::vector<Vec3>& seabed_force() const { return bed_; }
   /// Axial force T + C of each segment at the last evaluation (T >= 0; C may be negative) [N].

@@ -13,6 +13,7 @@
 #include "wavetank/solver/mooring/line.hpp"
 #include "wavetank/solver/mooring/mooring_config.hpp"
 #include "wavetank/solver/mooring/stability.hpp"
+#include "wavetank/solver/mooring/static_solve.hpp"
 
 namespace wavetank::solver::mooring {
 
@@ -34,10 +35,17 @@ struct BodyLoad {
 };
 
 /// End tensions of one line: the last sub-step's, and the peak since reset_peaks() [N], [s].
+/// `fairlead` and `anchor` are MoorDyn's tensions, |EA strain + BA strain rate| of the end
+/// segment (Line::fairlead_tension); the net forces on the end nodes are separate.
 struct EndTensions {
   double fairlead = 0.0, anchor = 0.0;
   double fairlead_peak = 0.0, anchor_peak = 0.0;
   double fairlead_peak_time = 0.0, anchor_peak_time = 0.0;
+  /// Net force of the line on its fairlead node (what the body feels) and on its anchor node
+  /// (MoorDyn's Fnet[N], Fnet[0]) [N].
+  Vec3 fairlead_force{}, anchor_force{};
+  /// Peaks of |fairlead_force| and |anchor_force| since reset_peaks() [N].
+  double fairlead_force_peak = 0.0, anchor_force_peak = 0.0;
 };
 
 struct StabilityReport {
@@ -47,10 +55,16 @@ struct StabilityReport {
   bool dt_m_auto = false;
 };
 
+/// How the initial state was reached: the static equilibrium of every line (Newton,
+/// static_solve.hpp); only where that fails, MoorDyn's dynamic relaxation from its best state.
 struct RelaxationReport {
-  bool ran = false;  ///< tmaxIC > 0
-  bool converged = false;
-  double time = 0.0;                           ///< relaxation time spent [s]
+  bool static_converged = false;  ///< every line's static solve converged
+  /// Per line: the static solve's iterations, residual [N] and force scale [N].
+  std::vector<StaticResult> static_lines;
+  double static_residual = 0.0;  ///< largest interior node residual over the lines [N]
+  bool ran = false;        ///< the dynamic relaxation ran (static solve failed and tmaxIC > 0)
+  bool converged = false;  ///< the dynamic relaxation met MoorDyn's threshIC test
+  double time = 0.0;       ///< relaxation time spent [s]
   std::vector<double> fairlead_tensions;       ///< per line at the end [N]
   std::vector<std::array<double, 2>> history;  ///< (t [s], first line's fairlead tension [N])
 };
@@ -59,6 +73,9 @@ struct MooringOptions {
   /// Refuse a dtM above the stability limit (std::invalid_argument). Off only in tests that
   /// demonstrate the instability.
   bool check_stability = true;
+  /// The static solve of the initial state (relax()); max_iterations = 0 skips it, so that
+  /// the dynamic relaxation alone makes the initial state (tests of that fallback).
+  StaticOptions static_solve{};
 };
 
 class MooringSystem {
@@ -78,9 +95,11 @@ class MooringSystem {
   /// Index in config().bodies of the body with this mkbound; throws if absent.
   std::size_t body_index(std::uint32_t ref) const;
 
-  /// Dynamic relaxation: fairleads held at their initial positions, drag times cdScaleIC,
-  /// chunks of dtIC until the fairlead tensions change by less than threshIC over the last
-  /// two chunks (MoorDyn's test) or tmaxIC is reached. Resets the peaks.
+  /// The initial state, fairleads at their initial positions: the static equilibrium of every
+  /// line (solve_static). Where a line's solve does not converge (a warning says so), MoorDyn's
+  /// dynamic relaxation follows from the best state reached: drag times cdScaleIC, chunks of
+  /// dtIC until the fairlead tensions change by less than threshIC over the last two chunks
+  /// (MoorDyn's test) or tmaxIC is reached. Resets the peaks.
   RelaxationReport relax();
 
   /// Advances the lines from t to t + dt [s] in ceil(dt / dtM) equal sub-steps, each fairlead

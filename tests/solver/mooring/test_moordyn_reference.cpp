@@ -1,0 +1,169 @@
+// The lumped-mass lines against MoorDyn-C v2.7.1 under the same prescribed fairlead motion
+// (label validation). The references in data/ were computed by MoorDyn-C itself, driven
+// through its C API (MoorDyn_Init, then MoorDyn_Step with the fairlead's position and
+// velocity, one dtM per call so that every interval maximum is at full resolution); data/
+// README.md gives the version, commit and command. The motion is a surge
+// d(t) = A (1 - cos(2 pi t / T)), zero velocity at t = 0, piecewise linear over 1 ms outer
+// steps in both codes; MoorDyn started from its own initial state held at rest for a while,
+// ours from the static solve.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "helpers.hpp"
+#include "wavetank/analysis/readers.hpp"
+#include "wavetank/solver/mooring/mooring_system.hpp"
+#include "wavetank/solver/mooring/moorings_xml.hpp"
+#include "wavetank/solver/mooring/prescribed_motion.hpp"
+
+namespace {
+
+using namespace mooring_test;
+namespace an = wavetank::analysis;
+
+const std::string kData = MOORING_TEST_DATA;
+
+const an::Channel& channel(const an::TimeSeries& ts, const std::string& name) {
+  for (const an::Channel& c : ts.channels)
+    if (c.name == name) return c;
+  throw std::runtime_error(ts.source + ": no column " + name);
+}
+
+// The surge of the references, sampled every 1 ms (the outer step of both codes).
+mr::PrescribedMotion surge(double amplitude, double period, double t_max) {
+  mr::PrescribedMotion m;
+  m.source = "surge";
+  const long n = std::lround(t_max / 1e-3) + 1;
+  for (long k = 0; k <= n; ++k) {
+    const double t = 1e-3 * double(k);
+    m.t.push_back(t);
+    m.displacement.push_back(
+        {amplitude * (1.0 - std::cos(2.0 * std::numbers::pi * t / period)), 0.0, 0.0});
+  }
+  return m;
+}
+
+// Our run: static initial state, then the motion; one sample per output interval.
+std::vector<mr::MooringSample> run(mr::MooringSystem& sys, const mr::PrescribedMotion& motion,
+                                   double t_max, double dt_out) {
+  mr::StandaloneOptions o;
+  o.t_max = t_max;
+  o.dt_out = dt_out;
+  o.dt_outer = 1e-3;
+  std::vector<mr::MooringSample> out;
+  const mr::StandaloneResult r =
+      mr::run_standalone(sys, {motion}, o, [&](const mr::MooringSample& s) { out.push_back(s); });
+  EXPECT_TRUE(r.relaxation.static_converged);
+  return out;
+}
+
+struct Comparison {
+  double worst_relative = 0.0;  ///< largest |ours - ref| / ref over the compared intervals
+  double rms = 0.0;             ///< RMS of ours - ref [N]
+  double peak = 0.0;            ///< the reference's largest interval maximum [N]
+  double worst_time = 0.0;
+};
+
+// The fairlead interval maxima from t_from on (ours against the reference's).
+Comparison compare_peaks(const std::vector<mr::MooringSample>& ours, const an::TimeSeries& ref,
+                         std::size_t line, double t_from, bool fairlead) {
+  const an::Channel& c =
+      channel(ref, "line" + std::to_string(line) + (fairlead ? "_fairlead_peak" : "_anchor_peak"));
+  EXPECT_EQ(ours.size(), ref.time.size());
+  Comparison cmp;
+  double sum2 = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < std::min(ours.size(), ref.time.size()); ++k) {
+    EXPECT_NEAR(ours[k].t, ref.time[k], 1e-9);
+    if (ref.time[k] < t_from - 1e-9) continue;
+    const mr::EndTensions& e = ours[k].tensions.at(line);
+    const double mine = fairlead ? e.fairlead_peak : e.anchor_peak;
+    const double theirs = c.values[k];
+    const double rel = std::abs(mine - theirs) / theirs;
+    if (rel > cmp.worst_relative) cmp.worst_relative = rel, cmp.worst_time = ref.time[k];
+    sum2 += (mine - theirs) * (mine - theirs);
+    cmp.peak = std::max(cmp.peak, theirs);
+    ++n;
+  }
+  cmp.rms = std::sqrt(sum2 / std::max(n, 1));
+  return cmp;
+}
+
+TEST(MoorDynReference, GroundedChainCatenaryUnderSurge) {
+  // Case (b): 60 m of chain, 20 segments, 20 m of water, surge 0 to 3 m over T = 10 s.
+  const an::TimeSeries ref = an::read_csv(kData + "/grounded_chain_moordyn.csv");
+  mr::MooringSystem sys(reference_chain(20));
+  const auto ours = run(sys, surge(1.5, 10.0, 30.0), 30.0, 0.1);
+  ASSERT_FALSE(ours.empty());
+  // Pretension within 0.5 %: MoorDyn's fairlead tension, and the net force on the body.
+  const double t0 = channel(ref, "line0_fairlead_tension").values[0];
+  EXPECT_NEAR(ours[0].tensions[0].fairlead, t0, 0.005 * t0);
+  EXPECT_NEAR(ours[0].tensions[0].anchor, channel(ref, "line0_anchor_tension").values[0],
+              0.005 * t0);
+  const Vec3 f0 = ours[0].tensions[0].fairlead_force;
+  EXPECT_NEAR(f0[0], channel(ref, "point0_fx").values[0], 0.005 * t0);
+  EXPECT_NEAR(f0[2], channel(ref, "point0_fz").values[0], 0.005 * t0);
+  // After the first period (the start-up), every 0.1 s interval maximum within 2 % and their
+  // RMS difference within 2 % of the peak, at the fairlead and at the anchor.
+  for (const bool fairlead : {true, false}) {
+    SCOPED_TRACE(fairlead ? "fairlead" : "anchor");
+    const Comparison c = compare_peaks(ours, ref, 0, 10.0, fairlead);
+    EXPECT_LT(c.worst_relative, 0.02) << "at t = " << c.worst_time << " s";
+    EXPECT_LT(c.rms, 0.02 * c.peak);
+  }
+}
+
+TEST(MoorDynReference, ThreeLineSpreadMooringOfAMovingBody) {
+  // Case (c): three chains as in (b) at 0, 120 and 240 degrees around a body, fairleads 5 m
+  // from its centre; the body surges 0 to 3 m and sways 0 to 1.5 m over T = 10 s, so one line
+  // goes slack and the others are pulled.
+  const an::TimeSeries ref = an::read_csv(kData + "/spread_mooring_moordyn.csv");
+  mr::MooringConfig c = reference_chain(20);
+  c.bodies[0].centre = {0.0, 0.0, -5.0};
+  const mr::LineConfig proto = c.lines[0];
+  c.lines.clear();
+  for (int k = 0; k < 3; ++k) {
+    const double th = 2.0 * std::numbers::pi * k / 3.0;
+    mr::LineConfig l = proto;
+    l.name = "line " + std::to_string(k);
+    l.anchor = {60.0 * std::cos(th), 60.0 * std::sin(th), -20.0};
+    l.fairlead = {5.0 * std::cos(th), 5.0 * std::sin(th), -5.0};
+    c.lines.push_back(l);
+  }
+  mr::MooringSystem sys(c);
+  mr::PrescribedMotion m = surge(1.5, 10.0, 30.0);
+  for (Vec3& d : m.displacement) d[1] = 0.5 * d[0];
+  const auto ours = run(sys, m, 30.0, 0.1);
+  ASSERT_FALSE(ours.empty());
+  // Every line's tension within 3 %: the pretension, then each 0.1 s interval maximum after
+  // the first period at both ends, relative to that line's peak.
+  for (std::size_t i = 0; i < 3; ++i) {
+    SCOPED_TRACE("line " + std::to_string(i));
+    const double t0 = channel(ref, "line" + std::to_string(i) + "_fairlead_tension").values[0];
+    EXPECT_NEAR(ours[0].tensions[i].fairlead, t0, 0.03 * t0);
+    for (const bool fairlead : {true, false}) {
+      SCOPED_TRACE(fairlead ? "fairlead" : "anchor");
+      const Comparison cmp = compare_peaks(ours, ref, i, 10.0, fairlead);
+      EXPECT_LT(cmp.worst_relative, 0.03) << "at t = " << cmp.worst_time << " s";
+      EXPECT_LT(cmp.rms, 0.03 * cmp.peak);
+    }
+  }
+  // The net force on the body: the sum of the three fairlead forces, against MoorDyn's
+  // forces on the three coupled points, at the last row.
+  const std::size_t last = ours.size() - 1;
+  for (int a = 0; a < 3; ++a) {
+    double mine = 0.0, theirs = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      mine += ours[last].tensions[i].fairlead_force[std::size_t(a)];
+      theirs += channel(ref, "point" + std::to_string(i) + "_f" + "xyz"[a]).values[last];
+      scale = std::max(scale, ours[last].tensions[i].fairlead);
+    }
+    EXPECT_NEAR(mine, theirs, 0.03 * scale) << "component "
+                                            << "xyz"[a];
+  }
+}
+
+}  // namespace
