@@ -62,9 +62,12 @@ std::vector<mr::MooringSample> run(mr::MooringSystem& sys, const mr::PrescribedM
 
 struct Comparison {
   double worst_relative = 0.0;  ///< largest |ours - ref| / ref over the compared intervals
-  double rms = 0.0;             ///< RMS of ours - ref [N]
-  double peak = 0.0;            ///< the reference's largest interval maximum [N]
   double worst_time = 0.0;
+  double worst_relative_above_half = 0.0;  ///< the same where ref > peak / 2
+  double worst_absolute = 0.0;             ///< largest |ours - ref| [N]
+  double worst_absolute_time = 0.0;
+  double rms = 0.0;   ///< RMS of ours - ref [N]
+  double peak = 0.0;  ///< the reference's largest interval maximum [N]
 };
 
 // The fairlead interval maxima from t_from on (ours against the reference's).
@@ -84,12 +87,44 @@ Comparison compare_peaks(const std::vector<mr::MooringSample>& ours, const an::T
     const double theirs = c.values[k];
     const double rel = std::abs(mine - theirs) / theirs;
     if (rel > cmp.worst_relative) cmp.worst_relative = rel, cmp.worst_time = ref.time[k];
+    if (std::abs(mine - theirs) > cmp.worst_absolute)
+      cmp.worst_absolute = std::abs(mine - theirs), cmp.worst_absolute_time = ref.time[k];
     sum2 += (mine - theirs) * (mine - theirs);
     cmp.peak = std::max(cmp.peak, theirs);
     ++n;
   }
   cmp.rms = std::sqrt(sum2 / std::max(n, 1));
+  for (std::size_t k = 0; k < std::min(ours.size(), ref.time.size()); ++k) {
+    if (ref.time[k] < t_from - 1e-9 || c.values[k] <= 0.5 * cmp.peak) continue;
+    const mr::EndTensions& e = ours[k].tensions.at(line);
+    const double mine = fairlead ? e.fairlead_peak : e.anchor_peak;
+    cmp.worst_relative_above_half =
+        std::max(cmp.worst_relative_above_half, std::abs(mine - c.values[k]) / c.values[k]);
+  }
   return cmp;
+}
+
+TEST(MoorDynReference, StudyLineSnappedTautBySurgeAndHeave) {
+  // Case (a): the seed case's line as the case file gives it (2 mm nylon, EA = 4995 N, 5
+  // segments, buoyant, dtM = 1e-6 s); the buoy surges 0 to 3 cm and heaves 0 to 0.6 cm over
+  // the wave period 0.9 s, which snaps the slack line taut once a period.
+  const an::TimeSeries ref = an::read_csv(kData + "/study_line_moordyn.csv");
+  const mr::MooringCase mc = mr::read_mooring_case(kData + "/nanociem_moored_waveC.xml");
+  mr::MooringSystem sys(mc.config);
+  mr::PrescribedMotion m = surge(0.015, 0.9, 3.0);
+  for (Vec3& d : m.displacement) d[2] = 0.2 * d[0];
+  const auto ours = run(sys, m, 3.0, 0.02);
+  ASSERT_FALSE(ours.empty());
+  // After the first period (MoorDyn's start is its line still creeping up, ours the static
+  // equilibrium), the interval maxima every 0.02 s within 2 %: of the peak for every
+  // interval, and of their own value for the intervals with a snap (above half the peak).
+  for (const bool fairlead : {true, false}) {
+    SCOPED_TRACE(fairlead ? "fairlead" : "anchor");
+    const Comparison c = compare_peaks(ours, ref, 0, 0.9, fairlead);
+    EXPECT_LT(c.worst_absolute, 0.02 * c.peak) << "at t = " << c.worst_absolute_time << " s";
+    EXPECT_LT(c.worst_relative_above_half, 0.02) << "at t = " << c.worst_time << " s";
+    EXPECT_GT(c.peak, 10.0);  // the snaps: tens of newtons
+  }
 }
 
 TEST(MoorDynReference, GroundedChainCatenaryUnderSurge) {
