@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "output.hpp"
@@ -20,6 +20,7 @@
 #include "wavetank/solver/mooring/moorings_xml.hpp"
 #include "wavetank/solver/mooring/prescribed_motion.hpp"
 #include "wavetank/solver/mooring/tension_csv.hpp"
+#include "wavetank/solver/mooring/vtk_lines.hpp"
 
 namespace wavetank::cli {
 
@@ -33,6 +34,7 @@ struct MooringOptions {
   std::optional<double> tmax;
   std::optional<double> dt_out;
   std::string body_centre;
+  bool vtk = false;
   bool json = false;
 };
 
@@ -118,9 +120,13 @@ void run_mooring(const MooringOptions& o) {
   auto tens = open_csv(out / "mooring.csv");
   auto nodes = open_csv(out / "mooring_nodes.csv");
   write_header(tens, nodes, sys);
+  const bool with_vtk = o.vtk || mc.config.output.vtk_lines;
+  std::optional<mr::LineVtkSeries> vtk;
+  if (with_vtk) vtk.emplace(out / "moorings");
   // on_sample runs with the system in the sample's state (before its peaks restart).
   const auto on_sample = [&](const mr::MooringSample& s) {
     mr::write_tensions_row(tens, s.t, sys);
+    if (vtk) vtk->write(s.t, sys);
     nodes << s.t;
     for (std::size_t i = 0; i < s.tensions.size(); ++i)
       for (const auto& p : s.nodes[i]) nodes << ',' << p[0] << ',' << p[1] << ',' << p[2];
@@ -170,26 +176,28 @@ void run_mooring(const MooringOptions& o) {
                      {"anchor_tension_max_time", mx.anchor_peak_time},
                      {"broken", sys.broken(i)}});
   }
-  const nlohmann::json doc = {
-      {"case", o.case_file},
-      {"motion", o.motion},
-      {"t_max", so.t_max},
-      {"dt_out", so.dt_out},
-      {"dt_m", st.dt_m},
-      {"dt_m_auto", st.dt_m_auto},
-      {"stability_limit", st.limit},
-      {"initial_state",
-       {{"static_converged", res.relaxation.static_converged},
-        {"static_residual", res.relaxation.static_residual}}},
-      {"relaxation",
-       {{"ran", res.relaxation.ran},
-        {"converged", res.relaxation.converged},
-        {"time", res.relaxation.time}}},
-      {"lines", lines},
-      {"samples", res.samples},
-      {"outputs", {(out / "mooring.csv").string(), (out / "mooring_nodes.csv").string()}},
-      {"notes", mc.notes},
-      {"warnings", warnings}};
+  std::vector<std::string> outputs{(out / "mooring.csv").string(),
+                                   (out / "mooring_nodes.csv").string()};
+  if (vtk) outputs.push_back(vtk->collection().string());
+  const nlohmann::json doc = {{"case", o.case_file},
+                              {"motion", o.motion},
+                              {"t_max", so.t_max},
+                              {"dt_out", so.dt_out},
+                              {"dt_m", st.dt_m},
+                              {"dt_m_auto", st.dt_m_auto},
+                              {"stability_limit", st.limit},
+                              {"initial_state",
+                               {{"static_converged", res.relaxation.static_converged},
+                                {"static_residual", res.relaxation.static_residual}}},
+                              {"relaxation",
+                               {{"ran", res.relaxation.ran},
+                                {"converged", res.relaxation.converged},
+                                {"time", res.relaxation.time}}},
+                              {"lines", lines},
+                              {"samples", res.samples},
+                              {"outputs", outputs},
+                              {"notes", mc.notes},
+                              {"warnings", warnings}};
   if (o.json) {
     print_json(doc);
     return;
@@ -218,8 +226,7 @@ void run_mooring(const MooringOptions& o) {
         sys.line(i).config().name, sys.line(i).config().props.ea, mx.fairlead_peak,
         mx.fairlead_peak_time, mx.anchor_peak, mx.anchor_peak_time);
   }
-  fmt::print("  written: {}, {}\n", (out / "mooring.csv").string(),
-             (out / "mooring_nodes.csv").string());
+  fmt::print("  written: {}\n", fmt::join(outputs, ", "));
 }
 }  // namespace
 
@@ -239,11 +246,17 @@ void add_mooring(CLI::App& app) {
                   "Output interval [s] (default: <savedata><time dtOut>, else TimeOut)");
   sub->add_option("--body-centre", opts->body_centre,
                   "X,Y,Z: the moored body's centre at rest [m] (default: from the case)");
+  sub->add_flag("--vtk", opts->vtk,
+                "Write the lines for ParaView at every output time: OUT/moorings/moorings.pvd "
+                "and moorings_NNNN.vtp (segment tension [N], strain); also on with "
+                "<savevtk_moorings value=\"true\">");
   sub->add_flag("--json", opts->json, "Print one JSON summary (SI units)");
   sub->footer(
       "Example:\n"
       "  wavetank mooring cases/nanociem_moored_waveC.xml --motion surge.csv -o out/mooring "
-      "--tmax 5\n");
+      "--tmax 5 --vtk\n"
+      "Writes OUT/mooring.csv: per line MoorDyn's fairlead and anchor tensions (end segments) "
+      "and their interval peaks, the net forces on the end nodes, a broken flag.\n");
   sub->callback([opts] { run_mooring(*opts); });
 }
 

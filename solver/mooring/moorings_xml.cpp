@@ -252,13 +252,15 @@ MooringConfig read_moorings(const pugi::xml_node& moorings, const MooringReadCon
     if (auto r = x.opt_number(s, "ramptime")) cfg.ramp_time = *r;
     if (cfg.start_time < 0.0 || cfg.ramp_time < 0.0) x.fail(s, "start and ramptime must be >= 0 s");
   }
-  for (const char* name : {"savevtk_lines", "savevtk_moorings", "savevtk_points"})
+  for (const char* name : {"savevtk_lines", "savevtk_moorings"})
     if (const pugi::xml_node n = moorings.child(name))
-      if (x.boolean(n, "value", false))
-        cfg.warnings.push_back(
-            fmt::format("{}: VTK files of the moorings are not written; "
-                        "node positions go to mooring_nodes.csv",
-                        x.where(n)));
+      cfg.output.vtk_lines = x.boolean(n, "value", false) || cfg.output.vtk_lines;
+  if (const pugi::xml_node n = moorings.child("savevtk_points"))
+    if (x.boolean(n, "value", false))
+      cfg.warnings.push_back(
+          fmt::format("{}: VTK files of the connection points are not written (this model has "
+                      "no connection points; the lines' VTK files are <savevtk_moorings>)",
+                      x.where(n)));
   if (const pugi::xml_node n = moorings.child("savecsv_points")) (void)x.boolean(n, "value", true);
 
   std::vector<std::uint32_t> moored;

@@ -265,6 +265,10 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     if (rel.ran && !rel.converged)
       res.warnings.push_back(
           "the mooring lines' dynamic relaxation did not converge within tmaxIC");
+    if (bodies.moorings()->config().output.vtk_lines)
+      res.warnings.push_back(
+          "<savevtk_moorings>: the coupled run writes no VTK files of the lines (the standalone "
+          "mooring run does); their nodes are not in the run's outputs");
   }
   // Excluded particles after every batch, flushed at once: they are few, and a run that stops
   // or is killed then keeps every one it excluded.

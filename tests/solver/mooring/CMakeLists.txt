@@ -2,7 +2,7 @@
 # lumped-chain theory, the stability limit, the MoorDynPlus reader, peak capture.
 wavetank_test(test_solver_mooring unit
   test_catenary.cpp test_line_dynamics.cpp test_stability.cpp test_moorings_xml.cpp
-  test_peaks.cpp test_system.cpp test_static.cpp
+  test_peaks.cpp test_system.cpp test_static.cpp test_vtk_lines.cpp
   LIBS wavetank::solver pugixml::pugixml)
 target_compile_definitions(test_solver_mooring PRIVATE
   MOORING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

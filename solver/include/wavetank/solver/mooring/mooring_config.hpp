@@ -71,6 +71,8 @@ struct MooringBody {
 /// Output sampling requested by <savedata><time> (all optional; <0: not given).
 struct MooringOutputRequest {
   double start = -1.0, end = -1.0, dt_out = -1.0;  ///< [s]
+  /// <savevtk_moorings value="true"> (or <savevtk_lines>): VTK files of the lines asked for.
+  bool vtk_lines = false;
 };
 
 /// The whole mooring system of a case.
