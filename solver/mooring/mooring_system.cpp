@@ -137,7 +137,10 @@ void MooringSystem::substeps(double t, double dt, const std::vector<BodyPose>& p
   const long n = std::max(1L, static_cast<long>(n_real));
   const double h = dt / static_cast<double>(n);
   for (std::size_t i = 0; i < lines_.size(); ++i) {
-    if (broken_[i]) continue;
+    if (broken_[i]) {
+      if (track) record(i, t + dt);  // its tensions and forces are zero from now on
+      continue;
+    }
     const BodyPose& pose = poses[line_body_[i]];
     const Vec3 p0 = fairlead_point(i, pose);
     const Vec3 vp = fairlead_velocity(i, pose);

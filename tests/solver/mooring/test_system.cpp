@@ -81,4 +81,48 @@ TEST(MooringMotion, RotationAnglesFollowTheFixedAxesConvention) {
   EXPECT_THROW(mr::validate(m), std::invalid_argument);  // not at rest at t = 0
 }
 
+TEST(MooringSystem, TwoLinesOneBreaksAtItsBreakTensionAndStopsPulling) {
+  // Two weightless, undamped 1 m lines on one body, anchored on either side at 1.01 m (strain
+  // 1 %, T = EA / 100 = 1 N each). The body moves away from the first anchor at 1 mm/s: the
+  // first line's tension grows as EA (1.01 + v t - 1) / 1, so it reaches its break tension
+  // 1.5 N at t = 5 s; the second line's falls and never does. After the break the body feels
+  // the second line alone.
+  mr::MooringEnvironment env = deep_env();
+  env.dt_m_auto = false;
+  env.dt_m = 1e-3;
+  mr::LineProperties p = neutral_line(100.0, 1.0, 2);
+  p.break_tension = 1.5;
+  mr::MooringConfig c = single_line(env, p, {-1.01, 0.0, 0.0}, {0.0, 0.0, 0.0});
+  mr::LineConfig second = c.lines[0];
+  second.name = "line 1";
+  second.anchor = {1.01, 0.0, 0.0};
+  c.lines.push_back(second);
+  c.bodies[0].centre = {0.0, 0.0, 0.0};
+  mr::MooringSystem sys(c);
+  ASSERT_TRUE(sys.relax().static_converged);
+  EXPECT_NEAR(sys.tensions()[0].fairlead, 1.0, 1e-9);
+  EXPECT_NEAR(sys.tensions()[1].fairlead, 1.0, 1e-9);
+  mr::BodyPose pose;
+  pose.velocity = {1e-3, 0.0, 0.0};
+  double t_break = -1.0;
+  for (int k = 0; k < 8000 && t_break < 0.0; ++k) {
+    pose.position = {1e-3 * k * 1e-3, 0.0, 0.0};
+    sys.step(k * 1e-3, 1e-3, {pose});
+    if (sys.broken(0)) t_break = (k + 1) * 1e-3;
+  }
+  // Quasi-static: the break within a few steps of 5 s.
+  EXPECT_NEAR(t_break, 5.0, 5e-3);
+  EXPECT_FALSE(sys.broken(1));
+  ASSERT_FALSE(sys.warnings().empty());
+  EXPECT_NE(sys.warnings().back().find("broke"), std::string::npos);
+  const auto loads = sys.step(t_break, 1e-3, {pose});
+  // Only the second line pulls now: its tension EA (1.01 - x - 1), towards +x (within the
+  // axial oscillation of its undamped interior node, started with the motion, 3e-4 N).
+  const double x = sys.line(1).positions().back()[0];
+  EXPECT_NEAR(loads[0].force[0], 100.0 * (1.01 - x - 1.0), 1e-3);
+  // The broken line's outputs are zero.
+  EXPECT_NEAR(sys.tensions()[0].fairlead, 0.0, 0.0);
+  EXPECT_NEAR(mag(sys.tensions()[0].fairlead_force), 0.0, 0.0);
+}
+
 }  // namespace
