@@ -112,6 +112,7 @@ void run_run(const RunCliOptions& o) {
                 {"excluded", r.diagnostics.excluded()},
                 {"dt_min_hits", r.diagnostics.dt_min_hits},
                 {"outputs", r.outputs},
+                {"notes", r.notes},
                 {"out", ro.out.string()}});
     return;
   }
@@ -125,6 +126,7 @@ void run_run(const RunCliOptions& o) {
     names.push_back(e.path().filename().string() + (e.is_directory() ? "/" : ""));
   std::sort(names.begin(), names.end());
   fmt::print("  outputs in {}: {}\n", ro.out.string(), fmt::join(names, ", "));
+  for (const auto& n : r.notes) fmt::print("  {}\n", n);
 }
 }  // namespace
 

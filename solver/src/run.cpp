@@ -262,6 +262,12 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   const fs::path xfile = o.out / "excluded.csv";
   if (with_lines) {
     const auto& rel = bodies.relaxation();
+    char note[160];
+    std::snprintf(note, sizeof note,
+                  "mooring lines' initial state: %s, largest node residual %.3g N",
+                  rel.static_converged ? "static equilibrium" : "static solve NOT converged",
+                  rel.static_residual);
+    res.notes.emplace_back(note);
     if (rel.ran && !rel.converged)
       res.warnings.push_back(
           "the mooring lines' dynamic relaxation did not converge within tmaxIC");

@@ -62,6 +62,7 @@ struct RunResult {
   Diagnostics diagnostics;
   std::size_t outputs = 0;  ///< rows written to gauges.csv/probes.csv in this run
   std::vector<std::string> warnings;
+  std::vector<std::string> notes;  ///< facts a user may want, e.g. the lines' initial state
 };
 
 /// Runs the case on `backend` (built for `c`, at t = 0 unless options.resume); throws
