@@ -99,6 +99,25 @@ void Line::set_fairlead(const Vec3& r, const Vec3& v) {
 double Line::fairlead_tension() const { return std::abs(seg_axial_.back()); }
 double Line::anchor_tension() const { return std::abs(seg_axial_.front()); }
 
+void Line::set_anchor(const Vec3& r, const Vec3& v) {
+  r_.front() = r;
+  v_.front() = v;
+}
+
+std::array<Vec3, 3> Line::end_mass(bool fairlead) const {
+  const LineProperties& p = config_.props;
+  const Vec3 t = fairlead ? r_[n_] - r_[n_ - 1] : r_[1] - r_[0];
+  const Vec3 q = norm(t) > 0.0 ? (1.0 / norm(t)) * t : Vec3{0.0, 0.0, 1.0};
+  const double m = p.mass_per_length * 0.5 * l_;
+  const double vol = area_ * 0.5 * l_ * seg_wet_[fairlead ? std::size_t(n_ - 1) : 0];
+  std::array<Vec3, 3> mm{};
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      mm[a][b] = (a == b ? m + env_.rho_w * vol * p.can : 0.0) +
+                 env_.rho_w * vol * (p.cat - p.can) * q[a] * q[b];
+  return mm;
+}
+
 double Line::potential_energy() const {
   const LineProperties& p = config_.props;
   double e = 0.0;

@@ -30,14 +30,40 @@ MooringSystem::MooringSystem(const MooringConfig& config, MooringOptions options
     throw std::invalid_argument(
         fmt::format("{}: dtM must be > 0 s, got {}", config_.source, env.dt_m));
   stability_.limit = std::numeric_limits<double>::infinity();
+  for (const MooringPoint& p : config_.points) {
+    if (!(p.mass >= 0.0) || !(p.volume >= 0.0) || !(p.cda >= 0.0) || !(p.ca >= 0.0))
+      throw std::invalid_argument(
+          fmt::format("{}: connection point {}: mass, volume, CdA and Ca must be >= 0",
+                      config_.source, p.name));
+    point_free_.push_back(p.fixed ? -1 : int(free_points_.size()));
+    if (!p.fixed) free_points_.push_back(point_free_.size() - 1);
+    pr_.push_back(p.position);
+  }
+  pv_.assign(pr_.size(), Vec3{});
+  auto point_of = [&](int p, const std::string& line) {
+    if (p < -1 || p >= int(config_.points.size()))
+      throw std::invalid_argument(fmt::format("{}: mooring {}: no connection point {} ({} given)",
+                                              config_.source, line, p, config_.points.size()));
+    return p;
+  };
   for (std::size_t i = 0; i < config_.lines.size(); ++i) {
     LineConfig lc = config_.lines[i];
-    const std::size_t b = body_index(lc.body_ref);
-    if (lc.water_depth < 0.0 && config_.bodies[b].water_depth >= 0.0)
-      lc.water_depth = config_.bodies[b].water_depth;
+    if (point_of(lc.anchor_point, lc.name) >= 0)
+      lc.anchor = config_.points[std::size_t(lc.anchor_point)].position;
+    std::size_t b = kNoBody;
+    if (point_of(lc.fairlead_point, lc.name) >= 0) {
+      lc.fairlead = config_.points[std::size_t(lc.fairlead_point)].position;
+    } else {
+      b = body_index(lc.body_ref);
+      if (lc.water_depth < 0.0 && config_.bodies[b].water_depth >= 0.0)
+        lc.water_depth = config_.bodies[b].water_depth;
+    }
+    if (lc.anchor_point >= 0 && lc.anchor_point == lc.fairlead_point)
+      throw std::invalid_argument(fmt::format("{}: mooring {}: both ends on point {}",
+                                              config_.source, lc.name, lc.anchor_point));
     lines_.emplace_back(lc, env);
     line_body_.push_back(b);
-    fair_local_.push_back(lc.fairlead - config_.bodies[b].centre);
+    fair_local_.push_back(b == kNoBody ? Vec3{} : lc.fairlead - config_.bodies[b].centre);
     const Line& line = lines_.back();
     const LineStability s = line_stability(lc, env, line.ba(), line.seabed_z());
     stability_.lines.push_back(s);
@@ -136,6 +162,10 @@ void MooringSystem::substeps(double t, double dt, const std::vector<BodyPose>& p
                     stability_.dt_m));
   const long n = std::max(1L, static_cast<long>(n_real));
   const double h = dt / static_cast<double>(n);
+  if (!free_points_.empty()) {
+    substeps_with_points(t, n, h, poses, track);
+    return;
+  }
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     if (broken_[i]) {
       if (track) record(i, t + dt);  // its tensions and forces are zero from now on
@@ -165,6 +195,86 @@ void MooringSystem::substeps(double t, double dt, const std::vector<BodyPose>& p
   }
 }
 
+void MooringSystem::attach_points() {
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const LineConfig& c = config_.lines[i];
+    if (c.anchor_point >= 0)
+      lines_[i].set_anchor(pr_[std::size_t(c.anchor_point)], pv_[std::size_t(c.anchor_point)]);
+    if (c.fairlead_point >= 0)
+      lines_[i].set_fairlead(pr_[std::size_t(c.fairlead_point)],
+                             pv_[std::size_t(c.fairlead_point)]);
+  }
+}
+
+// Lines and free points in lockstep, each sub-step: every line's forces at the sub-step's
+// state and the semi-implicit Euler update of its interior nodes, then each free point's
+// (MoorDyn v2 Point::doRHS: the attached end nodes' net forces and mass matrices, the point's
+// weight, buoyancy, drag and added mass), which then carries the ends attached to it.
+void MooringSystem::substeps_with_points(double t, long n, double h,
+                                         const std::vector<BodyPose>& poses, bool track) {
+  const MooringEnvironment& env = config_.env;
+  std::vector<Vec3> p0(lines_.size()), vp(lines_.size());
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    if (broken_[i] || line_body_[i] == kNoBody) continue;
+    p0[i] = fairlead_point(i, poses[line_body_[i]]);
+    vp[i] = fairlead_velocity(i, poses[line_body_[i]]);
+    lines_[i].set_fairlead(p0[i], vp[i]);
+  }
+  attach_points();
+  for (long k = 0; k < n; ++k) {
+    const double tk = t + static_cast<double>(k) * h;
+    for (std::size_t i = 0; i < lines_.size(); ++i) {
+      if (broken_[i]) continue;
+      Line& line = lines_[i];
+      if (line_body_[i] != kNoBody)
+        line.advance(h, p0[i] + (static_cast<double>(k + 1) * h) * vp[i], vp[i]);
+      else
+        line.advance(h, line.positions().back(), line.velocities().back());
+      if (track) record(i, tk);
+      const LineStability& s = stability_.lines[i];
+      if (options_.check_stability && !s.may_touch_seabed && line.touched_seabed() &&
+          h > s.dt_contact)
+        throw std::runtime_error(fmt::format(
+            "mooring {} reached the seabed at t = {:g} s, where the stability limit with seabed "
+            "contact is {:g} s < dtM = {:g} s: reduce dtM",
+            line.config().name, tk, s.dt_contact, h));
+    }
+    for (const std::size_t p : free_points_) {
+      const MooringPoint& pc = config_.points[p];
+      Vec3 f{0.0, 0.0, env.gravity * (env.rho_w * pc.volume - pc.mass)};
+      const double sp = norm(pv_[p]);
+      f -= (0.5 * env.rho_w * pc.cda * sp) * pv_[p];
+      Mat3 m{};
+      for (int a = 0; a < 3; ++a) m[a][a] = pc.mass + env.rho_w * pc.volume * pc.ca;
+      for (std::size_t i = 0; i < lines_.size(); ++i) {
+        if (broken_[i]) continue;
+        const LineConfig& c = config_.lines[i];
+        for (const bool fair : {false, true}) {
+          if ((fair ? c.fairlead_point : c.anchor_point) != int(p)) continue;
+          f += fair ? lines_[i].fairlead_force() : lines_[i].anchor_force();
+          const auto me = lines_[i].end_mass(fair);
+          for (int a = 0; a < 3; ++a) m[a] += me[a];
+        }
+      }
+      // a = M^-1 f (Cramer's rule; M is symmetric positive definite).
+      const double det = dot(m[0], cross(m[1], m[2]));
+      if (!(std::abs(det) > 0.0))
+        throw std::runtime_error(fmt::format(
+            "mooring: connection point {} has no mass (give it a mass or attach a line)", pc.name));
+      const Vec3 a{dot(f, cross(m[1], m[2])) / det, dot(m[0], cross(f, m[2])) / det,
+                   dot(m[0], cross(m[1], f)) / det};
+      pv_[p] += h * a;
+      pr_[p] += h * pv_[p];
+    }
+    attach_points();
+  }
+  std::vector<Vec3> accel;
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    if (!broken_[i]) lines_[i].evaluate(accel);
+    if (track) record(i, t + static_cast<double>(n) * h);
+  }
+}
+
 std::vector<BodyLoad> MooringSystem::step(double t, double dt, const std::vector<BodyPose>& poses) {
   substeps(t, dt, poses, true);
   // The poses at t + dt, their points moved linearly as in the sub-steps.
@@ -181,7 +291,7 @@ std::vector<BodyLoad> MooringSystem::loads(double t, const std::vector<BodyPose>
     factor = std::min(1.0, (t - config_.start_time) / config_.ramp_time);
   std::vector<BodyLoad> out(config_.bodies.size());
   for (std::size_t i = 0; i < lines_.size(); ++i) {
-    if (broken_[i]) continue;
+    if (broken_[i] || line_body_[i] == kNoBody) continue;
     const std::size_t b = line_body_[i];
     const Vec3 f = factor * lines_[i].fairlead_force();
     const Vec3 arm = lines_[i].positions().back() - poses.at(b).position;
@@ -204,6 +314,10 @@ std::vector<double> MooringSystem::state() const {
     s.insert(s.end(),
              {e.fairlead, e.anchor, e.fairlead_peak, e.anchor_peak, e.fairlead_peak_time,
               e.anchor_peak_time, e.fairlead_force_peak, e.anchor_force_peak, double(broken_[i])});
+  }
+  for (std::size_t p = 0; p < pr_.size(); ++p) {  // none without connection points
+    s.insert(s.end(), pr_[p].begin(), pr_[p].end());
+    s.insert(s.end(), pv_[p].begin(), pv_[p].end());
   }
   return s;
 }
@@ -242,6 +356,10 @@ void MooringSystem::set_state(const std::vector<double>& s) {
     e.fairlead_force = broken_[i] ? Vec3{} : lines_[i].fairlead_force();
     e.anchor_force = broken_[i] ? Vec3{} : lines_[i].anchor_force();
   }
+  for (std::size_t p = 0; p < pr_.size(); ++p) {
+    for (double& c : pr_[p]) c = next();
+    for (double& c : pv_[p]) c = next();
+  }
   last_time_ = last;
   if (k != s.size()) throw std::runtime_error("mooring state: longer than this configuration's");
 }
@@ -250,8 +368,32 @@ RelaxationReport MooringSystem::relax() {
   RelaxationReport rep;
   const MooringEnvironment& env = config_.env;
   rep.static_converged = true;
+  std::vector<StaticResult> results;
+  if (free_points_.empty()) {
+    for (Line& l : lines_) results.push_back(solve_static(l, options_.static_solve));
+  } else {
+    // One solve for the whole system: the free points join the lines' equations.
+    StaticSystem sys;
+    for (std::size_t i = 0; i < lines_.size(); ++i) {
+      sys.lines.push_back(&lines_[i]);
+      const LineConfig& c = config_.lines[i];
+      auto free_of = [&](int p) { return p >= 0 ? point_free_[std::size_t(p)] : -1; };
+      sys.ends.push_back({free_of(c.anchor_point), free_of(c.fairlead_point)});
+    }
+    for (const std::size_t p : free_points_) {
+      sys.point_pos.push_back(pr_[p]);
+      const MooringPoint& pc = config_.points[p];
+      sys.point_weight.push_back((pc.mass - env.rho_w * pc.volume) * env.gravity);
+    }
+    const StaticResult sr = solve_static_system(sys, options_.static_solve);
+    for (std::size_t k = 0; k < free_points_.size(); ++k) {
+      pr_[free_points_[k]] = sys.point_pos[k];
+      pv_[free_points_[k]] = Vec3{};
+    }
+    results.assign(lines_.size(), sr);
+  }
   for (std::size_t i = 0; i < lines_.size(); ++i) {
-    const StaticResult sr = solve_static(lines_[i], options_.static_solve);
+    const StaticResult sr = results[i];
     rep.static_lines.push_back(sr);
     rep.static_residual = std::max(rep.static_residual, sr.residual);
     if (!sr.converged) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Sparse>
@@ -18,59 +19,104 @@ using namespace detail;
 
 namespace {
 
-// The line's nodes at rest, with the interior ones replaced by x (3 (N-1) values).
-void place(Line& line, const std::vector<Vec3>& ends_and_rest, const Eigen::VectorXd& x) {
-  std::vector<Vec3> r = ends_and_rest;
-  for (std::size_t i = 1; i + 1 < r.size(); ++i)
-    for (int c = 0; c < 3; ++c) r[i][c] = x[Eigen::Index(3 * (i - 1) + c)];
-  line.set_state(r, std::vector<Vec3>(r.size(), Vec3{}));
+// The unknowns of a system: the free points' positions first, then every line's interior
+// nodes. dof(i, k) is the first of node k of line i's three, or -1 for a fixed end.
+struct Dofs {
+  std::vector<Eigen::Index> offset;  // per line, its first interior node's
+  Eigen::Index size = 0;
+  const StaticSystem* sys = nullptr;
+  explicit Dofs(const StaticSystem& s) : sys(&s) {
+    size = Eigen::Index(3 * s.point_pos.size());
+    for (const Line* l : s.lines) {
+      offset.push_back(size);
+      size += 3 * std::max(l->segments() - 1, 0);
+    }
+  }
+  Eigen::Index dof(std::size_t i, int k) const {
+    const int n = sys->lines[i]->segments();
+    if (k == 0 || k == n) {
+      const int p = sys->ends[i][k == 0 ? 0 : 1];
+      return p >= 0 ? Eigen::Index(3 * p) : -1;
+    }
+    return offset[i] + 3 * (k - 1);
+  }
+};
+
+// Every line's nodes at rest, those with unknowns taken from x.
+void place(StaticSystem& s, const Dofs& d, const Eigen::VectorXd& x) {
+  for (std::size_t i = 0; i < s.lines.size(); ++i) {
+    std::vector<Vec3> r = s.lines[i]->positions();
+    for (int k = 0; k <= s.lines[i]->segments(); ++k)
+      if (const Eigen::Index j = d.dof(i, k); j >= 0)
+        for (int c = 0; c < 3; ++c) r[std::size_t(k)][c] = x[j + c];
+    s.lines[i]->set_state(r, std::vector<Vec3>(r.size(), Vec3{}));
+  }
 }
 
-// Interior node forces at rest (minus the energy gradient), and the largest of their norms.
-double residual(Line& line, Eigen::VectorXd& f) {
+// The net force on every unknown node at rest (minus the energy gradient): the line forces
+// on its nodes, the attached end nodes' forces and the point's own weight on a free point.
+// Returns the largest norm over the nodes and points.
+double residual(StaticSystem& s, const Dofs& d, Eigen::VectorXd& f) {
+  f.setZero(d.size);
   std::vector<Vec3> accel;
-  line.evaluate(accel);
-  const auto& nf = line.node_force();
-  double worst = 0.0;
-  for (std::size_t i = 1; i + 1 < nf.size(); ++i) {
-    for (int c = 0; c < 3; ++c) f[Eigen::Index(3 * (i - 1) + c)] = nf[i][c];
-    worst = std::max(worst, norm(nf[i]));
+  for (std::size_t i = 0; i < s.lines.size(); ++i) {
+    s.lines[i]->evaluate(accel);
+    const auto& nf = s.lines[i]->node_force();
+    for (int k = 0; k <= s.lines[i]->segments(); ++k)
+      if (const Eigen::Index j = d.dof(i, k); j >= 0)
+        for (int c = 0; c < 3; ++c) f[j + c] += nf[std::size_t(k)][c];
   }
+  for (std::size_t p = 0; p < s.point_weight.size(); ++p)
+    f[Eigen::Index(3 * p + 2)] -= s.point_weight[p];
+  double worst = 0.0;
+  for (Eigen::Index j = 0; j < d.size; j += 3) worst = std::max(worst, f.segment<3>(j).norm());
   return worst;
 }
 
-// The energy Hessian (tangent stiffness) at the line's current positions, plus lambda I.
-Eigen::SparseMatrix<double> hessian(const Line& line, double lambda) {
-  const auto& r = line.positions();
-  const int n = line.segments();
-  const double l = line.segment_length(), ea = line.config().props.ea;
-  const MooringEnvironment& env = line.environment();
+double energy(const StaticSystem& s, const Dofs& d, const Eigen::VectorXd& x) {
+  double e = 0.0;
+  for (const Line* l : s.lines) e += l->potential_energy();
+  for (std::size_t p = 0; p < s.point_weight.size(); ++p)
+    e += s.point_weight[p] * x[Eigen::Index(3 * p + 2)];
+  (void)d;
+  return e;
+}
+
+// The energy Hessian (tangent stiffness) at the current positions, plus lambda I.
+Eigen::SparseMatrix<double> hessian(const StaticSystem& s, const Dofs& d, double lambda) {
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(std::size_t(n) * 36 + std::size_t(3 * (n - 1)));
-  auto add_block = [&](int a, int b, const Eigen::Matrix3d& k, double sign) {
-    if (a < 1 || a > n - 1 || b < 1 || b > n - 1) return;
+  auto add_block = [&](Eigen::Index a, Eigen::Index b, const Eigen::Matrix3d& k, double sign) {
+    if (a < 0 || b < 0) return;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) t.emplace_back(3 * (a - 1) + i, 3 * (b - 1) + j, sign * k(i, j));
+      for (int j = 0; j < 3; ++j) t.emplace_back(a + i, b + j, sign * k(i, j));
   };
-  for (int s = 0; s < n; ++s) {
-    const Vec3 dr = r[std::size_t(s) + 1] - r[std::size_t(s)];
-    const double ls = norm(dr);
-    if (!(ls > l)) continue;  // slack: no stiffness (regularised by lambda)
-    const Eigen::Vector3d u(dr[0] / ls, dr[1] / ls, dr[2] / ls);
-    const Eigen::Matrix3d uu = u * u.transpose();
-    const Eigen::Matrix3d k = ea / l * (uu + (1.0 - l / ls) * (Eigen::Matrix3d::Identity() - uu));
-    add_block(s, s, k, 1.0);
-    add_block(s + 1, s + 1, k, 1.0);
-    add_block(s, s + 1, k, -1.0);
-    add_block(s + 1, s, k, -1.0);
+  for (std::size_t li = 0; li < s.lines.size(); ++li) {
+    const Line& line = *s.lines[li];
+    const auto& r = line.positions();
+    const int n = line.segments();
+    const double l = line.segment_length(), ea = line.config().props.ea;
+    for (int sg = 0; sg < n; ++sg) {
+      const Vec3 dr = r[std::size_t(sg) + 1] - r[std::size_t(sg)];
+      const double ls = norm(dr);
+      if (!(ls > l)) continue;  // slack: no stiffness (regularised by lambda)
+      const Eigen::Vector3d u(dr[0] / ls, dr[1] / ls, dr[2] / ls);
+      const Eigen::Matrix3d uu = u * u.transpose();
+      const Eigen::Matrix3d k = ea / l * (uu + (1.0 - l / ls) * (Eigen::Matrix3d::Identity() - uu));
+      const Eigen::Index a = d.dof(li, sg), b = d.dof(li, sg + 1);
+      add_block(a, a, k, 1.0);
+      add_block(b, b, k, 1.0);
+      add_block(a, b, k, -1.0);
+      add_block(b, a, k, -1.0);
+    }
+    const double kb = line.environment().k_bot * line.config().props.diameter * l;
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Index j = d.dof(li, k);
+      if (j >= 0 && r[std::size_t(k)][2] < line.seabed_z())
+        t.emplace_back(j + 2, j + 2, (k == 0 || k == n) ? 0.5 * kb : kb);
+    }
   }
-  const double kb = env.k_bot * line.config().props.diameter * l;
-  for (int i = 1; i < n; ++i) {
-    if (r[std::size_t(i)][2] < line.seabed_z())
-      t.emplace_back(3 * (i - 1) + 2, 3 * (i - 1) + 2, kb);
-    for (int c = 0; c < 3; ++c) t.emplace_back(3 * (i - 1) + c, 3 * (i - 1) + c, lambda);
-  }
-  Eigen::SparseMatrix<double> h(3 * (n - 1), 3 * (n - 1));
+  for (Eigen::Index j = 0; j < d.size; ++j) t.emplace_back(j, j, lambda);
+  Eigen::SparseMatrix<double> h(d.size, d.size);
   h.setFromTriplets(t.begin(), t.end());
   return h;
 }
@@ -131,36 +177,58 @@ std::vector<Vec3> initial_guess(const Line& line) {
   return along({a, apex, b}, n);
 }
 
-StaticResult solve_static(Line& line, const StaticOptions& o) {
+StaticResult solve_static_system(StaticSystem& s, const StaticOptions& o) {
   StaticResult res;
-  const int n = line.segments();
-  std::vector<Vec3> rest = o.from_current ? line.positions() : initial_guess(line);
-  const LineProperties& p = line.config().props;
-  const double stiffness = p.ea / line.segment_length();  // scale of the regularisation [N/m]
-  const double weight = std::abs(line.wet_weight_per_length()) * p.length;
+  if (s.ends.size() != s.lines.size() || s.point_weight.size() != s.point_pos.size())
+    throw std::invalid_argument("solve_static_system: ends/point sizes do not match");
+  // The ends on free points where the points are, then each line's start between its ends.
+  for (std::size_t i = 0; i < s.lines.size(); ++i) {
+    Line& line = *s.lines[i];
+    if (s.ends[i][0] >= 0) line.set_anchor(s.point_pos[std::size_t(s.ends[i][0])], Vec3{});
+    if (s.ends[i][1] >= 0) line.set_fairlead(s.point_pos[std::size_t(s.ends[i][1])], Vec3{});
+    if (!o.from_current)
+      line.set_state(initial_guess(line), std::vector<Vec3>(line.positions().size(), Vec3{}));
+  }
+  const Dofs d(s);
+  double stiffness = 0.0, weight = 0.0, extent = 0.0, length = 0.0;
+  for (const Line* l : s.lines) {
+    stiffness = std::max(stiffness, l->config().props.ea / l->segment_length());
+    weight += std::abs(l->wet_weight_per_length()) * l->config().props.length;
+    length = std::max(length, l->config().props.length);
+    for (const Vec3& r : l->positions()) extent = std::max(extent, norm(r));
+  }
+  for (double w : s.point_weight) weight += std::abs(w);
   // Round-off floor of the residual: a position known to eps |r| gives a segment force known
   // to about eps |r| EA/l.
-  double extent = 0.0;
-  for (const Vec3& r : rest) extent = std::max(extent, norm(r));
   const double floor =
-      64.0 * std::numeric_limits<double>::epsilon() * stiffness * std::max(extent, p.length);
+      64.0 * std::numeric_limits<double>::epsilon() * stiffness * std::max(extent, length);
   auto scale_now = [&] {
     double t = 0.0;
-    for (double s : line.segment_force()) t = std::max(t, std::abs(s));
+    for (const Line* l : s.lines)
+      for (double f : l->segment_force()) t = std::max(t, std::abs(f));
     return std::max({weight, t, 1e-300});
   };
-  Eigen::VectorXd x(3 * std::max(n - 1, 0)), f(x.size());
-  for (int i = 1; i < n; ++i)
-    for (int c = 0; c < 3; ++c) x[3 * (i - 1) + c] = rest[std::size_t(i)][c];
-  place(line, rest, x);
-  res.residual = residual(line, f);
-  res.scale = scale_now();
-  if (n < 2) {
-    res.converged = true;
+  Eigen::VectorXd x(d.size), f(d.size);
+  for (std::size_t p = 0; p < s.point_pos.size(); ++p)
+    for (int c = 0; c < 3; ++c) x[Eigen::Index(3 * p) + c] = s.point_pos[p][c];
+  for (std::size_t i = 0; i < s.lines.size(); ++i)
+    for (int k = 1; k < s.lines[i]->segments(); ++k)
+      for (int c = 0; c < 3; ++c) x[d.dof(i, k) + c] = s.lines[i]->positions()[std::size_t(k)][c];
+  auto finish = [&] {
+    for (std::size_t p = 0; p < s.point_pos.size(); ++p)
+      for (int c = 0; c < 3; ++c) s.point_pos[p][c] = x[Eigen::Index(3 * p) + c];
+    res.scale = scale_now();
     return res;
+  };
+  place(s, d, x);
+  res.residual = residual(s, d, f);
+  res.scale = scale_now();
+  if (d.size == 0) {
+    res.converged = true;
+    return finish();
   }
-  if (o.max_iterations <= 0) return res;  // asked not to solve: the start is not checked
-  double mu = 1e-8;                       // Levenberg-Marquardt factor: lambda = mu * EA / l
+  if (o.max_iterations <= 0) return finish();  // asked not to solve: the start is not checked
+  double mu = 1e-8;                            // Levenberg-Marquardt factor: lambda = mu * EA / l
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   for (res.iterations = 0; res.iterations < o.max_iterations; ++res.iterations) {
     res.scale = scale_now();
@@ -168,22 +236,22 @@ StaticResult solve_static(Line& line, const StaticOptions& o) {
       res.converged = true;
       break;
     }
-    const double e0 = line.potential_energy();
-    ldlt.compute(hessian(line, mu * stiffness));
+    const double e0 = energy(s, d, x);
+    ldlt.compute(hessian(s, d, mu * stiffness));
     if (ldlt.info() != Eigen::Success) {
       mu *= 10.0;
       continue;
     }
-    const Eigen::VectorXd d = ldlt.solve(f);  // the step: (H + lambda I) d = -grad E = f
-    const double slope = f.dot(d);            // > 0: d descends E
+    const Eigen::VectorXd step = ldlt.solve(f);  // (H + lambda I) step = -grad E = f
+    const double slope = f.dot(step);            // > 0: the step descends E
     double alpha = 1.0;
     bool accepted = false;
     Eigen::VectorXd f_try(f.size());
     for (int k = 0; k < 60; ++k, alpha *= 0.5) {
-      const Eigen::VectorXd x_try = x + alpha * d;
-      place(line, rest, x_try);
-      const double r_try = residual(line, f_try);
-      const double e = line.potential_energy();
+      const Eigen::VectorXd x_try = x + alpha * step;
+      place(s, d, x_try);
+      const double r_try = residual(s, d, f_try);
+      const double e = energy(s, d, x_try);
       // Armijo on E; a step that lowers the residual is also taken, for the partly wetted
       // segments whose energy the Hessian does not see exactly.
       if (std::isfinite(e) && (e <= e0 - 1e-4 * alpha * slope || r_try < 0.5 * res.residual)) {
@@ -195,16 +263,22 @@ StaticResult solve_static(Line& line, const StaticOptions& o) {
       }
     }
     if (!accepted) {
-      place(line, rest, x);
-      res.residual = residual(line, f);
+      place(s, d, x);
+      res.residual = residual(s, d, f);
       mu *= 1e3;
       if (mu > 1e8) break;
       continue;
     }
     mu = alpha == 1.0 ? std::max(mu / 3.0, 1e-14) : std::min(mu * 2.0, 1e8);
   }
-  res.scale = scale_now();
-  return res;
+  return finish();
+}
+
+StaticResult solve_static(Line& line, const StaticOptions& o) {
+  StaticSystem s;
+  s.lines = {&line};
+  s.ends = {{-1, -1}};
+  return solve_static_system(s, o);
 }
 
 }  // namespace wavetank::solver::mooring

@@ -173,8 +173,10 @@ TEST(MoorDynReference, ThreeLineSpreadMooringOfAMovingBody) {
   for (Vec3& d : m.displacement) d[1] = 0.5 * d[0];
   const auto ours = run(sys, m, 30.0, 0.1);
   ASSERT_FALSE(ours.empty());
-  // Every line's tension within 3 %: the pretension, then each 0.1 s interval maximum after
-  // the first period at both ends, relative to that line's peak.
+  // Every line's tension within 3 %: the pretension, then after the first period each 0.1 s
+  // interval maximum at both ends within 3 % of that line's peak and within 3 % of its own
+  // value where above half the peak (the slackening line's anchor at its lowest, a third of
+  // its peak, differs by 3-4 % of its own value).
   for (std::size_t i = 0; i < 3; ++i) {
     SCOPED_TRACE("line " + std::to_string(i));
     const double t0 = channel(ref, "line" + std::to_string(i) + "_fairlead_tension").values[0];
@@ -182,7 +184,8 @@ TEST(MoorDynReference, ThreeLineSpreadMooringOfAMovingBody) {
     for (const bool fairlead : {true, false}) {
       SCOPED_TRACE(fairlead ? "fairlead" : "anchor");
       const Comparison cmp = compare_peaks(ours, ref, i, 10.0, fairlead);
-      EXPECT_LT(cmp.worst_relative, 0.03) << "at t = " << cmp.worst_time << " s";
+      EXPECT_LT(cmp.worst_absolute, 0.03 * cmp.peak) << "at t = " << cmp.worst_absolute_time;
+      EXPECT_LT(cmp.worst_relative_above_half, 0.03);
       EXPECT_LT(cmp.rms, 0.03 * cmp.peak);
     }
   }
@@ -198,6 +201,45 @@ TEST(MoorDynReference, ThreeLineSpreadMooringOfAMovingBody) {
     }
     EXPECT_NEAR(mine, theirs, 0.03 * scale) << "component "
                                             << "xyz"[a];
+  }
+}
+
+TEST(MoorDynReference, ClumpWeightOnAFreeConnectionPoint) {
+  // Case (d): a 1000 kg, 0.1 m^3 clump (CdA 0.5 m^2, Ca 1) on a free connection point between
+  // two chains as in (b): anchor at (-60, 0, -20) - 30 m, 15 segments - clump - 35 m,
+  // 15 segments - fairlead at (0, 0, -5); surge 0 to 3 m over T = 10 s.
+  const an::TimeSeries ref = an::read_csv(kData + "/clump_weight_moordyn.csv");
+  mr::MooringConfig c = reference_chain(15);
+  c.points.push_back({"anchor", {-60.0, 0.0, -20.0}, true, 0.0, 0.0, 0.0, 0.0});
+  c.points.push_back({"clump", {-32.0, 0.0, -17.0}, false, 1000.0, 0.1, 0.5, 1.0});
+  mr::LineConfig lower = c.lines[0], upper = c.lines[0];
+  lower.name = "line 0";
+  lower.props.length = 30.0;
+  lower.anchor_point = 0;
+  lower.fairlead_point = 1;
+  upper.name = "line 1";
+  upper.props.length = 35.0;
+  upper.anchor_point = 1;
+  c.lines = {lower, upper};
+  mr::MooringSystem sys(c);
+  const auto ours = run(sys, surge(1.5, 10.0, 30.0), 30.0, 0.1);
+  ASSERT_FALSE(ours.empty());
+  // The static state: both lines' end tensions within 0.5 % of the upper line's pretension.
+  const double t0 = channel(ref, "line1_fairlead_tension").values[0];
+  for (std::size_t i = 0; i < 2; ++i) {
+    SCOPED_TRACE("line " + std::to_string(i));
+    const std::string l = "line" + std::to_string(i);
+    EXPECT_NEAR(ours[0].tensions[i].fairlead, channel(ref, l + "_fairlead_tension").values[0],
+                0.005 * t0);
+    EXPECT_NEAR(ours[0].tensions[i].anchor, channel(ref, l + "_anchor_tension").values[0],
+                0.005 * t0);
+    // After the first period, every 0.1 s interval maximum within 2 % of the line's peak.
+    for (const bool fairlead : {true, false}) {
+      SCOPED_TRACE(fairlead ? "fairlead" : "anchor");
+      const Comparison cmp = compare_peaks(ours, ref, i, 10.0, fairlead);
+      EXPECT_LT(cmp.worst_absolute, 0.02 * cmp.peak) << "at t = " << cmp.worst_absolute_time;
+      EXPECT_LT(cmp.rms, 0.02 * cmp.peak);
+    }
   }
 }
 

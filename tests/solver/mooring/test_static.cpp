@@ -158,4 +158,46 @@ TEST(MooringStatic, AFailedSolveFallsBackToTheDynamicRelaxationAndSaysSo) {
   EXPECT_NE(sys.warnings().back().find("dynamic relaxation follows"), std::string::npos);
 }
 
+TEST(MooringStatic, WeightHangingOnAFreePointBetweenTwoLines) {
+  // Two neutrally buoyant lines from fixed points at x = -1 and x = +1 m (L0 = 1 m, EA = 500
+  // N) meet at a free point carrying W = 20 N (mass minus buoyancy). By symmetry it hangs at
+  // x = 0, depth z below the supports, where 2 T z / l_s = W with l_s = sqrt(1 + z^2) and
+  // T = EA (l_s - L0) / L0: solved here by bisection.
+  const double ea = 500.0, w = 20.0;
+  mr::MooringConfig c = single_line(deep_env(), neutral_line(ea, 1.0, 10), {0, 0, 0}, {1, 0, 0});
+  c.points.push_back({"left", {-1.0, 0.0, 0.0}, true, 0.0, 0.0, 0.0, 0.0});
+  c.points.push_back({"right", {1.0, 0.0, 0.0}, true, 0.0, 0.0, 0.0, 0.0});
+  c.points.push_back({"weight", {0.0, 0.0, -0.1}, false, w / 9.81 + 1e-3, 1e-6, 0.0, 0.0});
+  mr::LineConfig a = c.lines[0], b = c.lines[0];
+  a.name = "line 0";
+  a.anchor_point = 0;
+  a.fairlead_point = 2;
+  b.name = "line 1";
+  b.anchor_point = 1;
+  b.fairlead_point = 2;
+  c.lines = {a, b};
+  mr::MooringSystem sys(c);
+  const mr::RelaxationReport rep = sys.relax();
+  ASSERT_TRUE(rep.static_converged) << rep.static_residual;
+  const double weight = ((w / 9.81 + 1e-3) - 1000.0 * 1e-6) * 9.81;
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 200; ++k) {
+    const double z = 0.5 * (lo + hi), ls = std::hypot(1.0, z);
+    (2.0 * ea * (ls - 1.0) * z / ls > weight ? hi : lo) = z;
+  }
+  const Vec3 p = sys.point_position(2);
+  EXPECT_NEAR(p[0], 0.0, 1e-9);
+  EXPECT_NEAR(p[2], -0.5 * (lo + hi), 1e-9);
+  const double t = ea * (std::hypot(1.0, p[2]) - 1.0);
+  EXPECT_NEAR(sys.tensions()[0].fairlead, t, 1e-6 * t);
+  EXPECT_NEAR(sys.tensions()[1].fairlead, t, 1e-6 * t);
+  // The state with the point round-trips (checkpoints), and at rest the point stays.
+  mr::MooringSystem copy(c);
+  copy.set_state(sys.state());
+  EXPECT_NEAR(copy.point_position(2)[2], p[2], 0.0);
+  mr::BodyPose none;
+  sys.step(0.0, 0.01, {none});
+  EXPECT_NEAR(sys.point_position(2)[2], p[2], 1e-7);
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 // with the semi-implicit (symplectic) Euler scheme, whose stability limit stability.hpp gives.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "wavetank/solver/mooring/mooring_config.hpp"
@@ -37,6 +38,12 @@ class Line {
   void set_state(const std::vector<Vec3>& r, const std::vector<Vec3>& v);
   /// Moves the fairlead node (position [m], velocity [m/s]).
   void set_fairlead(const Vec3& r, const Vec3& v);
+  /// Moves the anchor node (an anchor on a free connection point) [m], [m/s].
+  void set_anchor(const Vec3& r, const Vec3& v);
+  /// Mass matrix of end node 0 (anchor) or N (fairlead) at the last evaluation: its
+  /// half-segment mass and added mass, m I + rho_w V [Can (I - q q^T) + Cat q q^T] with q
+  /// along the end segment (MoorDyn's M[0], M[N]) [kg], by rows.
+  std::array<Vec3, 3> end_mass(bool fairlead) const;
 
   /// Multiplies Cdn and Cdt (dynamic relaxation's cdScaleIC); 1 restores them.
   void set_drag_scale(double s) { drag_scale_ = s; }

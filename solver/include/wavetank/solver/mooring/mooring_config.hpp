@@ -58,7 +58,11 @@ struct LineConfig {
   Vec3 anchor{};               ///< anchor (fixconnection) position [m]
   Vec3 fairlead{};             ///< fairlead (vesselconnection) initial position [m]
   std::uint32_t body_ref = 0;  ///< the body (mkbound) the fairlead belongs to
-  double water_depth = -1.0;   ///< per-line depth override [m] (<0: the environment's)
+  /// Connection points (MooringConfig::points) the ends are attached to, or -1: the anchor
+  /// end at `anchor`, the fairlead end on body `body_ref`. An end on a point starts at the
+  /// point's position (`anchor`/`fairlead` are then ignored).
+  int anchor_point = -1, fairlead_point = -1;
+  double water_depth = -1.0;  ///< per-line depth override [m] (<0: the environment's)
 };
 
 /// A body with fairleads: its reference (mkbound) and its reference point at t = 0.
@@ -66,6 +70,20 @@ struct MooringBody {
   std::uint32_t ref = 0;      ///< mkbound of the floating body
   Vec3 centre{};              ///< reference point (centre) at t = 0 [m]; moments are about it
   double water_depth = -1.0;  ///< per-body depth override for its lines [m] (<0: none)
+};
+
+/// A connection point joining line ends (MoorDyn's Point): fixed, or free with its own mass,
+/// volume, drag and added mass (MoorDyn v2 Point::doRHS: net force = the attached end nodes'
+/// net forces + (rho_w V - M) g e_z + 1/2 rho_w CdA |v| v against the water; mass matrix
+/// M I + rho_w V Ca I + the end nodes' mass matrices).
+struct MooringPoint {
+  std::string name;  ///< for messages
+  Vec3 position{};   ///< at t = 0 [m] (a free point's start for the static solve)
+  bool fixed = false;
+  double mass = 0.0;    ///< [kg]
+  double volume = 0.0;  ///< displaced volume [m^3]
+  double cda = 0.0;     ///< drag coefficient times frontal area [m^2]
+  double ca = 0.0;      ///< added-mass coefficient of the volume [-]
 };
 
 /// Output sampling requested by <savedata><time> (all optional; <0: not given).
@@ -81,8 +99,9 @@ struct MooringConfig {
   MooringEnvironment env;
   std::vector<MooringBody> bodies;
   std::vector<LineConfig> lines;
-  double start_time = 0.0;  ///< mooring forces act on bodies from this time [s]
-  double ramp_time = 0.0;   ///< and reach full value linearly over this time [s]
+  std::vector<MooringPoint> points;  ///< connection points (none: every line anchor-to-body)
+  double start_time = 0.0;           ///< mooring forces act on bodies from this time [s]
+  double ramp_time = 0.0;            ///< and reach full value linearly over this time [s]
   MooringOutputRequest output;
   std::vector<std::string> warnings;  ///< accepted but doubtful or not implemented for output
 };

@@ -127,6 +127,9 @@ class MooringSystem {
   void set_substep_observer(SubstepObserver f) { observer_ = std::move(f); }
   /// Whether line i broke (its end tension reached breaktension).
   bool broken(std::size_t i) const { return broken_.at(i) != 0; }
+  /// Position [m] and velocity [m/s] of connection point p (config().points[p]).
+  const Vec3& point_position(std::size_t p) const { return pr_.at(p); }
+  const Vec3& point_velocity(std::size_t p) const { return pv_.at(p); }
 
  private:
   MooringConfig config_;
@@ -139,12 +142,19 @@ class MooringSystem {
   StabilityReport stability_;
   std::vector<std::string> warnings_;
   SubstepObserver observer_;
-  double last_time_ = 0.0;  ///< time of the last recorded tensions [s]
+  static constexpr std::size_t kNoBody = static_cast<std::size_t>(-1);  ///< a line on two points
+  std::vector<int> point_free_;           ///< per point: its index among the free ones, or -1
+  std::vector<std::size_t> free_points_;  ///< the free points' indices in config().points
+  std::vector<Vec3> pr_, pv_;             ///< every point's position and velocity [m], [m/s]
+  double last_time_ = 0.0;                ///< time of the last recorded tensions [s]
 
   Vec3 fairlead_point(std::size_t line, const BodyPose& pose) const;
   Vec3 fairlead_velocity(std::size_t line, const BodyPose& pose) const;
   void record(std::size_t line, double t);
   void substeps(double t, double dt, const std::vector<BodyPose>& poses, bool track);
+  void substeps_with_points(double t, long n, double h, const std::vector<BodyPose>& poses,
+                            bool track);
+  void attach_points();
 };
 
 }  // namespace wavetank::solver::mooring

@@ -14,6 +14,7 @@
 // depend on z; their derivative is left out of the Hessian (a quasi-Newton step).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "wavetank/solver/mooring/line.hpp"
@@ -36,6 +37,22 @@ struct StaticResult {
   double residual = 0.0;  ///< largest |net force| on an interior node at the end [N]
   double scale = 0.0;     ///< the force scale the tolerance applies to [N]
 };
+
+/// Lines joined at free connection points, for solve_static_system.
+struct StaticSystem {
+  std::vector<Line*> lines;
+  /// Per line: the free point (index into point_pos) its anchor end [0] and fairlead end [1]
+  /// are attached to, or -1 for an end held where it is.
+  std::vector<std::array<int, 2>> ends;
+  std::vector<Vec3> point_pos;       ///< free points: start, then equilibrium positions [m]
+  std::vector<double> point_weight;  ///< their own weight minus buoyancy (M - rho_w V) g [N]
+};
+
+/// The equilibrium of the whole system: unknowns the interior nodes of every line and the free
+/// points (on which the attached end nodes' net forces and the point's weight act), energy the
+/// lines' plus sum_p W_p z_p; the same Newton method as solve_static. The residual is the
+/// largest net force on an unknown node or point.
+StaticResult solve_static_system(StaticSystem& system, const StaticOptions& options = {});
 
 /// A start for the solve, its nodes evenly spaced along a path of the line's length between
 /// its ends: the straight chord if the line is stretched; for a heavy line whose lower end
