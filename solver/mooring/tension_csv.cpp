@@ -15,6 +15,8 @@ std::string tensions_header(const MooringSystem& m) {
         "line{0}_anchor_fz [N],line{0}_fairlead_force_peak [N],line{0}_anchor_force_peak [N],"
         "line{0}_broken [-]",
         i);
+  for (std::size_t p = 0; p < m.config().points.size(); ++p)
+    h += fmt::format(",point{0}_x [m],point{0}_y [m],point{0}_z [m]", p);
   return h;
 }
 
@@ -28,6 +30,10 @@ void write_tensions_row(std::ostream& out, double t, const MooringSystem& m) {
       out << ',' << f[0] << ',' << f[1] << ',' << f[2];
     out << ',' << e.fairlead_force_peak << ',' << e.anchor_force_peak << ','
         << (m.broken(i) ? 1 : 0);
+  }
+  for (std::size_t p = 0; p < m.config().points.size(); ++p) {
+    const Vec3& r = m.point_position(p);
+    out << ',' << r[0] << ',' << r[1] << ',' << r[2];
   }
   out << '\n';
 }

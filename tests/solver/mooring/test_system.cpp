@@ -5,9 +5,13 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "helpers.hpp"
 #include "wavetank/solver/mooring/prescribed_motion.hpp"
+#include "wavetank/solver/mooring/tension_csv.hpp"
 
 namespace {
 
@@ -123,6 +127,50 @@ TEST(MooringSystem, TwoLinesOneBreaksAtItsBreakTensionAndStopsPulling) {
   // The broken line's outputs are zero.
   EXPECT_NEAR(sys.tensions()[0].fairlead, 0.0, 0.0);
   EXPECT_NEAR(mag(sys.tensions()[0].fairlead_force), 0.0, 0.0);
+}
+
+TEST(MooringSystem, TensionCsvHasANamedColumnWithUnitForEveryValue) {
+  // A line from a fixed point to a free point and a line from it to the body.
+  mr::MooringEnvironment env = deep_env();
+  mr::LineProperties p = neutral_line(100.0, 1.0, 4);
+  p.mass_per_length *= 2.0;
+  mr::MooringConfig c = single_line(env, p, {0.0, 0.0, -2.0}, {0.0, 0.0, 0.0});
+  c.points.push_back({"anchor", {0.0, 0.0, -2.0}, true, 0.0, 0.0, 0.0, 0.0});
+  c.points.push_back({"float", {0.0, 0.0, -1.0}, false, 0.1, 2e-4, 0.0, 0.0});
+  mr::LineConfig lower = c.lines[0], upper = c.lines[0];
+  lower.anchor_point = 0;
+  lower.fairlead_point = 1;
+  upper.name = "line 1";
+  upper.anchor_point = 1;
+  c.lines = {lower, upper};
+  mr::MooringSystem sys(c);
+  ASSERT_TRUE(sys.relax().static_converged);
+  const std::string header = mr::tensions_header(sys);
+  std::ostringstream row;
+  mr::write_tensions_row(row, 0.5, sys);
+  auto split = [](const std::string& text) {
+    std::vector<std::string> v;
+    std::stringstream ss(text);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(f);
+    return v;
+  };
+  const auto names = split(header), values = split(row.str());
+  ASSERT_EQ(names.size(), 1u + 2u * 13u + 2u * 3u);
+  ASSERT_EQ(values.size(), names.size());
+  for (const std::string& n : names) EXPECT_NE(n.find(" ["), std::string::npos) << n;
+  auto value = [&](const std::string& name) {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == name) return std::stod(values[k]);
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  EXPECT_NEAR(value("t [s]"), 0.5, 1e-12);
+  const auto t = sys.tensions();
+  EXPECT_NEAR(value("line1_fairlead_tension [N]"), t[1].fairlead, 1e-5 * t[1].fairlead);
+  EXPECT_NEAR(value("line0_anchor_fz [N]"), t[0].anchor_force[2],
+              1e-5 * std::abs(t[0].anchor_force[2]));
+  EXPECT_NEAR(value("point1_z [m]"), sys.point_position(1)[2], 1e-5);
+  EXPECT_NEAR(value("line0_broken [-]"), 0.0, 0.0);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 // MoorDyn's end tensions (|EA strain + BA strain rate| of the end segment, as MoorDyn's
 // FAIRTEN/ANCHTEN outputs and MoorDynPlus's tension output) with their peaks over the output
 // interval, then the net force of the line on each end node (the fairlead's is the force on
-// the body) with the peak of its magnitude, and whether the line has broken.
+// the body) with the peak of its magnitude, and whether the line has broken; then the position
+// of every connection point.
 #pragma once
 
 #include <ostream>
