@@ -1,6 +1,7 @@
 // `wavetank mooring`: the case's mooring lines alone, without fluid, their fairleads following
-// a prescribed body motion (CSV), after the same dynamic relaxation as a coupled run. Writes
-// OUT/mooring.csv (end tensions and their peaks per output interval) and OUT/mooring_nodes.csv.
+// a prescribed body motion (CSV), from the same static initial state as a coupled run. Writes
+// OUT/mooring.csv (MoorDyn's end tensions, end-node net forces and their peaks per output
+// interval; columns in tension_csv.hpp) and OUT/mooring_nodes.csv.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,15 +11,16 @@
 #include <string>
 #include <vector>
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "output.hpp"
 #include "wavetank/analysis/readers.hpp"
-#include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/mooring/moorings_xml.hpp"
 #include "wavetank/solver/mooring/prescribed_motion.hpp"
+#include "wavetank/solver/mooring/tension_csv.hpp"
+#include "wavetank/solver/mooring/vtk_lines.hpp"
 
 namespace wavetank::cli {
 
@@ -32,6 +34,7 @@ struct MooringOptions {
   std::optional<double> tmax;
   std::optional<double> dt_out;
   std::string body_centre;
+  bool vtk = false;
   bool json = false;
 };
 
@@ -60,7 +63,7 @@ mr::PrescribedMotion read_motion(const std::string& path) {
 }
 
 void write_header(std::ofstream& tens, std::ofstream& nodes, const mr::MooringSystem& sys) {
-  tens << solver::io::tensions_header(sys) << '\n';
+  tens << mr::tensions_header(sys) << '\n';
   nodes << "t [s]";
   for (std::size_t i = 0; i < sys.line_count(); ++i)
     for (int k = 0; k <= sys.line(i).segments(); ++k)
@@ -117,16 +120,16 @@ void run_mooring(const MooringOptions& o) {
   auto tens = open_csv(out / "mooring.csv");
   auto nodes = open_csv(out / "mooring_nodes.csv");
   write_header(tens, nodes, sys);
+  const bool with_vtk = o.vtk || mc.config.output.vtk_lines;
+  std::optional<mr::LineVtkSeries> vtk;
+  if (with_vtk) vtk.emplace(out / "moorings");
+  // on_sample runs with the system in the sample's state (before its peaks restart).
   const auto on_sample = [&](const mr::MooringSample& s) {
-    tens << s.t;
+    mr::write_tensions_row(tens, s.t, sys);
+    if (vtk) vtk->write(s.t, sys);
     nodes << s.t;
-    for (std::size_t i = 0; i < s.tensions.size(); ++i) {
-      const mr::EndTensions& e = s.tensions[i];
-      tens << ',' << e.fairlead << ',' << e.anchor << ',' << e.fairlead_peak << ','
-           << e.anchor_peak;
+    for (std::size_t i = 0; i < s.tensions.size(); ++i)
       for (const auto& p : s.nodes[i]) nodes << ',' << p[0] << ',' << p[1] << ',' << p[2];
-    }
-    tens << '\n';
     nodes << '\n';
   };
   double last_shown = -1.0;
@@ -140,10 +143,11 @@ void run_mooring(const MooringOptions& o) {
   if (!tens.flush() || !nodes.flush()) throw std::runtime_error("write failed in " + o.out);
   for (const auto& w : res.warnings) warnings.push_back(w);
   if (res.relaxation.ran && !res.relaxation.converged)
-    warnings.push_back(fmt::format(
-        "the dynamic relaxation did not converge within tmaxIC = {} s (threshIC = {}): the "
-        "initial state may still be moving",
-        mc.config.env.tmax_ic, mc.config.env.thresh_ic));
+    warnings.push_back(
+        fmt::format("the fallback dynamic relaxation did not converge within tmaxIC = {} s "
+                    "(threshIC = {}): the "
+                    "initial state may still be moving",
+                    mc.config.env.tmax_ic, mc.config.env.thresh_ic));
 
   const mr::StabilityReport& st = sys.stability();
   nlohmann::json lines = nlohmann::json::array();
@@ -161,30 +165,39 @@ void run_mooring(const MooringOptions& o) {
                      {"zeta_axial", s.zeta_axial},
                      {"may_touch_seabed", s.may_touch_seabed},
                      {"stability_limit", s.dt_limit},
-                     {"relaxed_fairlead_tension", res.relaxation.fairlead_tensions[i]},
+                     {"initial_fairlead_tension", res.relaxation.fairlead_tensions[i]},
+                     {"static_iterations", res.relaxation.static_lines[i].iterations},
+                     {"static_residual", res.relaxation.static_lines[i].residual},
+                     {"static_force_scale", res.relaxation.static_lines[i].scale},
+                     {"static_converged", res.relaxation.static_lines[i].converged},
                      {"fairlead_tension_max", mx.fairlead_peak},
                      {"fairlead_tension_max_time", mx.fairlead_peak_time},
                      {"anchor_tension_max", mx.anchor_peak},
                      {"anchor_tension_max_time", mx.anchor_peak_time},
                      {"broken", sys.broken(i)}});
   }
-  const nlohmann::json doc = {
-      {"case", o.case_file},
-      {"motion", o.motion},
-      {"t_max", so.t_max},
-      {"dt_out", so.dt_out},
-      {"dt_m", st.dt_m},
-      {"dt_m_auto", st.dt_m_auto},
-      {"stability_limit", st.limit},
-      {"relaxation",
-       {{"ran", res.relaxation.ran},
-        {"converged", res.relaxation.converged},
-        {"time", res.relaxation.time}}},
-      {"lines", lines},
-      {"samples", res.samples},
-      {"outputs", {(out / "mooring.csv").string(), (out / "mooring_nodes.csv").string()}},
-      {"notes", mc.notes},
-      {"warnings", warnings}};
+  std::vector<std::string> outputs{(out / "mooring.csv").string(),
+                                   (out / "mooring_nodes.csv").string()};
+  if (vtk) outputs.push_back(vtk->collection().string());
+  const nlohmann::json doc = {{"case", o.case_file},
+                              {"motion", o.motion},
+                              {"t_max", so.t_max},
+                              {"dt_out", so.dt_out},
+                              {"dt_m", st.dt_m},
+                              {"dt_m_auto", st.dt_m_auto},
+                              {"stability_limit", st.limit},
+                              {"initial_state",
+                               {{"static_converged", res.relaxation.static_converged},
+                                {"static_residual", res.relaxation.static_residual}}},
+                              {"relaxation",
+                               {{"ran", res.relaxation.ran},
+                                {"converged", res.relaxation.converged},
+                                {"time", res.relaxation.time}}},
+                              {"lines", lines},
+                              {"samples", res.samples},
+                              {"outputs", outputs},
+                              {"notes", mc.notes},
+                              {"warnings", warnings}};
   if (o.json) {
     print_json(doc, {{"t_max", "s"},
                      {"body", "1"},
@@ -209,11 +222,19 @@ void run_mooring(const MooringOptions& o) {
   for (const auto& w : warnings) warn(w);
   fmt::print("Mooring: {} line(s), dtM = {:g} s{} (stability limit {:g} s)\n", sys.line_count(),
              st.dt_m, st.dt_m_auto ? " (auto)" : "", st.limit);
-  fmt::print("  relaxation: {} after {:g} s\n",
-             !res.relaxation.ran        ? "not run (tmaxIC = 0)"
-             : res.relaxation.converged ? "converged"
-                                        : "NOT converged",
-             res.relaxation.time);
+  const mr::RelaxationReport& ic = res.relaxation;
+  if (ic.static_converged) {
+    fmt::print("  initial state: static equilibrium, largest node residual {:.3g} N\n",
+               ic.static_residual);
+  } else {
+    fmt::print("  initial state: static solve NOT converged (largest node residual {:.3g} N); ",
+               ic.static_residual);
+    fmt::print("dynamic relaxation {} after {:g} s\n",
+               !ic.ran        ? "not run (tmaxIC = 0)"
+               : ic.converged ? "converged"
+                              : "NOT converged",
+               ic.time);
+  }
   for (std::size_t i = 0; i < sys.line_count(); ++i) {
     const auto& mx = res.max[i];
     fmt::print(
@@ -222,8 +243,7 @@ void run_mooring(const MooringOptions& o) {
         sys.line(i).config().name, sys.line(i).config().props.ea, mx.fairlead_peak,
         mx.fairlead_peak_time, mx.anchor_peak, mx.anchor_peak_time);
   }
-  fmt::print("  written: {}, {}\n", (out / "mooring.csv").string(),
-             (out / "mooring_nodes.csv").string());
+  fmt::print("  written: {}\n", fmt::join(outputs, ", "));
 }
 }  // namespace
 
@@ -243,11 +263,17 @@ void add_mooring(CLI::App& app) {
                   "Output interval [s] (default: <savedata><time dtOut>, else TimeOut)");
   sub->add_option("--body-centre", opts->body_centre,
                   "X,Y,Z: the moored body's centre at rest [m] (default: from the case)");
+  sub->add_flag("--vtk", opts->vtk,
+                "Write the lines for ParaView at every output time: OUT/moorings/moorings.pvd "
+                "and moorings_NNNN.vtp (segment tension [N], strain); also on with "
+                "<savevtk_moorings value=\"true\">");
   sub->add_flag("--json", opts->json, "Print one JSON summary (SI units)");
   sub->footer(
       "Example:\n"
       "  wavetank mooring data/seed/nanociem_moored_waveC.xml \\\n"
-      "      --motion data/mooring/moored_waveC_motion.csv -o out/mooring --tmax 5\n");
+      "      --motion data/mooring/moored_waveC_motion.csv -o out/mooring --tmax 5 --vtk\n"
+      "Writes OUT/mooring.csv: per line MoorDyn's fairlead and anchor tensions (end segments) "
+      "and their interval peaks, the net forces on the end nodes, a broken flag.\n");
   sub->callback([opts] { run_mooring(*opts); });
 }
 

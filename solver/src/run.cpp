@@ -17,6 +17,7 @@
 #include "wavetank/solver/io/run_files.hpp"
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
+#include "wavetank/solver/mooring/tension_csv.hpp"
 #include "wavetank/solver/physics/eos.hpp"
 #include "wavetank/solver/stop.hpp"
 
@@ -223,7 +224,7 @@ struct Outputs {
       std::ofstream(pfile, std::ios::trunc) << probe_header(se, two_d) << '\n';
       if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(fb) << '\n';
       if (with_lines)
-        std::ofstream(mfile, std::ios::trunc) << io::tensions_header(*fb.moorings()) << '\n';
+        std::ofstream(mfile, std::ios::trunc) << mooring::tensions_header(*fb.moorings()) << '\n';
     }
     gauges.open(gfile, std::ios::app);
     probes.open(pfile, std::ios::app);
@@ -268,9 +269,19 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   const fs::path xfile = o.out / "excluded.csv";
   if (with_lines) {
     const auto& rel = bodies.relaxation();
+    char note[160];
+    std::snprintf(note, sizeof note,
+                  "mooring lines' initial state: %s, largest node residual %.3g N",
+                  rel.static_converged ? "static equilibrium" : "static solve NOT converged",
+                  rel.static_residual);
+    res.notes.emplace_back(note);
     if (rel.ran && !rel.converged)
       res.warnings.push_back(
           "the mooring lines' dynamic relaxation did not converge within tmaxIC");
+    if (bodies.moorings()->config().output.vtk_lines)
+      res.warnings.push_back(
+          "<savevtk_moorings>: the coupled run writes no VTK files of the lines (the standalone "
+          "mooring run does); their nodes are not in the run's outputs");
   }
   // Excluded particles after every batch, flushed at once: they are few, and a run that stops
   // or is killed then keeps every one it excluded.
@@ -299,7 +310,7 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     out.probes << '\n';
     if (with_bodies) io::write_bodies_row(out.bodies, t, b.bodies());
     if (with_lines) {
-      io::write_tensions_row(out.lines, t, *b.bodies().moorings());
+      mooring::write_tensions_row(out.lines, t, *b.bodies().moorings());
       b.reset_mooring_peaks();
     }
     b.reset_peaks();

@@ -5,9 +5,13 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "helpers.hpp"
 #include "wavetank/solver/mooring/prescribed_motion.hpp"
+#include "wavetank/solver/mooring/tension_csv.hpp"
 
 namespace {
 
@@ -79,6 +83,94 @@ TEST(MooringMotion, RotationAnglesFollowTheFixedAxesConvention) {
   EXPECT_NEAR(mr::pose_at(m, {1, 0, 0}, 0.25).position[0], 1.05, 1e-15);
   m.displacement[0] = {0.01, 0, 0};
   EXPECT_THROW(mr::validate(m), std::invalid_argument);  // not at rest at t = 0
+}
+
+TEST(MooringSystem, TwoLinesOneBreaksAtItsBreakTensionAndStopsPulling) {
+  // Two weightless, undamped 1 m lines on one body, anchored on either side at 1.01 m (strain
+  // 1 %, T = EA / 100 = 1 N each). The body moves away from the first anchor at 1 mm/s: the
+  // first line's tension grows as EA (1.01 + v t - 1) / 1, so it reaches its break tension
+  // 1.5 N at t = 5 s; the second line's falls and never does. After the break the body feels
+  // the second line alone.
+  mr::MooringEnvironment env = deep_env();
+  env.dt_m_auto = false;
+  env.dt_m = 1e-3;
+  mr::LineProperties p = neutral_line(100.0, 1.0, 2);
+  p.break_tension = 1.5;
+  mr::MooringConfig c = single_line(env, p, {-1.01, 0.0, 0.0}, {0.0, 0.0, 0.0});
+  mr::LineConfig second = c.lines[0];
+  second.name = "line 1";
+  second.anchor = {1.01, 0.0, 0.0};
+  c.lines.push_back(second);
+  c.bodies[0].centre = {0.0, 0.0, 0.0};
+  mr::MooringSystem sys(c);
+  ASSERT_TRUE(sys.relax().static_converged);
+  EXPECT_NEAR(sys.tensions()[0].fairlead, 1.0, 1e-9);
+  EXPECT_NEAR(sys.tensions()[1].fairlead, 1.0, 1e-9);
+  mr::BodyPose pose;
+  pose.velocity = {1e-3, 0.0, 0.0};
+  double t_break = -1.0;
+  for (int k = 0; k < 8000 && t_break < 0.0; ++k) {
+    pose.position = {1e-3 * k * 1e-3, 0.0, 0.0};
+    sys.step(k * 1e-3, 1e-3, {pose});
+    if (sys.broken(0)) t_break = (k + 1) * 1e-3;
+  }
+  // Quasi-static: the break within a few steps of 5 s.
+  EXPECT_NEAR(t_break, 5.0, 5e-3);
+  EXPECT_FALSE(sys.broken(1));
+  ASSERT_FALSE(sys.warnings().empty());
+  EXPECT_NE(sys.warnings().back().find("broke"), std::string::npos);
+  const auto loads = sys.step(t_break, 1e-3, {pose});
+  // Only the second line pulls now: its tension EA (1.01 - x - 1), towards +x (within the
+  // axial oscillation of its undamped interior node, started with the motion, 3e-4 N).
+  const double x = sys.line(1).positions().back()[0];
+  EXPECT_NEAR(loads[0].force[0], 100.0 * (1.01 - x - 1.0), 1e-3);
+  // The broken line's outputs are zero.
+  EXPECT_NEAR(sys.tensions()[0].fairlead, 0.0, 0.0);
+  EXPECT_NEAR(mag(sys.tensions()[0].fairlead_force), 0.0, 0.0);
+}
+
+TEST(MooringSystem, TensionCsvHasANamedColumnWithUnitForEveryValue) {
+  // A line from a fixed point to a free point and a line from it to the body.
+  mr::MooringEnvironment env = deep_env();
+  mr::LineProperties p = neutral_line(100.0, 1.0, 4);
+  p.mass_per_length *= 2.0;
+  mr::MooringConfig c = single_line(env, p, {0.0, 0.0, -2.0}, {0.0, 0.0, 0.0});
+  c.points.push_back({"anchor", {0.0, 0.0, -2.0}, true, 0.0, 0.0, 0.0, 0.0});
+  c.points.push_back({"float", {0.0, 0.0, -1.0}, false, 0.1, 2e-4, 0.0, 0.0});
+  mr::LineConfig lower = c.lines[0], upper = c.lines[0];
+  lower.anchor_point = 0;
+  lower.fairlead_point = 1;
+  upper.name = "line 1";
+  upper.anchor_point = 1;
+  c.lines = {lower, upper};
+  mr::MooringSystem sys(c);
+  ASSERT_TRUE(sys.relax().static_converged);
+  const std::string header = mr::tensions_header(sys);
+  std::ostringstream row;
+  mr::write_tensions_row(row, 0.5, sys);
+  auto split = [](const std::string& text) {
+    std::vector<std::string> v;
+    std::stringstream ss(text);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(f);
+    return v;
+  };
+  const auto names = split(header), values = split(row.str());
+  ASSERT_EQ(names.size(), 1u + 2u * 13u + 2u * 3u);
+  ASSERT_EQ(values.size(), names.size());
+  for (const std::string& n : names) EXPECT_NE(n.find(" ["), std::string::npos) << n;
+  auto value = [&](const std::string& name) {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == name) return std::stod(values[k]);
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  EXPECT_NEAR(value("t [s]"), 0.5, 1e-12);
+  const auto t = sys.tensions();
+  EXPECT_NEAR(value("line1_fairlead_tension [N]"), t[1].fairlead, 1e-5 * t[1].fairlead);
+  EXPECT_NEAR(value("line0_anchor_fz [N]"), t[0].anchor_force[2],
+              1e-5 * std::abs(t[0].anchor_force[2]));
+  EXPECT_NEAR(value("point1_z [m]"), sys.point_position(1)[2], 1e-5);
+  EXPECT_NEAR(value("line0_broken [-]"), 0.0, 0.0);
 }
 
 }  // namespace
