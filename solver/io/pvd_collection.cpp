@@ -14,8 +14,8 @@ namespace wavetank::solver::io {
 
 namespace fs = std::filesystem;
 
-PvdCollection::PvdCollection(fs::path file, bool resume, std::uint64_t next_index)
-    : file_(std::move(file)) {
+PvdCollection::PvdCollection(fs::path file, bool resume, std::uint64_t next_index, std::string stem)
+    : file_(std::move(file)), stem_(std::move(stem)) {
   if (!resume || !fs::exists(file_)) return;
   pugi::xml_document doc;
   const pugi::xml_parse_result r = doc.load_file(file_.c_str());
@@ -26,13 +26,13 @@ PvdCollection::PvdCollection(fs::path file, bool resume, std::uint64_t next_inde
                     file_.string(), r ? "no <Collection>" : r.description()));
   for (const pugi::xml_node ds : coll.children("DataSet")) {
     const std::string name = ds.attribute("file").value();
-    const auto at = name.rfind("part_");
+    const auto at = name.rfind(stem_ + "_");
     if (at == std::string::npos)
       throw std::runtime_error(
           fmt::format("resume: {}: a <DataSet> file '{}' that is not one of "
-                      "the run's snapshots (snapshots/part_NNNN.vtu)",
-                      file_.string(), name));
-    const std::uint64_t index = std::strtoull(name.c_str() + at + 5, nullptr, 10);
+                      "the run's files ({}_NNNN)",
+                      file_.string(), name, stem_));
+    const std::uint64_t index = std::strtoull(name.c_str() + at + stem_.size() + 1, nullptr, 10);
     if (index >= next_index) continue;
     entries_.push_back({index, ds.attribute("timestep").as_double(), ds.attribute("file").value()});
   }
@@ -57,13 +57,13 @@ void PvdCollection::write() const {
       f << fmt::format("<DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
                        e.time, e.file);
     f << "</Collection>\n</VTKFile>\n";
-    if (!f) throw std::runtime_error("snapshots: cannot write " + tmp.string());
+    if (!f) throw std::runtime_error("ParaView collection: cannot write " + tmp.string());
   }
   std::error_code ec;
   fs::rename(tmp, file_, ec);
   if (ec)
-    throw std::runtime_error("snapshots: cannot replace " + file_.string() + " (" + ec.message() +
-                             ")");
+    throw std::runtime_error("ParaView collection: cannot replace " + file_.string() + " (" +
+                             ec.message() + ")");
 }
 
 }  // namespace wavetank::solver::io

@@ -48,7 +48,7 @@ LineVtkSeries::LineVtkSeries(std::filesystem::path dir, std::string stem)
         fmt::format("mooring VTK: cannot create {}: {}", dir_.string(), ec.message()));
 }
 
-void LineVtkSeries::write(double t, const MooringSystem& m) {
+void write_lines_vtp(const std::filesystem::path& file, double t, const MooringSystem& m) {
   std::vector<double> points, tension, strain;
   std::vector<int> line_id, broken, node, connectivity, offsets;
   int first = 0;
@@ -96,9 +96,12 @@ void LineVtkSeries::write(double t, const MooringSystem& m) {
   pugi::xml_node lines = piece.append_child("Lines");
   data_array(lines, "Int32", "connectivity", 1, connectivity);
   data_array(lines, "Int32", "offsets", 1, offsets);
+  save(doc, file);
+}
 
+void LineVtkSeries::write(double t, const MooringSystem& m) {
   const std::string name = fmt::format("{}_{:04d}.vtp", stem_, files_.size());
-  save(doc, dir_ / name);
+  write_lines_vtp(dir_ / name, t, m);
   files_.push_back(dir_ / name);
   times_.push_back(t);
 

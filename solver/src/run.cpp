@@ -9,7 +9,10 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
+
+#include <fmt/core.h>
 
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/io/excluded_series.hpp"
@@ -18,6 +21,7 @@
 #include "wavetank/solver/io/vtu_writer.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/mooring/tension_csv.hpp"
+#include "wavetank/solver/mooring/vtk_lines.hpp"
 #include "wavetank/solver/physics/eos.hpp"
 #include "wavetank/solver/stop.hpp"
 
@@ -278,10 +282,14 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     if (rel.ran && !rel.converged)
       res.warnings.push_back(
           "the mooring lines' dynamic relaxation did not converge within tmaxIC");
-    if (bodies.moorings()->config().output.vtk_lines)
-      res.warnings.push_back(
-          "<savevtk_moorings>: the coupled run writes no VTK files of the lines (the standalone "
-          "mooring run does); their nodes are not in the run's outputs");
+  }
+  // <savevtk_moorings>: the lines at every output time, OUT/moorings/moorings_NNNN.vtp (NNNN the
+  // output's number, as the particle snapshots'), listed in OUT/moorings.pvd with their times.
+  const bool vtk_lines = with_lines && bodies.moorings()->config().output.vtk_lines;
+  std::optional<io::PvdCollection> lines_pvd;
+  if (vtk_lines) {
+    std::filesystem::create_directories(o.out / "moorings");
+    lines_pvd.emplace(o.out / "moorings.pvd", o.resume, sch.snapshot, "moorings");
   }
   // Excluded particles after every batch, flushed at once: they are few, and a run that stops
   // or is killed then keeps every one it excluded.
@@ -311,6 +319,11 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     if (with_bodies) io::write_bodies_row(out.bodies, t, b.bodies());
     if (with_lines) {
       mooring::write_tensions_row(out.lines, t, *b.bodies().moorings());
+      if (vtk_lines) {
+        const std::string name = fmt::format("moorings_{:04d}.vtp", sch.snapshot);
+        mooring::write_lines_vtp(o.out / "moorings" / name, t, *b.bodies().moorings());
+        lines_pvd->add(sch.snapshot, t, "moorings/" + name);
+      }
       b.reset_mooring_peaks();
     }
     b.reset_peaks();

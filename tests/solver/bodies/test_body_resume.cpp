@@ -117,3 +117,49 @@ TEST(BodyResume, MooredBodyContinuesToTheSameSeries) {
   EXPECT_GT(b.bodies().moorings()->tensions()[0].fairlead, 0.0);
   EXPECT_GT(std::abs(b.bodies().state(0).velocity.z), 0.0);
 }
+
+// <savevtk_moorings> in a coupled run: one .vtp of the lines per output row, listed once each in
+// OUT/moorings.pvd with the row's time, across a resume; the fairlead's segment in the file
+// carries mooring.csv's fairlead tension (both MoorDyn's end-segment tension).
+TEST(BodyResume, LinesVtkEveryOutputListedOnceAcrossAResume) {
+  Case c = moored_block();
+  auto m = std::make_shared<mooring::MooringConfig>(*c.moorings);
+  m->output.vtk_lines = true;
+  c.moorings = m;
+  const fs::path base = fs::path(testing::TempDir()) / "wavetank_lines_vtk";
+  test::run_split_and_whole(c, base, 0.04, 0.08);
+  for (const char* run : {"split", "whole"}) {
+    const fs::path d = base / run;
+    // mooring.csv: each row's time and the line's fairlead tension.
+    std::ifstream csv(d / "mooring.csv");
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::pair<double, double>> rows;
+    while (std::getline(csv, line)) {
+      const auto c1 = line.find(',');
+      rows.emplace_back(std::stod(line), std::stod(line.substr(c1 + 1)));
+    }
+    ASSERT_GT(rows.size(), 5u) << run;
+    const std::string pvd = test::slurp(d / "moorings.pvd");
+    std::vector<std::pair<double, std::string>> sets;
+    for (auto p = pvd.find("<DataSet"); p != std::string::npos; p = pvd.find("<DataSet", p + 1)) {
+      const auto ts = pvd.find("timestep=\"", p) + 10;
+      const auto fl = pvd.find("file=\"", p) + 6;
+      sets.emplace_back(std::stod(pvd.substr(ts)), pvd.substr(fl, pvd.find('"', fl) - fl));
+    }
+    ASSERT_EQ(sets.size(), rows.size()) << run << ": one data set per output row";
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      EXPECT_NEAR(sets[k].first, rows[k].first, 1e-9 * (1.0 + rows[k].first)) << run << " " << k;
+      ASSERT_TRUE(fs::exists(d / sets[k].second)) << sets[k].second;
+    }
+    // The last file: 8 segments, the fairlead's (the last cell) at mooring.csv's tension.
+    const std::string vtp = test::slurp(d / sets.back().second);
+    const auto at = vtp.find("Name=\"tension\"");
+    ASSERT_NE(at, std::string::npos);
+    std::istringstream vals(vtp.substr(vtp.find('>', at) + 1));
+    std::vector<double> t(8);
+    for (double& v : t) vals >> v;
+    ASSERT_TRUE(vals) << "fewer than 8 segment tensions";
+    EXPECT_NEAR(t.back(), rows.back().second, 1e-6 * (1.0 + rows.back().second));
+  }
+}

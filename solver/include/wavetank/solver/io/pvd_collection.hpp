@@ -1,7 +1,7 @@
-// The run's ParaView collection file, OUT/snapshots.pvd: one <DataSet> per snapshot with its
-// physical time, so ParaView's time axis is the simulated time and not the file number.
-// Format: ParaView's "PVD" collection (VTKFile type="Collection"; DataSet timestep, part,
-// file), as ParaView's own writers and DualSPHysics users' scripts produce it.
+// A run's ParaView collection file (OUT/snapshots.pvd, OUT/moorings.pvd): one <DataSet> per
+// output file with its physical time, so ParaView's time axis is the simulated time and not the
+// file number. Format: ParaView's "PVD" collection (VTKFile type="Collection"; DataSet timestep,
+// part, file), as ParaView's own writers and DualSPHysics users' scripts produce it.
 #pragma once
 
 #include <cstdint>
@@ -24,7 +24,10 @@ class PvdCollection {
   /// checkpoint's run had written, and drops any later one (written after the checkpoint, it is
   /// written again by the resumed run), so every snapshot is listed once. A file that is not a
   /// collection throws std::runtime_error naming it.
-  PvdCollection(std::filesystem::path file, bool resume, std::uint64_t next_index);
+  /// `stem`: the files' names are STEM_NNNN.EXT, NNNN the index (the particle snapshots'
+  /// part_NNNN.vtu; the mooring lines' moorings_NNNN.vtp).
+  PvdCollection(std::filesystem::path file, bool resume, std::uint64_t next_index,
+                std::string stem = "part");
 
   /// Adds (or replaces) the entry of snapshot `index` and rewrites the file atomically
   /// (temporary file, then rename). Throws std::runtime_error with the path on a failed write.
@@ -35,6 +38,7 @@ class PvdCollection {
  private:
   void write() const;
   std::filesystem::path file_;
+  std::string stem_;
   std::vector<Entry> entries_;
 };
 

@@ -13,6 +13,10 @@
 
 namespace wavetank::solver::mooring {
 
+/// Writes the lines of `m` at time t [s] as one VTK XML PolyData file `file` (the layout
+/// below). Throws std::runtime_error naming the file if the write fails.
+void write_lines_vtp(const std::filesystem::path& file, double t, const MooringSystem& m);
+
 /// The lines of a system at a series of times: DIR/STEM_NNNN.vtp and DIR/STEM.pvd.
 ///
 /// Each .vtp holds the nodes of every line as points (in line order, anchor to fairlead) and
