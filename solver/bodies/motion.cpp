@@ -119,4 +119,28 @@ MotionSample sample_motion(const Motion& m, double t) {
   return local_sample(m, t - m.start);
 }
 
+double MotionCorrection::displacement(double t) const {
+  if (t <= t0) return x0 + u0 * (t - t0);
+  const double s = std::min(t - t0, span), after = t - t0 - s;
+  return x0 + u0 * s + 0.5 * a * s * s + (u0 + a * span) * after;
+}
+
+double MotionCorrection::velocity(double t) const {
+  if (t <= t0) return u0;
+  return u0 + a * std::min(t - t0, span);
+}
+
+MotionSample sample_motion(const Motion& m, double t, const MotionCorrection& c) {
+  MotionSample s = sample_motion(m, t);
+  if (c.x0 == 0.0 && c.u0 == 0.0 && c.a == 0.0) return s;
+  const Vec3& d = m.piston_dir;
+  const double norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double x = c.displacement(t), v = c.velocity(t);
+  for (int k = 0; k < 3; ++k) {
+    s.displacement[k] += x * d[k] / norm;
+    s.velocity[k] += v * d[k] / norm;
+  }
+  return s;
+}
+
 }  // namespace wavetank::solver

@@ -69,6 +69,9 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion);
 /// A <wavepaddles> child other than <piston> (case_wavepaddles.cpp): flap, spectra, solitary,
 /// focused; false for an element it does not know.
 bool read_wave_paddle(ReaderContext& ctx, pugi::xml_node p);
+/// <awas_zsurf> of a piston whose Motion m is read (case_awas.cpp): sets m.awas. period [s]:
+/// the paddle's (peak) period; ramp [s]: its start ramp (AWAS may not start before its end).
+void read_awas(ReaderContext& ctx, pugi::xml_node awas, Motion& m, double period, double ramp);
 /// <special>: wavepaddles, damping, gauges; the <initialize> element is returned for later.
 pugi::xml_node read_special(ReaderContext& ctx, pugi::xml_node special);
 /// Boundary normals: GenCase's <normals> (from shapes saved by <shapeout>), then DualSPHysics's

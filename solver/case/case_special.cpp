@@ -36,10 +36,11 @@ Motion* motion_of(Case& out, std::uint32_t mkbound) {
 
 void read_piston(ReaderContext& ctx, pugi::xml_node p) {
   const XmlSource& src = ctx.src;
-  only_children(src, p,
-                {"mkbound", "start", "duration", "depth", "pistondir", "waveorder", "waveheight",
-                 "waveperiod", "gainstroke", "phase", "ramp", "savemotion", "usefiledata"},
-                "<piston> (AWAS, <awas_zsurf>, is not implemented)");
+  only_children(
+      src, p,
+      {"mkbound", "start", "duration", "depth", "pistondir", "waveorder", "waveheight",
+       "waveperiod", "gainstroke", "phase", "ramp", "savemotion", "usefiledata", "awas_zsurf"},
+      "<piston>");
   const int mk = src.integer(src.child(p, "mkbound"), "value", ctx.vars);
   Motion* m = mk >= 0 ? motion_of(ctx.out, static_cast<std::uint32_t>(mk)) : nullptr;
   if (m == nullptr)
@@ -66,7 +67,12 @@ void read_piston(ReaderContext& ctx, pugi::xml_node p) {
     src.fail(p.child("gainstroke"), "value", "gainstroke other than 1 is not supported");
   for (pugi::xml_node s : p.children("savemotion"))
     ctx.out.warnings.push_back(src.where(s) + ": savemotion output is not written (ignored)");
+  const pugi::xml_node awas = p.child("awas_zsurf");
   if (const pugi::xml_node f = p.child("usefiledata"); f && !is_comment(f)) {
+    if (awas)
+      src.fail(awas,
+               "AWAS with <usefiledata> is not supported: a measured paddle series has no "
+               "target elevation to absorb against");
     // A measured paddle series: time and displacement along pistondir.
     m->type = Motion::Type::file;
     Motion tmp;
@@ -89,6 +95,7 @@ void read_piston(ReaderContext& ctx, pugi::xml_node p) {
   if (!(m->wave_period > 0)) src.fail(p.child("waveperiod"), "value", "must be > 0");
   m->wave_phase = num("phase", 0.0) * std::numbers::pi;  // given in units of pi
   m->ramp = num("ramp", 0.0);
+  if (awas) read_awas(ctx, awas, *m, m->wave_period, m->ramp * m->wave_period);
 }
 
 void read_gauges(ReaderContext& ctx, pugi::xml_node gauges) {

@@ -55,10 +55,10 @@ void only_children(const XmlSource& src, pugi::xml_node n, const std::set<std::s
   for (pugi::xml_node c : n.children()) {
     if (is_comment(c)) continue;
     const std::string name = c.name();
-    if (name == "awas_zsurf")
-      src.fail(c,
-               "active wave absorption (AWAS) is not implemented; remove <awas_zsurf> (a "
-               "damping zone at the far end absorbs the waves, not their re-reflection)");
+    if (name == "awas_zsurf" && !allowed.count(name))
+      src.fail(c, fmt::format("AWAS is for pistons only (<piston>, <piston_spectrum>), as "
+                              "DualSPHysics's; not in {}",
+                              what));
     if (!allowed.count(name)) src.fail(c, fmt::format("not supported in {}", what));
   }
 }
@@ -183,6 +183,7 @@ void read_spectrum_paddle(PaddleReader& r, bool flap) {
                                 "randomseed", "serieini",       "ramptime",       "savemotion",
                                 "saveserie",  "saveseriewaves", "calcserielength"};
   add_geometry_children(allowed, flap);
+  if (!flap) allowed.insert("awas_zsurf");
   only_children(r.src(), r.p, allowed, "<" + r.name + ">");
   bind_motion(r);
   wt::SpectrumPaddleOptions o;
@@ -213,6 +214,8 @@ void read_spectrum_paddle(PaddleReader& r, bool flap) {
   }
   if (r.m->duration > 0) o.duration = r.m->duration;
   make_law(r, [&] { return wt::make_spectrum_paddle(o); });
+  if (const pugi::xml_node a = r.p.child("awas_zsurf"))
+    read_awas(r.ctx, a, *r.m, o.spectrum.tp, o.ramp_time);
 }
 
 void read_solitary(PaddleReader& r) {

@@ -99,7 +99,9 @@ void Simulation::corrector(const StepContext& ctx) {
 void Simulation::move_boundaries(const StepContext& ctx) {
   if (case_.motions.empty()) return;
   std::vector<MotionSample> m(case_.motions.size());
-  for (std::size_t k = 0; k < m.size(); ++k) m[k] = sample_motion(case_.motions[k], ctx.t);
+  for (std::size_t k = 0; k < m.size(); ++k)
+    m[k] = corrections_.empty() ? sample_motion(case_.motions[k], ctx.t)
+                                : sample_motion(case_.motions[k], ctx.t, corrections_[k]);
   ParticleState& s = s_;
   const auto& normals = case_.particles.normal;
   for (std::size_t i = 0; i < s.size(); ++i) {

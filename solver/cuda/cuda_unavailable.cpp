@@ -49,5 +49,8 @@ void CudaSimulation::reset_peaks() { not_built(); }
 void CudaSimulation::set_peaks(const std::vector<double>&) { not_built(); }
 void CudaSimulation::reset_mooring_peaks() { not_built(); }
 std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>&) const { not_built(); }
+std::vector<double> CudaSimulation::measure_surfaces(const std::vector<Gauge>&) { not_built(); }
+void CudaSimulation::set_motion_corrections(const std::vector<MotionCorrection>&) { not_built(); }
+std::vector<double> CudaSimulation::measure_once(const std::vector<Gauge>&) const { not_built(); }
 
 }  // namespace wavetank::solver

@@ -6,19 +6,19 @@
 
 namespace wavetank::solver {
 
-void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
-  Impl& m = *impl_;
-  for (void* ptr : m.gauge_allocs) cudaFree(ptr);
-  m.gauge_allocs.clear();
-  m.drop_graphs();
-  m.gauge_defs = gauges;
+namespace {
+
+/// The device layout of `gauges` (points as gauges.cpp lays them out), in buffers allocated
+/// into `allocs` (the caller frees them).
+Gauges upload_gauges(const Case& c, const std::vector<Gauge>& gauges, int lanes,
+                     std::vector<void*>& allocs) {
   std::vector<int> type, first{0};
   std::vector<double> points, limit, line, peak;
   int n_maxz = 0;
   for (const Gauge& g : gauges) {
     if (g.type == Gauge::Type::swl) {
       // Points as measure_swl lays them out (gauges.hpp).
-      const SwlLine sl = swl_line(m.c, g);
+      const SwlLine sl = swl_line(c, g);
       const unsigned np = sl.intervals;
       const Vec3& dir = sl.step;
       Vec3 pt = g.point0;
@@ -27,13 +27,13 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
         for (int a = 0; a < 3; ++a) pt[a] += dir[a];
       }
       type.push_back(0);
-      limit.push_back(swl_mass_limit(m.c, g));
+      limit.push_back(swl_mass_limit(c, g));
       line.insert(line.end(), {dir[2], g.point0[2], g.point2[2]});
     } else {
       points.insert(points.end(), g.point0.begin(), g.point0.end());
       const bool vel = g.type == Gauge::Type::velocity;
       type.push_back(vel ? 1 : 2);
-      const double r = maxz_radius(m.c, g);
+      const double r = maxz_radius(c, g);
       limit.push_back(r * r);  // maxz: the squared radius (velocity: not used)
       line.insert(line.end(), {0.0, g.point0[2], g.point0[2]});
       if (!vel) ++n_maxz;
@@ -45,15 +45,15 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
     using T = typename std::decay_t<decltype(v)>::value_type;
     void* d = nullptr;
     WT_CUDA(cudaMalloc(&d, std::max<std::size_t>(1, v.size()) * sizeof(T)));
-    m.gauge_allocs.push_back(d);
+    allocs.push_back(d);
     if (!v.empty()) WT_CUDA(cudaMemcpy(d, v.data(), v.size() * sizeof(T), cudaMemcpyHostToDevice));
     return static_cast<T*>(d);
   };
-  Gauges& gs = m.gs;
+  Gauges gs{};
   gs.n = int(gauges.size());
   gs.n_points = int(points.size() / 3);
   gs.n_maxz = n_maxz;
-  gs.lanes = m.o.gauge_lanes == 0 ? 32 : m.o.gauge_lanes;
+  gs.lanes = lanes;
   gs.type = up(type);
   gs.first = up(first);
   gs.points = up(points);
@@ -63,6 +63,45 @@ void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
   gs.zmax = up(std::vector<unsigned long long>(gauges.size(), 0ull));
   gs.limit = up(limit);
   gs.line = up(line);
+  return gs;
+}
+
+}  // namespace
+
+void CudaSimulation::set_gauges(const std::vector<Gauge>& gauges) {
+  Impl& m = *impl_;
+  for (void* ptr : m.gauge_allocs) cudaFree(ptr);
+  m.gauge_allocs.clear();
+  m.drop_graphs();
+  m.gauge_defs = gauges;
+  m.gs = upload_gauges(m.c, gauges, m.o.gauge_lanes == 0 ? 32 : m.o.gauge_lanes, m.gauge_allocs);
+}
+
+/// Measures `gauges` once on the current particles (no peaks kept): their value rows, 3 each.
+std::vector<double> CudaSimulation::measure_once(const std::vector<Gauge>& gauges) const {
+  Impl& m = *impl_;
+  if (gauges.empty()) return {};
+  if (!m.cells_valid) m.sort_cells();
+  std::vector<void*> mem;
+  std::vector<double> v;
+  try {
+    const Gauges gs = upload_gauges(m.c, gauges, 32, mem);
+    launch_gauges(m.p, m.g, m.f[m.cur], m.w, gs, m.d_ctl, true, false, m.stream);
+    WT_CUDA(cudaStreamSynchronize(m.stream));
+    v = m.down(gs.value, gauges.size() * 3);
+  } catch (...) {
+    for (void* d : mem) cudaFree(d);
+    throw;
+  }
+  for (void* d : mem) cudaFree(d);
+  return v;
+}
+
+std::vector<double> CudaSimulation::measure_surfaces(const std::vector<Gauge>& lines) {
+  const std::vector<double> v = measure_once(lines);
+  std::vector<double> z(lines.size());
+  for (std::size_t k = 0; k < lines.size(); ++k) z[k] = v[3 * k + 2];
+  return z;
 }
 
 void CudaSimulation::measure_gauges() {
@@ -109,48 +148,22 @@ void CudaSimulation::set_peaks(const std::vector<double>& peaks) {
         cudaMemcpy(m.gs.peak, peaks.data(), peaks.size() * sizeof(double), cudaMemcpyHostToDevice));
 }
 
-std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) const {
+void CudaSimulation::set_motion_corrections(const std::vector<MotionCorrection>& c) {
   Impl& m = *impl_;
-  if (points.empty()) return {};
-  const int np = int(points.size());
-  std::vector<int> type(points.size(), 1), first(points.size() + 1);
-  std::vector<double> pts, limit(points.size(), 4.0 * m.c.constants.h * m.c.constants.h),
-      line(points.size() * 3, 0.0);
-  for (int k = 0; k <= np; ++k) first[std::size_t(k)] = k;
-  for (const Vec3& q : points) pts.insert(pts.end(), q.begin(), q.end());
-  std::vector<void*> mem;
-  auto up = [&](const auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    void* d = nullptr;
-    WT_CUDA(cudaMalloc(&d, std::max<std::size_t>(1, v.size()) * sizeof(T)));
-    mem.push_back(d);
-    if (!v.empty()) WT_CUDA(cudaMemcpy(d, v.data(), v.size() * sizeof(T), cudaMemcpyHostToDevice));
-    return static_cast<T*>(d);
-  };
-  Gauges gs{};
-  gs.n = np;
-  gs.n_points = np;
-  gs.lanes = 32;
-  gs.type = up(type);
-  gs.first = up(first);
-  gs.points = up(pts);
-  gs.sums = up(std::vector<double>(points.size() * 4, 0.0));
-  double* value = up(std::vector<double>(points.size() * 3, 0.0));
-  gs.value = value;
-  gs.peak = up(std::vector<double>(points.size(), 0.0));
-  gs.zmax = up(std::vector<unsigned long long>(points.size(), 0ull));
-  gs.limit = up(limit);
-  gs.line = up(line);
-  std::vector<double> v;
-  try {
-    launch_gauges(m.p, m.g, m.f[m.cur], m.w, gs, m.d_ctl, true, false, m.stream);
-    WT_CUDA(cudaStreamSynchronize(m.stream));
-    v = m.down(value, points.size() * 3);
-  } catch (...) {
-    for (void* d : mem) cudaFree(d);
-    throw;
+  if (!c.empty() && c.size() != m.c.motions.size())
+    throw std::invalid_argument("set_motion_corrections: " + std::to_string(c.size()) +
+                                " corrections for " + std::to_string(m.c.motions.size()) +
+                                " motions");
+  m.corrections = c;
+}
+
+std::vector<Vec3> CudaSimulation::velocities(const std::vector<Vec3>& points) const {
+  std::vector<Gauge> probes(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    probes[k].type = Gauge::Type::velocity;
+    probes[k].point0 = points[k];
   }
-  for (void* d : mem) cudaFree(d);
+  const std::vector<double> v = measure_once(probes);
   std::vector<Vec3> r(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) r[k] = {v[3 * k], v[3 * k + 1], v[3 * k + 2]};
   return r;

@@ -57,6 +57,8 @@ struct CudaSimulation::Impl {
   /// The cell list (Work::start) describes f[cur]: false from construction or a loaded state
   /// until the first step's sort. The gauges read it; sort_cells() makes it valid.
   bool cells_valid = false;
+  /// set_motion_corrections: added to the motions when their tables are written.
+  std::vector<MotionCorrection> corrections;
   Gauges gs{};
   std::vector<Gauge> gauge_defs;
   std::vector<void*> gauge_allocs;
@@ -258,7 +260,10 @@ struct CudaSimulation::Impl {
       h_table[1] = dt_tab;
       for (std::size_t m = 0; m < c.motions.size(); ++m)
         for (int k = 0; k < kTableNodes; ++k) {
-          const MotionSample ms = sample_motion(c.motions[m], t + dt_tab * double(k));
+          const double tk = t + dt_tab * double(k);
+          const MotionSample ms = corrections.empty()
+                                      ? sample_motion(c.motions[m], tk)
+                                      : sample_motion(c.motions[m], tk, corrections[m]);
           double* node = h_table + 2 + (m * kTableNodes + std::size_t(k)) * kTableStride;
           for (int a = 0; a < 3; ++a) {
             node[a] = ms.displacement[std::size_t(a)];

@@ -123,4 +123,26 @@ double measure_maxz(const Simulation& sim, const Gauge& g) {
   return zmax;
 }
 
+Gauge vertical_gauge(const Case& c, const Vec3& p) {
+  Gauge g;
+  g.type = Gauge::Type::swl;
+  double zlo = c.parameters.domain_min[2], zhi = c.parameters.domain_max[2];
+  if (zlo == zhi) {
+    zlo = c.point_min[2];
+    zhi = c.point_max[2];
+  }
+  if (zlo == zhi) {
+    zlo = 1e300;
+    zhi = -1e300;
+    for (const auto& q : c.particles.position) {
+      zlo = std::min(zlo, q[2]);
+      zhi = std::max(zhi, q[2]);
+    }
+  }
+  g.point0 = {p[0], c.two_d ? 0.0 : p[1], zlo};
+  g.point2 = {p[0], c.two_d ? 0.0 : p[1], zhi};
+  g.dp_search = 0.5 * c.dp;
+  return g;
+}
+
 }  // namespace wavetank::solver

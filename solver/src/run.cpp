@@ -14,6 +14,8 @@
 
 #include <fmt/core.h>
 
+#include "wavetank/solver/awas.hpp"
+#include "wavetank/solver/gauges.hpp"
 #include "wavetank/solver/io/body_series.hpp"
 #include "wavetank/solver/io/excluded_series.hpp"
 #include "wavetank/solver/io/pvd_collection.hpp"
@@ -49,35 +51,15 @@ struct Series {
   }
 };
 
-/// A vertical swl line through the whole domain at (x, y) of p (a command-line gauge).
-Gauge vertical_gauge(const Case& c, const Vec3& p) {
-  Gauge g;
-  g.type = Gauge::Type::swl;
-  g.name = "gauge_x" + num(p[0]);
-  double zlo = c.parameters.domain_min[2], zhi = c.parameters.domain_max[2];
-  if (zlo == zhi) {
-    zlo = c.point_min[2];
-    zhi = c.point_max[2];
-  }
-  if (zlo == zhi) {
-    zlo = 1e300;
-    zhi = -1e300;
-    for (const auto& q : c.particles.position) {
-      zlo = std::min(zlo, q[2]);
-      zhi = std::max(zhi, q[2]);
-    }
-  }
-  g.point0 = {p[0], c.two_d ? 0.0 : p[1], zlo};
-  g.point2 = {p[0], c.two_d ? 0.0 : p[1], zhi};
-  g.dp_search = 0.5 * c.dp;
-  return g;
-}
-
 Series make_series(const Case& c, const RunOptions& o) {
   Series se;
   for (const Gauge& g : c.gauges)
     (g.type == Gauge::Type::velocity ? se.probes : se.elevation).push_back(g);
-  for (const Vec3& p : o.extra_gauges) se.elevation.push_back(vertical_gauge(c, p));
+  for (const Vec3& p : o.extra_gauges) {
+    Gauge g = vertical_gauge(c, p);
+    g.name = "gauge_x" + num(p[0]);
+    se.elevation.push_back(g);
+  }
   for (const Vec3& p : o.extra_probes) {
     Gauge g;
     g.type = Gauge::Type::velocity;
@@ -125,7 +107,8 @@ struct Schedule {
 
 constexpr char kRunMagic[8] = {'W', 'T', 'R', 'U', 'N', 'C', 'K', '2'};
 
-void write_checkpoint_file(const fs::path& out, const Backend& b, const Schedule& sch) {
+void write_checkpoint_file(const fs::path& out, const Backend& b, const Schedule& sch,
+                           const AwasController& awas) {
   const fs::path tmp = out / "checkpoint.bin.tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
@@ -140,12 +123,13 @@ void write_checkpoint_file(const fs::path& out, const Backend& b, const Schedule
     f.write(reinterpret_cast<const char*>(&np), sizeof np);
     if (np > 0)
       f.write(reinterpret_cast<const char*>(peaks.data()), std::streamsize(np * sizeof(double)));
+    if (!awas.empty()) awas.save(f);
     if (!f) throw std::runtime_error("checkpoint: write failed: " + tmp.string());
   }
   fs::rename(tmp, out / "checkpoint.bin");
 }
 
-Schedule read_checkpoint_file(const fs::path& out, Backend& b) {
+Schedule read_checkpoint_file(const fs::path& out, Backend& b, AwasController& awas) {
   const fs::path file = out / "checkpoint.bin";
   std::ifstream f(file, std::ios::binary);
   if (!f) throw std::runtime_error("resume: no checkpoint at " + file.string());
@@ -171,6 +155,14 @@ Schedule read_checkpoint_file(const fs::path& out, Backend& b) {
   if (np > 0) f.read(reinterpret_cast<char*>(peaks.data()), std::streamsize(np * sizeof(double)));
   if (!f) throw std::runtime_error(file.string() + ": the run block is truncated");
   b.set_peaks(peaks);
+  if (!awas.empty()) {
+    try {
+      awas.load(f);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file.string() + ": " + e.what());
+    }
+    b.set_motion_corrections(awas.corrections());
+  }
   return sch;
 }
 
@@ -211,14 +203,17 @@ void write_snapshot(const fs::path& out, const Backend& b, std::uint64_t index,
 /// The run's CSV files, opened for a new run (headers) or a resumed one (rows after the
 /// checkpoint's time dropped).
 struct Outputs {
-  std::ofstream gauges, probes, bodies, lines, excluded;
-  Outputs(const fs::path& out, const Series& se, const Backend& b, bool resume, double t) {
+  std::ofstream gauges, probes, bodies, lines, excluded, awas;
+  Outputs(const fs::path& out, const Series& se, const Backend& b, const AwasController& ac,
+          bool resume, double t) {
     const bool two_d = b.case_def().two_d;
     const FloatingBodies& fb = b.bodies();
     const bool with_bodies = !fb.empty(), with_lines = fb.moorings() != nullptr;
     const fs::path gfile = out / "gauges.csv", pfile = out / "probes.csv";
     const fs::path bfile = out / "bodies.csv", mfile = out / "mooring.csv";
+    const fs::path afile = out / "awas.csv";
     if (resume) {
+      if (!ac.empty()) io::truncate_rows_after(afile, t);
       io::truncate_rows_after(gfile, t);
       io::truncate_rows_after(pfile, t);
       if (with_bodies) io::truncate_rows_after(bfile, t);
@@ -229,6 +224,7 @@ struct Outputs {
       if (with_bodies) std::ofstream(bfile, std::ios::trunc) << io::bodies_header(fb) << '\n';
       if (with_lines)
         std::ofstream(mfile, std::ios::trunc) << mooring::tensions_header(*fb.moorings()) << '\n';
+      if (!ac.empty()) std::ofstream(afile, std::ios::trunc) << ac.csv_header() << '\n';
     }
     gauges.open(gfile, std::ios::app);
     probes.open(pfile, std::ios::app);
@@ -237,16 +233,20 @@ struct Outputs {
     if (with_lines) lines.open(mfile, std::ios::app);
     if ((with_bodies && !bodies) || (with_lines && !lines))
       throw std::runtime_error("run: cannot write " + bfile.string());
+    if (!ac.empty()) {
+      awas.open(afile, std::ios::app);
+      if (!awas) throw std::runtime_error("run: cannot write " + afile.string());
+    }
     // Rows up to the checkpoint are the particles it no longer holds: kept, as gauges.csv's.
     excluded = io::open_excluded_log(out, resume, t);
-    for (std::ofstream* f : {&gauges, &probes, &bodies, &lines}) f->precision(9);
+    for (std::ofstream* f : {&gauges, &probes, &bodies, &lines, &awas}) f->precision(9);
   }
   /// io::check_series after a batch of steps: a stream that failed stops the run.
   void check(const fs::path& out, double t, double t_end, std::uint64_t steps) const {
-    io::check_series(out, {&gauges, &probes, &bodies, &lines, &excluded}, t, t_end, steps);
+    io::check_series(out, {&gauges, &probes, &bodies, &lines, &excluded, &awas}, t, t_end, steps);
   }
   void flush() {
-    for (std::ofstream* f : {&gauges, &probes, &bodies, &lines, &excluded}) f->flush();
+    for (std::ofstream* f : {&gauges, &probes, &bodies, &lines, &excluded, &awas}) f->flush();
   }
 };
 
@@ -264,9 +264,12 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   if (!(t_out > 0.0)) throw std::invalid_argument("parameter TimeOut: must be > 0");
 
   fs::create_directories(o.out);
+  // Active absorption (awas.hpp): its control times bound the batches of steps.
+  AwasController awas(c);
+  for (const std::string& n : awas.describe()) res.notes.push_back(n);
   Schedule sch;
-  if (o.resume) sch = read_checkpoint_file(o.out, b);
-  Outputs out(o.out, se, b, o.resume, b.time());
+  if (o.resume) sch = read_checkpoint_file(o.out, b, awas);
+  Outputs out(o.out, se, b, awas, o.resume, b.time());
   io::PvdCollection pvd(o.out / "snapshots.pvd", o.resume, sch.snapshot);
   const FloatingBodies& bodies = b.bodies();
   const bool with_bodies = !bodies.empty(), with_lines = bodies.moorings() != nullptr;
@@ -333,13 +336,18 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     // The next output time: the first multiple of TimeOut after t (as JDsOutputTime).
     sch.next_out = (std::floor(t / t_out + 1e-9) + 1.0) * t_out;
   };
+  auto control = [&] {
+    awas.update(b);
+    awas.write_row(out.awas);
+  };
   if (!o.resume) {
     b.measure_gauges();
     write_row();
+    if (!awas.empty()) control();
   }
   auto checkpoint = [&] {
     out.flush();
-    write_checkpoint_file(o.out, b, sch);
+    write_checkpoint_file(o.out, b, sch, awas);
   };
   io::write_run_status(o.out, "running", b.time(), t_end, b.diagnostics().steps, "");
 
@@ -350,10 +358,11 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   const std::uint64_t batch = std::max<std::uint64_t>(1, b.batch_steps());
   try {
     while (b.time() < t_end - 1e-12) {
-      b.advance(batch, std::min(sch.next_out, t_end));
+      b.advance(batch, std::min({sch.next_out, t_end, awas.next_time()}));
       record_excluded();
       const double t = b.time();
       if (t >= sch.next_out - 1e-12) write_row();
+      if (t >= awas.next_time() - 1e-12) control();
       const Diagnostics d = b.diagnostics();
       out.check(o.out, t, t_end, d.steps);
       if (const int sig = stop_requested()) {

@@ -69,6 +69,21 @@ void Simulation::set_peaks(const std::vector<double>& peaks) {
   for (std::size_t g = 0; g < peaks.size(); ++g) readings_[g].peak = peaks[g];
 }
 
+std::vector<double> Simulation::measure_surfaces(const std::vector<Gauge>& lines) {
+  std::vector<double> z;
+  z.reserve(lines.size());
+  for (const Gauge& g : lines) z.push_back(measure_swl(*this, g)[2]);
+  return z;
+}
+
+void Simulation::set_motion_corrections(const std::vector<MotionCorrection>& c) {
+  if (!c.empty() && c.size() != case_.motions.size())
+    throw std::invalid_argument("set_motion_corrections: " + std::to_string(c.size()) +
+                                " corrections for " + std::to_string(case_.motions.size()) +
+                                " motions");
+  corrections_ = c;
+}
+
 CheckpointState Simulation::export_state() const {
   CheckpointState c;
   c.t = t_;

@@ -6,7 +6,7 @@
 //   those at rest, the flap's face crosses the still-water level at the law's X(t) (the
 //   definition of a flap's stroke), its velocity is the time derivative of its position (central
 //   differences of two runs), and its mDBC normals stay perpendicular to the face;
-// - wrong input is refused naming the element: AWAS, an unknown spectrum, serieini autofit, a
+// - wrong input is refused naming the element: an unknown spectrum, serieini autofit, a
 //   degenerate hinge axis, a hinge above the water, a bad solitary theory, waveorder 3.
 #include <gtest/gtest.h>
 
@@ -204,9 +204,6 @@ TEST(WavePaddles, BadInputIsRefusedNamingTheElement) {
   struct Bad {
     std::string paddle, says;
   } cases[] = {
-      {R"(<piston><mkbound value="10" /><depth value="0.5" /><waveheight value="0.05" />
-          <waveperiod value="1.2" /><awas_zsurf><swl value="0.5" /></awas_zsurf></piston>)",
-       "<awas_zsurf>"},
       {R"(<piston_spectrum><mkbound value="10" /><depth value="0.5" /><spectrum value="bretschneider" />
           <waveheight value="0.05" /><waveperiod value="1.2" /></piston_spectrum>)",
        "expected jonswap or pierson-moskowitz"},

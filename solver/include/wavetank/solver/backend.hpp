@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "wavetank/solver/bodies/floating.hpp"
+#include "wavetank/solver/bodies/motion.hpp"
 #include "wavetank/solver/case/case.hpp"
 #include "wavetank/solver/io/checkpoint.hpp"
 #include "wavetank/solver/particle_state.hpp"
@@ -80,6 +81,13 @@ class Backend {
   /// Sets the peaks of the interval in progress (one per gauge, as readings() gives them):
   /// a resumed run continues the interval its checkpoint was written in.
   virtual void set_peaks(const std::vector<double>& peaks) = 0;
+  /// The free-surface z [m] along each swl line in `lines` now (gauges.hpp's rule), on the
+  /// particles of the last step; the set_gauges gauges and their peaks are untouched.
+  virtual std::vector<double> measure_surfaces(const std::vector<Gauge>& lines) = 0;
+
+  /// Corrections added to the imposed motions from the next step on (the run driver's active
+  /// absorption, awas.hpp): one per Case::motions entry, or none (empty) to clear them.
+  virtual void set_motion_corrections(const std::vector<MotionCorrection>& c) = 0;
 
   /// The state between two steps (backend-independent; io/checkpoint.hpp).
   virtual CheckpointState export_state() const = 0;

@@ -160,8 +160,14 @@ class CudaSimulation final : public Backend {
   void reset_mooring_peaks() override;
   /// Shepard velocity [m/s] at points, from the current state (gauges.hpp's definition).
   std::vector<Vec3> velocities(const std::vector<Vec3>& points) const;
+  std::vector<double> measure_surfaces(const std::vector<Gauge>& lines) override;
+  /// Applied when the motion tables of the next batch are written (on the host, by
+  /// sample_motion with the correction).
+  void set_motion_corrections(const std::vector<MotionCorrection>& c) override;
 
  private:
+  /// `gauges` measured once on the current particles, 3 values each (GaugeReading::value).
+  std::vector<double> measure_once(const std::vector<Gauge>& gauges) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

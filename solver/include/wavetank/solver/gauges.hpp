@@ -36,6 +36,11 @@ SwlLine swl_line(const Case& c, const Gauge& g);
 /// A maxz gauge's horizontal search radius [m]: Gauge::dist_limit when set, else 2h.
 double maxz_radius(const Case& c, const Gauge& g);
 
+/// A swl gauge on the vertical through (x, y) of p across the whole domain (the case's
+/// simulation domain, else its definition box, else its particles' extent), in steps of
+/// dp / 2 (y = 0 in 2D); unnamed.
+Gauge vertical_gauge(const Case& c, const Vec3& p);
+
 /// The z (or the point) of the free surface along a swl gauge's line [m]. When the line
 /// starts above the water it returns point0; when the water covers it all, point2.
 Vec3 measure_swl(const Simulation& sim, const Gauge& g);

@@ -86,6 +86,8 @@ class Simulation final : public Backend {
   std::vector<GaugeReading> readings() const override { return readings_; }
   void reset_peaks() override;
   void set_peaks(const std::vector<double>& peaks) override;
+  std::vector<double> measure_surfaces(const std::vector<Gauge>& lines) override;
+  void set_motion_corrections(const std::vector<MotionCorrection>& c) override;
 
   /// Checkpoint (io/checkpoint.hpp): the complete dynamic state, so that a restored run
   /// continues bitwise; import_state re-sorts a state written by another backend.
@@ -146,8 +148,9 @@ class Simulation final : public Backend {
   WallSlip slip_;                           ///< SlipMode 2 and 3 (boundary_state)
   /// NoPenetration: the corrector pass's sum of corrections per fluid particle (interact).
   std::vector<physics::NoPenetrationSum> nopen_;
-  std::vector<Gauge> gauges_;           ///< set_gauges
-  std::vector<GaugeReading> readings_;  ///< their last values and interval peaks
+  std::vector<Gauge> gauges_;                  ///< set_gauges
+  std::vector<GaugeReading> readings_;         ///< their last values and interval peaks
+  std::vector<MotionCorrection> corrections_;  ///< set_motion_corrections (per motion)
 };
 
 }  // namespace wavetank::solver

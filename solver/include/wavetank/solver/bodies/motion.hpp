@@ -27,4 +27,22 @@ struct MotionSample {
 /// Throws std::invalid_argument for a motion type without data.
 MotionSample sample_motion(const Motion& m, double t);
 
+/// A correction the run driver adds to a piston's law (active absorption, awas.hpp): for
+/// t > t0 a displacement along the motion's piston_dir of x0 + u0 s + a s^2 / 2 with
+/// s = min(t - t0, span), continued at the velocity reached (u0 + a span) after t0 + span.
+/// The default adds nothing.
+struct MotionCorrection {
+  double t0 = 0.0;    ///< [s]
+  double x0 = 0.0;    ///< displacement at t0 [m]
+  double u0 = 0.0;    ///< velocity at t0 [m/s]
+  double a = 0.0;     ///< acceleration over [t0, t0 + span] [m/s^2]
+  double span = 0.0;  ///< [s]
+  /// Displacement [m] and velocity [m/s] along piston_dir at t [s].
+  double displacement(double t) const;
+  double velocity(double t) const;
+};
+
+/// sample_motion(m, t) plus the correction c (along m.piston_dir; a turning motion takes none).
+MotionSample sample_motion(const Motion& m, double t, const MotionCorrection& c);
+
 }  // namespace wavetank::solver

@@ -108,6 +108,35 @@ struct Parameters {
   double ft_pause = 0.0;  ///< FtPause: floating bodies held still until this time [s]
 };
 
+/// Active wave absorption at a piston (DualSPHysics's <awas_zsurf>; Altomare et al. 2017,
+/// "Long-crested wave generation and absorption for SPH-based DualSPHysics model", Coastal
+/// Engineering 127, eq. 12): the run driver (awas.hpp) measures the surface at a gauge in front
+/// of the paddle and adds sqrt(g/d) (eta_target - eta_measured) to the paddle's velocity. The
+/// reader keeps what was written; awas.hpp resolves the defaults against the case.
+struct AwasConfig {
+  std::optional<double> start;  ///< start of the correction [s] (unset: the law's start + ramp)
+  double swl = 0.0;             ///< still-water level z [m]
+  int elevation_order = 2;      ///< order of the target elevation at the gauge (1 or 2)
+  /// The gauge's distance in front of the paddle: gauge_x times [m], h or dp, as written
+  /// (value, valueh, valuedp); unset: 5 dp.
+  enum class Unit { metres, h, dp };
+  std::optional<double> gauge_x;
+  Unit gauge_x_unit = Unit::metres;
+  double gauge_y = 0.0;                  ///< [m]
+  std::optional<double> gauge_zmin;      ///< lower end of the gauge's line [m] (unset: domain)
+  std::optional<double> gauge_zmax;      ///< upper end [m] (unset: domain)
+  double gauge_dp = 0.1;                 ///< step of the line [-] times dp
+  std::optional<double> mass_coef;       ///< surface mass threshold [-] times the fluid mass
+  double limit_ace = 2.0;                ///< correction acceleration limit [-] times the law's peak
+  double drift_stroke = 0.0;             ///< drift correction trigger [-] times the amplitude
+  double drift_period = 0.0;             ///< drift correction duration [-] times the period
+  double drift_power = 1.0;              ///< drift correction profile exponent [-] (>= 1)
+  std::optional<double> control_period;  ///< control update interval [s] (unset: period / 100)
+  double law_period = 0.0;               ///< the paddle's (peak) period T [s], from its element
+  double law_ramp = 0.0;                 ///< the paddle's start ramp [s], from its element
+  std::string where;                     ///< FILE:LINE of <awas_zsurf>, for messages
+};
+
 /// A moving boundary motion of one mk (the <motion> element).
 struct Motion {
   enum class Type {
@@ -156,6 +185,8 @@ struct Motion {
   Vec3 axis_dir{0.0, 1.0, 0.0};  ///< its direction (unit) [-]
   double hinge_depth = 0.0;      ///< depth of the hinge below the still water l [m]
   std::string paddle;            ///< the element's name, for messages and logs
+  /// Active absorption (a piston's <awas_zsurf>): the run driver corrects the law.
+  std::optional<AwasConfig> awas;
 };
 
 /// A damping zone (DualSPHysics <damping><dampingzone>).
