@@ -391,7 +391,7 @@ const FloatingBodies& CudaSimulation::bodies() const {
 std::string CudaSimulation::device_name() const {
   cudaDeviceProp prop{};
   WT_CUDA(cudaGetDeviceProperties(&prop, impl_->o.device));
-  return prop.name;
+  return std::string(prop.name) + " (CUDA device " + std::to_string(impl_->o.device) + ")";
 }
 
 Diagnostics CudaSimulation::diagnostics() const {

@@ -82,7 +82,7 @@ void check_series(const fs::path& out, std::initializer_list<const std::ofstream
 }
 
 void write_run_status(const fs::path& out, const char* status, double t, double t_end,
-                      std::uint64_t steps, const std::string& reason) {
+                      std::uint64_t steps, const std::string& reason, const std::string& device) {
   // JSON has no NaN or infinity: such a time is written as null, with a note that says why
   // (docs/json.md).
   nlohmann::json notes = nlohmann::json::array();
@@ -102,6 +102,7 @@ void write_run_status(const fs::path& out, const char* status, double t, double 
                         {"steps", steps},
                         {"reason", r},
                         {"units", {{"t", "s"}, {"t_end", "s"}, {"steps", "1"}}}};
+  if (!device.empty()) doc["device"] = device;
   if (!notes.empty()) doc["notes"] = notes;
   const fs::path tmp = out / "run_status.json.tmp";
   {

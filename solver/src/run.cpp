@@ -349,7 +349,9 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     out.flush();
     write_checkpoint_file(o.out, b, sch, awas);
   };
-  io::write_run_status(o.out, "running", b.time(), t_end, b.diagnostics().steps, "");
+  // Which CPU or GPU runs it (a pool of runs shares the GPUs of a machine, one run each).
+  const std::string device = b.device_name();
+  io::write_run_status(o.out, "running", b.time(), t_end, b.diagnostics().steps, "", device);
 
   const auto start = clock::now();
   auto last_ck = start, last_prog = start;
@@ -371,7 +373,7 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
                                 " s, step " + std::to_string(d.steps) +
                                 "; outputs and checkpoint written in " + o.out.string() +
                                 " (the run resumes from them)";
-        io::write_run_status(o.out, "interrupted", t, t_end, d.steps, why);
+        io::write_run_status(o.out, "interrupted", t, t_end, d.steps, why, device);
         throw RunInterrupted(why, sig);
       }
       const auto now = clock::now();
@@ -379,7 +381,7 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
           std::chrono::duration<double>(now - last_ck).count() >= 60.0 * o.checkpoint_minutes) {
         checkpoint();
         // How far the run got, for whoever looks while it runs or after a hard kill.
-        io::write_run_status(o.out, "running", t, t_end, d.steps, "");
+        io::write_run_status(o.out, "running", t, t_end, d.steps, "", device);
         last_ck = now;
       }
       const double since = std::chrono::duration<double>(now - last_prog).count();
@@ -412,14 +414,14 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
       why += "; outputs written, last checkpoint " + (o.out / "checkpoint.bin").string() +
              " at t = " + num(t) + " s";
     }
-    io::write_run_status(o.out, "failed", t, t_end, b.diagnostics().steps, why);
+    io::write_run_status(o.out, "failed", t, t_end, b.diagnostics().steps, why, device);
     throw SimulationError(why);
   }
   checkpoint();
   const Diagnostics d = b.diagnostics();
   // The last rows reach the files only at this flush: a full disk shows here, not "completed".
   out.check(o.out, b.time(), t_end, d.steps);
-  io::write_run_status(o.out, "completed", b.time(), t_end, d.steps, "");
+  io::write_run_status(o.out, "completed", b.time(), t_end, d.steps, "", device);
   res.t_end = b.time();
   res.steps = d.steps;
   res.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();

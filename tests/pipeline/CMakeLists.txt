@@ -22,3 +22,16 @@ if(NOT WAVETANK_UNIT_TESTS_ONLY AND TARGET wavetank AND EXISTS /usr/bin/python3)
   set_tests_properties(PipelineSlurm.SweepRequeuedTaskResumes PROPERTIES LABELS validation
                        SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endif()
+
+# The local executor's GPU pool on a machine with two or more CUDA devices: a sweep of two
+# runs with --device cuda --jobs 2 runs one on each device (check_gpu_pool.py; seconds).
+# Skipped (77) with fewer than two GPUs, as everywhere in CI.
+if(NOT WAVETANK_UNIT_TESTS_ONLY AND TARGET wavetank AND EXISTS /usr/bin/python3
+   AND WAVETANK_HAVE_CUDA)
+  add_test(NAME PipelineGpuPool.TwoRunsOnTwoGpus
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gpu_pool.py
+                   $<TARGET_FILE:wavetank> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/gpu_pool)
+  set_tests_properties(PipelineGpuPool.TwoRunsOnTwoGpus PROPERTIES LABELS gpu
+                       SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

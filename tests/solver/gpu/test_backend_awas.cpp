@@ -96,6 +96,11 @@ TEST_P(AwasTest, AbsorbingPistonEmptiesAClosedFlume) {
   for (const auto& v : a) worst = std::max(worst, std::abs(v[4]));
   EXPECT_LT(worst, 0.05) << "the paddle's correction wandered [m]";
   EXPECT_GT(worst, 0.002) << "the paddle never corrected";
+  // run_status.json names the device the run used.
+  const std::string status = wavetank::solver::test::slurp(o.out / "run_status.json");
+  EXPECT_NE(status.find(GetParam() == "cuda" ? "(CUDA device 0)\"" : "\"CPU (2 threads)\""),
+            std::string::npos)
+      << status;
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, AwasTest, ::testing::Values("cpu", "cuda"),

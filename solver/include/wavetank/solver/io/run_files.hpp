@@ -23,10 +23,13 @@ inline constexpr int kRunStatusSchemaVersion = 1;
 /// Writes OUT/run_status.json with the JSON library, replaced atomically (temporary file, then
 /// rename): schema_version, status ("running", "completed", "interrupted" or "failed"),
 /// completed, the simulated time t and end time t_end [s] (null, with a line in "notes", where
-/// not finite), the steps done, the reason (empty unless interrupted or failed) and "units".
-/// Advisory: a write that fails (full disk) is left to the series writes to report.
+/// not finite), the steps done, the reason (empty unless interrupted or failed), "units", and
+/// the device the run uses where given (Backend::device_name: "CPU (2 threads)" or the GPU's
+/// name with its CUDA ordinal). Advisory: a write that fails (full disk) is left to the series
+/// writes to report.
 void write_run_status(const std::filesystem::path& out, const char* status, double t, double t_end,
-                      std::uint64_t steps, const std::string& reason);
+                      std::uint64_t steps, const std::string& reason,
+                      const std::string& device = "");
 
 /// --resume: keeps the header and the rows of a series CSV whose time (first field) is
 /// <= t_keep [s], within the 9 significant digits the runs write. Throws std::runtime_error
