@@ -14,9 +14,53 @@ namespace wavetank::solver {
 namespace {
 constexpr double kTwoPi = 6.283185307179586476925;
 
-MotionSample local_sample(const Motion& m, double tau) {
+MotionSample chain_sample(const Motion& m, double tau);
+
+/// The motion `tau` [s] after its start. v_in [m/s], w_in [rad/s]: the velocity the previous
+/// movement of a chain ended with (rect_ace and rot_ace without <velini> start from it).
+MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, double w_in = 0.0) {
   MotionSample s;
   switch (m.type) {
+    case Motion::Type::chain:
+      return chain_sample(m, tau);
+    case Motion::Type::rect:
+      for (int c = 0; c < 3; ++c) {
+        s.displacement[c] = m.lin_velocity[c] * tau;
+        s.velocity[c] = m.lin_velocity[c];
+      }
+      break;
+    case Motion::Type::rect_ace:
+      for (int c = 0; c < 3; ++c) {
+        const double v0 = m.initial_given ? m.lin_velocity[c] : v_in[c];
+        s.displacement[c] = v0 * tau + 0.5 * m.lin_accel[c] * tau * tau;
+        s.velocity[c] = v0 + m.lin_accel[c] * tau;
+      }
+      break;
+    case Motion::Type::rot_ace: {
+      const double w0 = m.initial_given ? m.omega_rot : w_in;
+      s.angle = w0 * tau + 0.5 * m.rot_accel * tau * tau;
+      s.angular_velocity = w0 + m.rot_accel * tau;
+      break;
+    }
+    case Motion::Type::rot_file: {
+      const auto& tt = m.file_time;
+      const auto& aa = m.file_angle;
+      if (tt.size() < 2 || tt.size() != aa.size())
+        throw std::invalid_argument("motion of mkbound " + std::to_string(m.mkbound) +
+                                    ": the rotation file '" + m.file +
+                                    "' gave no (time, angle) rows");
+      if (tau <= tt.front()) {
+        s.angle = aa.front();
+      } else if (tau >= tt.back()) {
+        s.angle = aa.back();
+      } else {
+        const std::size_t k = std::size_t(std::upper_bound(tt.begin(), tt.end(), tau) - tt.begin());
+        const double a = (tau - tt[k - 1]) / (tt[k] - tt[k - 1]);
+        s.angle = aa[k - 1] + a * (aa[k] - aa[k - 1]);
+        s.angular_velocity = (aa[k] - aa[k - 1]) / (tt[k] - tt[k - 1]);
+      }
+      break;
+    }
     case Motion::Type::none:
       break;
     case Motion::Type::rect_sinusoidal:
@@ -105,9 +149,38 @@ MotionSample local_sample(const Motion& m, double tau) {
   }
   return s;
 }
-}  // namespace
+/// A chain of movements (DualSPHysics's JMotion: each movement continues from where the last
+/// left the boundary, for its duration, then hands over to its next): walked from the first.
+/// A chain that loops (next pointing back) runs until the end of the run.
+MotionSample chain_sample(const Motion& m, double tau) {
+  MotionSample acc;  // displacement and angle at the current movement's start
+  Vec3 v_in{};
+  double w_in = 0.0, t0 = 0.0;
+  int k = m.segments.empty() ? -1 : 0;
+  // A bound on the walk: a loop of movements of zero duration would never end.
+  for (std::size_t guard = 0; k >= 0 && guard < 100000000; ++guard) {
+    const Motion& seg = m.segments[std::size_t(k)];
+    const bool forever = !(seg.duration > 0.0);
+    if (forever || tau < t0 + seg.duration) {
+      MotionSample s = local_sample(seg, tau - t0, v_in, w_in);
+      for (int c = 0; c < 3; ++c) s.displacement[c] += acc.displacement[c];
+      s.angle += acc.angle;
+      return s;
+    }
+    const MotionSample end = local_sample(seg, seg.duration, v_in, w_in);
+    for (int c = 0; c < 3; ++c) acc.displacement[c] += end.displacement[c];
+    acc.angle += end.angle;
+    v_in = end.velocity;
+    w_in = end.angular_velocity;
+    t0 += seg.duration;
+    k = m.next[std::size_t(k)];
+  }
+  return acc;  // the chain ended: the boundary stays where the last movement left it
+}
 
-MotionSample sample_motion(const Motion& m, double t) {
+/// The motion at t [s] without <begin finish>: zero before the start, held after a bounded
+/// duration.
+MotionSample unclamped(const Motion& m, double t) {
   if (t <= m.start) return {};
   const bool bounded = m.duration > 0.0;
   if (bounded && t >= m.start + m.duration) {
@@ -117,6 +190,18 @@ MotionSample sample_motion(const Motion& m, double t) {
     return end;
   }
   return local_sample(m, t - m.start);
+}
+
+}  // namespace
+
+MotionSample sample_motion(const Motion& m, double t) {
+  if (m.finish && t >= *m.finish) {
+    MotionSample end = unclamped(m, *m.finish);
+    end.velocity = {0.0, 0.0, 0.0};
+    end.angular_velocity = 0.0;
+    return end;
+  }
+  return unclamped(m, t);
 }
 
 double MotionCorrection::displacement(double t) const {

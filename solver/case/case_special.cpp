@@ -1,6 +1,7 @@
 // <motion>, <special> (wavepaddles, damping, gauges) and the motion files of a case.
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -262,87 +263,186 @@ void read_motion_file(const XmlSource& src, pugi::xml_node n, const std::filesys
         fmt::format("{}: motion file '{}' has fewer than 2 samples", src.where(n), file.string()));
 }
 
+namespace {
+
+/// The factor of a movement's anglesunits to radians.
+double angle_unit(const XmlSource& src, pugi::xml_node mv) {
+  const std::string units = src.text(mv, "anglesunits");
+  if (units == "degrees") return std::numbers::pi / 180.0;
+  if (units != "radians") src.fail(mv, "anglesunits", "expected degrees or radians");
+  return 1.0;
+}
+
+/// The axis axisp1 -> axisp2 of a turning movement into m (right-handed about it).
+void read_axis(const ReaderContext& ctx, pugi::xml_node mv, Motion& m) {
+  const XmlSource& src = ctx.src;
+  const Vec3 a1 = src.vec3(src.child(mv, "axisp1"), ctx.vars);
+  const Vec3 a2 = src.vec3(src.child(mv, "axisp2"), ctx.vars);
+  const Vec3 k{a2[0] - a1[0], a2[1] - a1[1], a2[2] - a1[2]};
+  const double norm = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
+  if (!(norm > 0)) src.fail(mv.child("axisp2"), "axisp2 equals axisp1");
+  m.turns = true;
+  m.axis_point = a1;
+  m.axis_dir = {k[0] / norm, k[1] / norm, k[2] / norm};
+}
+
+/// One movement of an <objreal> (its type, parameters and duration; start 0).
+Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
+  const XmlSource& src = ctx.src;
+  Motion m;
+  const std::string kind = mv.name();
+  const double dur = src.opt_number(mv, "duration", ctx.vars).value_or(-1.0);
+  m.duration = dur > 0 ? dur : -1.0;
+  if (kind == "mvnull" || kind == "wait") {
+    m.type = Motion::Type::none;
+  } else if (kind == "mvrect") {
+    m.type = Motion::Type::rect;
+    m.lin_velocity = src.vec3(src.child(mv, "vel"), ctx.vars);
+  } else if (kind == "mvrectace") {
+    m.type = Motion::Type::rect_ace;
+    m.lin_accel = src.vec3(src.child(mv, "ace"), ctx.vars);
+    m.initial_given = bool(mv.child("velini"));
+    if (m.initial_given) m.lin_velocity = src.vec3(mv.child("velini"), ctx.vars);
+  } else if (kind == "mvrectsinu") {
+    m.type = Motion::Type::rect_sinusoidal;
+    m.frequency = src.vec3(src.child(mv, "freq"), ctx.vars);
+    m.amplitude = src.vec3(src.child(mv, "ampl"), ctx.vars);
+    if (const pugi::xml_node ph = mv.child("phase")) {
+      const double f = angle_unit(src, mv);
+      m.phase = src.vec3(ph, ctx.vars);
+      for (double& x : m.phase) x *= f;
+    }
+  } else if (kind == "mvrot" || kind == "mvrotsinu" || kind == "mvrotace" || kind == "mvrotfile") {
+    const double f = angle_unit(src, mv);
+    read_axis(ctx, mv, m);
+    if (kind == "mvrot") {
+      m.type = Motion::Type::rotation;
+      m.omega_rot = src.number(src.child(mv, "vel"), "ang", ctx.vars) * f;
+    } else if (kind == "mvrotace") {
+      m.type = Motion::Type::rot_ace;
+      m.rot_accel = src.number(src.child(mv, "ace"), "ang", ctx.vars) * f;
+      m.initial_given = bool(mv.child("velini"));
+      if (m.initial_given) m.omega_rot = src.number(mv.child("velini"), "ang", ctx.vars) * f;
+    } else if (kind == "mvrotsinu") {
+      m.type = Motion::Type::rot_sinusoidal;
+      m.rot_frequency = src.number(src.child(mv, "freq"), "v", ctx.vars);
+      m.rot_amplitude = src.number(src.child(mv, "ampl"), "v", ctx.vars) * f;
+      if (const pugi::xml_node ph = mv.child("phase"))
+        m.rot_phase = src.number(ph, "v", ctx.vars) * f;
+    } else {
+      // Two columns: time [s], angle [anglesunits] (DualSPHysics's JMotionMovRotFile).
+      m.type = Motion::Type::rot_file;
+      const pugi::xml_node fn = src.child(mv, "file");
+      read_motion_file(src, fn, ctx.base_dir / src.text(fn, "name"), 0, {1, -1, -1}, m);
+      for (const Vec3& v : m.file_displacement) m.file_angle.push_back(v[0] * f);
+      m.file_displacement.clear();
+    }
+  } else if (kind == "mvrectfile" || kind == "mvfile") {
+    m.type = Motion::Type::file;
+    const pugi::xml_node f = src.child(mv, "file");
+    auto field = [&](const char* a) { return f.attribute(a) ? src.integer(f, a, ctx.vars) : -1; };
+    const int ft = f.attribute("fieldtime") ? src.integer(f, "fieldtime", ctx.vars) : 0;
+    read_motion_file(src, f, ctx.base_dir / src.text(f, "name"), ft,
+                     {field("fieldx"), field("fieldy"), field("fieldz")}, m);
+  } else {
+    src.fail(mv,
+             "motion type not supported (mvnull, wait, mvrect, mvrectace, mvrectsinu, "
+             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile)");
+  }
+  return m;
+}
+
+bool same_axis(const Motion& a, const Motion& b) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(a.axis_dir[c] - b.axis_dir[c]) > 1e-12) return false;
+  // b's point on a's axis: (q - p) parallel to the direction.
+  const Vec3 d{b.axis_point[0] - a.axis_point[0], b.axis_point[1] - a.axis_point[1],
+               b.axis_point[2] - a.axis_point[2]};
+  const Vec3& k = a.axis_dir;
+  const Vec3 x{d[1] * k[2] - d[2] * k[1], d[2] * k[0] - d[0] * k[2], d[0] * k[1] - d[1] * k[0]};
+  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) < 1e-9;
+}
+
+}  // namespace
+
 void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
   const XmlSource& src = ctx.src;
   for (pugi::xml_node obj : motion.children()) {
     if (is_comment(obj)) continue;
     if (std::string(obj.name()) != "objreal")
       src.fail(obj, "not supported (only <objreal> motions; hierarchical <obj> is not)");
-    Motion m;
     const int ref = src.integer(obj, "ref", ctx.vars);
     if (ref < 0) src.fail(obj, "ref", "must be >= 0");
-    m.mkbound = static_cast<std::uint32_t>(ref);
-    if (motion_of(ctx.out, m.mkbound)) src.fail(obj, "ref", "this mkbound already has a motion");
+    if (motion_of(ctx.out, std::uint32_t(ref)))
+      src.fail(obj, "ref", "this mkbound already has a motion");
     const pugi::xml_node begin = src.child(obj, "begin");
     const int mov = src.integer(begin, "mov", ctx.vars);
-    m.start = src.opt_number(begin, "start", ctx.vars).value_or(0.0);
-    if (begin.attribute("finish")) src.fail(begin, "finish", "not supported");
-    pugi::xml_node mv;
+    // The movements by id, and the chain that <begin mov> starts (following next=).
+    std::map<int, pugi::xml_node> by_id;
     for (pugi::xml_node c : obj.children()) {
       if (is_comment(c) || std::string(c.name()) == "begin") continue;
-      if (c.attribute("next")) src.fail(c, "next", "chained motions are not supported");
-      if (src.integer(c, "id", ctx.vars) == mov) {
-        mv = c;
-      } else {
-        src.fail(c,
-                 fmt::format("only the movement that <begin mov=\"{}\"> starts is supported", mov));
-      }
+      const int id = src.integer(c, "id", ctx.vars);
+      if (!by_id.emplace(id, c).second)
+        src.fail(c, "id", fmt::format("a second movement with id {}", id));
     }
-    if (!mv) src.fail(begin, "mov", fmt::format("no movement with id {}", mov));
-    const std::string kind = mv.name();
-    const double dur = src.opt_number(mv, "duration", ctx.vars).value_or(-1.0);
-    m.duration = dur > 0 ? dur : -1.0;
-    if (kind == "mvnull") {
-      m.type = Motion::Type::none;
-    } else if (kind == "mvrectsinu") {
-      m.type = Motion::Type::rect_sinusoidal;
-      m.frequency = src.vec3(src.child(mv, "freq"), ctx.vars);
-      m.amplitude = src.vec3(src.child(mv, "ampl"), ctx.vars);
-      if (const pugi::xml_node ph = mv.child("phase")) {
-        const std::string units = src.text(mv, "anglesunits");
-        double f = 1.0;
-        if (units == "degrees")
-          f = std::numbers::pi / 180.0;
-        else if (units != "radians")
-          src.fail(mv, "anglesunits", "expected degrees or radians");
-        m.phase = src.vec3(ph, ctx.vars);
-        for (double& x : m.phase) x *= f;
-      }
-    } else if (kind == "mvrot" || kind == "mvrotsinu") {
-      // A turn about the axis axisp1 -> axisp2 (right-handed), in anglesunits.
-      const std::string units = src.text(mv, "anglesunits");
-      double f = 1.0;
-      if (units == "degrees")
-        f = std::numbers::pi / 180.0;
-      else if (units != "radians")
-        src.fail(mv, "anglesunits", "expected degrees or radians");
-      const Vec3 a1 = src.vec3(src.child(mv, "axisp1"), ctx.vars);
-      const Vec3 a2 = src.vec3(src.child(mv, "axisp2"), ctx.vars);
-      const Vec3 k{a2[0] - a1[0], a2[1] - a1[1], a2[2] - a1[2]};
-      const double norm = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
-      if (!(norm > 0)) src.fail(mv.child("axisp2"), "axisp2 equals axisp1");
-      m.turns = true;
-      m.axis_point = a1;
-      m.axis_dir = {k[0] / norm, k[1] / norm, k[2] / norm};
-      if (kind == "mvrot") {
-        m.type = Motion::Type::rotation;
-        m.omega_rot = src.number(src.child(mv, "vel"), "ang", ctx.vars) * f;
-      } else {
-        m.type = Motion::Type::rot_sinusoidal;
-        m.rot_frequency = src.number(src.child(mv, "freq"), "v", ctx.vars);
-        m.rot_amplitude = src.number(src.child(mv, "ampl"), "v", ctx.vars) * f;
-        if (const pugi::xml_node ph = mv.child("phase"))
-          m.rot_phase = src.number(ph, "v", ctx.vars) * f;
-      }
-    } else if (kind == "mvrectfile") {
-      m.type = Motion::Type::file;
-      const pugi::xml_node f = src.child(mv, "file");
-      auto field = [&](const char* a) { return f.attribute(a) ? src.integer(f, a, ctx.vars) : -1; };
-      const int ft = f.attribute("fieldtime") ? src.integer(f, "fieldtime", ctx.vars) : 0;
-      read_motion_file(src, f, ctx.base_dir / src.text(f, "name"), ft,
-                       {field("fieldx"), field("fieldy"), field("fieldz")}, m);
+    if (!by_id.count(mov)) src.fail(begin, "mov", fmt::format("no movement with id {}", mov));
+    std::vector<int> order;
+    std::map<int, int> index;
+    for (int id = mov; id >= 0 && !index.count(id);) {
+      index[id] = int(order.size());
+      order.push_back(id);
+      const pugi::xml_node c = by_id.at(id);
+      if (!c.attribute("next")) break;
+      const int nx = src.integer(c, "next", ctx.vars);
+      if (!by_id.count(nx)) src.fail(c, "next", fmt::format("no movement with id {}", nx));
+      id = nx;
+    }
+    for (const auto& [id, c] : by_id)
+      if (!index.count(id))
+        ctx.out.warnings.push_back(src.where(c) + ": movement id " + std::to_string(id) +
+                                   " is not reached from <begin mov=\"" + std::to_string(mov) +
+                                   "\"> (ignored)");
+    std::vector<Motion> segs;
+    std::vector<int> next;
+    for (int id : order) {
+      const pugi::xml_node c = by_id.at(id);
+      segs.push_back(read_movement(ctx, c));
+      next.push_back(c.attribute("next") ? index.at(src.integer(c, "next", ctx.vars)) : -1);
+    }
+    Motion m;
+    if (segs.size() == 1 && next[0] < 0) {
+      m = segs[0];
     } else {
-      src.fail(mv, "motion type not supported (mvnull, mvrectsinu, mvrectfile, mvrot, mvrotsinu)");
+      // A chain: translations, or turns about one axis (with pauses between either).
+      const Motion* turn = nullptr;
+      bool moves = false;
+      for (std::size_t k = 0; k < segs.size(); ++k) {
+        const Motion& sg = segs[k];
+        if (sg.type == Motion::Type::none) continue;
+        if (sg.turns) {
+          if (turn && !same_axis(*turn, sg))
+            src.fail(by_id.at(order[k]),
+                     "a chain of turns about different axes is not supported (one axis)");
+          turn = &sg;
+        } else {
+          moves = true;
+        }
+      }
+      if (turn && moves) src.fail(obj, "a chain mixing translations and turns is not supported");
+      m.type = Motion::Type::chain;
+      if (turn) {
+        m.turns = true;
+        m.axis_point = turn->axis_point;
+        m.axis_dir = turn->axis_dir;
+      }
+      m.segments = std::move(segs);
+      m.next = std::move(next);
+    }
+    m.mkbound = std::uint32_t(ref);
+    m.start = src.opt_number(begin, "start", ctx.vars).value_or(0.0);
+    if (begin.attribute("finish")) {
+      m.finish = src.number(begin, "finish", ctx.vars);
+      if (!(*m.finish > m.start)) src.fail(begin, "finish", "must be after start");
     }
     ctx.out.motions.push_back(m);
   }

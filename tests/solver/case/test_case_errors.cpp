@@ -212,16 +212,16 @@ TEST(CaseErrors, PistonWithoutMotionAndUnsupportedMotions) {
   CaseText m = base();
   m.casedef_extra =
       "<motion><objreal ref=\"0\"><begin mov=\"1\" start=\"0\" />\n"
-      "<mvrect id=\"1\" duration=\"1\"><vel x=\"1\" y=\"0\" z=\"0\" /></mvrect>"
+      "<mvcir id=\"1\" duration=\"1\"><vel ang=\"1\" /></mvcir>"
       "</objreal></motion>";
   s = m.str();
-  expect_error(s, {line_of(s, "<mvrect "), "<mvrect>", "motion type not supported"});
+  expect_error(s, {line_of(s, "<mvcir "), "<mvcir>", "motion type not supported"});
   CaseText n = base();
   n.casedef_extra =
       "<motion><objreal ref=\"0\"><begin mov=\"1\" start=\"0\" />\n"
       "<mvnull id=\"1\" next=\"2\" /></objreal></motion>";
   s = n.str();
-  expect_error(s, {line_of(s, "<mvnull"), "<mvnull> attribute 'next'", "chained"});
+  expect_error(s, {line_of(s, "<mvnull"), "<mvnull> attribute 'next'", "no movement with id 2"});
 }
 
 TEST(CaseErrors, GeometryErrors) {

@@ -1,12 +1,13 @@
 // Active wave absorption (awas.hpp) through the run driver, on both backends: the bundled
 // closed flume data/awas/closed_flume_awas_dp0.02.xml, whose piston makes three periods of a
-// regular wave and stops while the far wall sends them back.
-// Expectation (independent of the code): a closed basin keeps its wave energy but for
-// viscous losses, so without absorption the flume keeps sloshing at about the height it was
-// given; a paddle that absorbs what comes back must empty it within two round trips. The
-// test asks the RMS elevation at each gauge over the last 1.5 s to be a third or less of its
-// RMS while the piston made waves, and the paddle's correction to stay bounded (no drift
-// away, no runaway).
+// regular wave (T = 1.2 s) and stops while the far wall sends them back.
+// Expectation (independent of the code): over 4.4-6.8 s the wave the wall sent back passes the
+// two gauges towards the paddle, and what travels away from the paddle is only the paddle's
+// re-reflection of it. Separated by Goda & Suzuki (analysis/reflection.hpp, tested on its
+// own), the paddle's reflection coefficient K_R = a(away) / a(towards) is that of a wall
+// (about 1) without absorption; with AWAS it must be at least 3 times smaller, with the water
+// level in front of the paddle not drifting (within 2 mm of its still-water zero) and the
+// paddle's correction bounded.
 // Also: a resumed run continues the controller exactly (CPU, bitwise), and a <swl> that does
 // not match the still water is refused at the start, naming <awas_zsurf>.
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@
 
 #include "../split_run.hpp"
 #include "backend.hpp"
+#include "wavetank/analysis/reflection.hpp"
 #include "wavetank/solver/case/read_case.hpp"
 
 using namespace wavetank::solver;
@@ -46,21 +48,6 @@ std::vector<std::vector<double>> rows(const std::filesystem::path& p) {
   return r;
 }
 
-/// RMS about the mean of column `col` over t in [t0, t1).
-double rms(const std::vector<std::vector<double>>& r, std::size_t col, double t0, double t1) {
-  double s = 0, s2 = 0;
-  int n = 0;
-  for (const auto& v : r)
-    if (v[0] >= t0 && v[0] < t1) {
-      s += v[col];
-      s2 += v[col] * v[col];
-      ++n;
-    }
-  if (n == 0) return std::nan("");
-  const double m = s / n;
-  return std::sqrt(std::max(0.0, s2 / n - m * m));
-}
-
 class AwasTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
@@ -68,36 +55,71 @@ class AwasTest : public ::testing::TestWithParam<std::string> {
   }
 };
 
-}  // namespace
+/// The paddle's reflection coefficient over [t0, t1] from the two gauges of gauges.csv (t,
+/// eta(0.75), peak, eta(0.30), peak): the wave away from the paddle over the wave towards it.
+double paddle_kr(const std::vector<std::vector<double>>& g, double t0, double t1) {
+  namespace an = wavetank::analysis;
+  std::vector<an::Gauge> gauges(2);
+  gauges[0].x = 0.30;
+  gauges[1].x = 0.75;
+  for (const auto& v : g)
+    if (v[0] >= t0 && v[0] <= t1) {
+      gauges[0].eta.t.push_back(v[0]);
+      gauges[0].eta.x.push_back(v[3]);
+      gauges[1].eta.t.push_back(v[0]);
+      gauges[1].eta.x.push_back(v[1]);
+    }
+  an::ReflectionOptions o;
+  o.depth = 0.2;
+  o.period = 1.2;
+  const an::ReflectionResult r = an::goda_suzuki(gauges, o);
+  // The analysis's incident wave travels +x (away from the paddle).
+  return r.incident_height / r.reflected_height;
+}
 
-TEST_P(AwasTest, AbsorbingPistonEmptiesAClosedFlume) {
-  const Case c = read_case(kCase);
-  ASSERT_EQ(c.motions.size(), 1u);
-  ASSERT_TRUE(c.motions[0].awas.has_value());
+/// Runs the flume (AWAS on or off) to 7 s on the test's backend; returns its output folder.
+std::filesystem::path run_flume(const std::string& backend, bool awas) {
+  Case c = read_case(kCase);
+  if (!awas) c.motions[0].awas.reset();
   RunOptions o;
-  o.out = std::filesystem::path(::testing::TempDir()) / ("awas_flume_" + GetParam());
+  o.out = std::filesystem::path(::testing::TempDir()) /
+          ("awas_flume_" + backend + (awas ? "_on" : "_off"));
   std::filesystem::remove_all(o.out);
   o.snapshots = false;
-  auto b = make_backend(GetParam(), c);
+  o.t_max = 7.0;
+  auto b = make_backend(backend, c);
   const RunResult res = run_case(c, o, b->backend());
   EXPECT_EQ(res.diagnostics.excluded(), 0u);
-  const auto g = rows(o.out / "gauges.csv");  // t, eta(0.75), peak, eta(0.30), peak
-  // The energy in the flume while the piston works (the wave and its reflection from the
-  // wall, which the piston absorbs rather than sends back), at each gauge.
-  const double during_mid = rms(g, 1, 1.2, 3.6), during_near = rms(g, 3, 1.2, 3.6);
-  EXPECT_GT(during_mid, 0.02 / (4.0 * std::sqrt(2.0))) << "no wave was made";
-  const double late_mid = rms(g, 1, 7.5, 9.0), late_near = rms(g, 3, 7.5, 9.0);
-  EXPECT_LT(late_mid, during_mid / 3.0) << "middle gauge";
-  EXPECT_LT(late_near, during_near / 3.0) << "gauge near the paddle";
+  return o.out;
+}
+
+}  // namespace
+
+TEST_P(AwasTest, PistonAbsorbsWhatTheFarWallSendsBack) {
+  const auto on = run_flume(GetParam(), true), off = run_flume(GetParam(), false);
+  const auto g_on = rows(on / "gauges.csv"), g_off = rows(off / "gauges.csv");
+  const double kr_on = paddle_kr(g_on, 4.4, 6.8), kr_off = paddle_kr(g_off, 4.4, 6.8);
+  EXPECT_GT(kr_off, 0.7) << "without absorption the paddle is a wall";
+  EXPECT_LT(kr_on, kr_off / 3.0) << "AWAS on: K_R " << kr_on << ", off: " << kr_off;
+  // The water level in front of the paddle: its mean over the window against its zero at t = 0.
+  double mean = 0.0;
+  int n = 0;
+  for (const auto& v : g_on)
+    if (v[0] >= 4.4 && v[0] <= 6.8) {
+      mean += v[3];
+      ++n;
+    }
+  mean /= n;
+  EXPECT_NEAR(mean, g_on.front()[3], 0.002) << "the water level in front of the paddle drifted";
   // The controller's record: t, x_gauge, eta, eta_target, correction, ...
-  const auto a = rows(o.out / "awas.csv");
-  ASSERT_GT(a.size(), 700u);  // every 12 ms for 9 s
+  const auto a = rows(on / "awas.csv");
+  ASSERT_GT(a.size(), 550u);  // every 12 ms for 7 s
   double worst = 0.0;
   for (const auto& v : a) worst = std::max(worst, std::abs(v[4]));
   EXPECT_LT(worst, 0.05) << "the paddle's correction wandered [m]";
   EXPECT_GT(worst, 0.002) << "the paddle never corrected";
   // run_status.json names the device the run used.
-  const std::string status = wavetank::solver::test::slurp(o.out / "run_status.json");
+  const std::string status = wavetank::solver::test::slurp(on / "run_status.json");
   EXPECT_NE(status.find(GetParam() == "cuda" ? "(CUDA device 0)\"" : "\"CPU (2 threads)\""),
             std::string::npos)
       << status;

@@ -398,6 +398,55 @@ void expect_same_run(BoundaryMethod bnd, const CudaOptions& other) {
 // with cell_reach set to the CPU's reach). CudaSimulation::interact() sorts the current positions
 // (a tank: nothing moves before the sort). Both sorts: the counting sort and CUB's radix sort
 // (CudaOptions::counting_sort).
+// A chain of movements (<mvrect> back and forth, next=, <begin finish>) on the device: its
+// tables are sampled on the host by sample_motion, so the paddle is where the chain puts it
+// (cubic Hermite between table nodes: within a micrometre of the exact position where the
+// velocity jumps between movements, exact elsewhere) until it stops at finish.
+TEST(CpuVsGpu, ChainedMotionOnTheDeviceFollowsTheChain) {
+  WT_REQUIRE_CUDA();
+  const std::string xml = R"(<?xml version="1.0"?><case><casedef><constantsdef>
+      <gravity x="0" y="0" z="-9.81" /><rhop0 value="1000" /><hswl value="0" auto="true" />
+      <gamma value="7" /><speedsystem value="0" auto="true" /><coefsound value="20" />
+      <speedsound value="0" auto="true" /><coefh value="1.2" /><cflnumber value="0.2" />
+      </constantsdef><mkconfig boundcount="240" fluidcount="10" /><geometry>
+      <definition dp="0.02"><pointmin x="-0.5" y="0" z="-0.5" /><pointmax x="2" y="0" z="1" />
+      </definition><commands><mainlist><setdrawmode mode="full" />
+      <setmkbound mk="10" /><drawbox><boxfill>solid</boxfill><point x="-0.06" y="0" z="0" />
+      <size x="0.06" y="0" z="0.5" /></drawbox>
+      <setmkbound mk="0" /><drawbox><boxfill>bottom | right</boxfill>
+      <point x="-0.2" y="0" z="0" /><size x="1.2" y="0" z="0.6" /></drawbox>
+      <setmkfluid mk="0" /><fillbox x="0.5" y="0" z="0.1"><modefill>void</modefill>
+      <point x="-1" y="0" z="-1" /><size x="3" y="0" z="1.3" /></fillbox>
+      </mainlist></commands></geometry>
+      <motion><objreal ref="10"><begin mov="1" start="0.02" finish="0.5" />
+      <mvrect id="1" duration="0.1" next="2"><vel x="0.1" y="0" z="0" /></mvrect>
+      <mvrect id="2" duration="0.1" next="1"><vel x="-0.05" y="0" z="0" /></mvrect>
+      </objreal></motion></casedef>
+      <execution><parameters><parameter key="TimeMax" value="1" />
+      <parameter key="TimeOut" value="0.1" /></parameters></execution></case>)";
+  const Case c = read_case_text(xml, "chain.xml");
+  ASSERT_EQ(c.motions.at(0).type, Motion::Type::chain);
+  CudaSimulation gpu(c);
+  for (double t : {0.15, 0.33, 0.6}) {
+    gpu.advance(1000000, t);
+    const ParticleState s = gpu.state();
+    const double now = gpu.time();
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.motion[i] < 0) continue;
+      const MotionSample ms = sample_motion(c.motions[std::size_t(s.motion[i])], now);
+      EXPECT_NEAR(s.x[i] - s.x_ref[i], ms.displacement[0], 1e-6) << "t = " << now;
+      EXPECT_NEAR(s.z[i] - s.z_ref[i], 0.0, 1e-12);
+      ++moving;
+    }
+    EXPECT_GT(moving, 0u);
+  }
+  // By finish (0.48 s of the chain): out 0.01 m and back 0.005 m twice, then 0.08 s out at
+  // 0.1 m/s; the device held it there at t = 0.6 s (checked above against sample_motion).
+  const MotionSample end = sample_motion(c.motions[0], 0.5);
+  EXPECT_NEAR(end.displacement[0], 0.01 - 0.005 + 0.01 - 0.005 + 0.008, 1e-12);
+}
+
 TEST(CpuVsGpu, CellSortIsAStableSortByCell) {
   WT_REQUIRE_CUDA();
   for (bool counting : {true, false})

@@ -19,7 +19,8 @@ struct MotionSample {
 };
 
 /// The motion at time t [s]: zero before `start`; held at its last displacement with zero
-/// velocity after `start + duration` (duration < 0 or 0: until the end).
+/// velocity after `start + duration` (duration < 0 or 0: until the end) and after `finish`.
+/// chain: its movements one after the other, each from where the last left the boundary.
 /// piston_wave: Madsen (1971) second-order (or Biesel first-order) piston stroke from
 /// wavetheory's madsen_from_height, along piston_dir, with DualSPHysics's linear ramp.
 /// paddle_law: the law's X(t) along piston_dir (piston) or as a flap's angle

@@ -146,7 +146,12 @@ struct Motion {
     piston_wave,
     paddle_law,
     rotation,
-    rot_sinusoidal
+    rot_sinusoidal,
+    rect,      ///< <mvrect>: constant velocity
+    rect_ace,  ///< <mvrectace>: constant acceleration
+    rot_ace,   ///< <mvrotace>: constant angular acceleration
+    rot_file,  ///< <mvrotfile>: an angle series
+    chain      ///< movements run one after the other (<begin mov>, next=): `segments`
   } type = Type::none;
   std::uint32_t mkbound = 0;  ///< which boundary mk moves
   double start = 0.0;         ///< [s]
@@ -174,6 +179,24 @@ struct Motion {
   double rot_amplitude = 0.0;  ///< [rad]
   double rot_frequency = 0.0;  ///< [Hz]
   double rot_phase = 0.0;      ///< [rad]
+  // rect (<mvrect>): displacement lin_velocity tau; rect_ace (<mvrectace>): v0 tau +
+  // lin_accel tau^2 / 2, v0 = lin_velocity (its <velini>) or, without one, the velocity the
+  // previous movement of a chain ended with. rot_ace (<mvrotace>): angle w0 tau +
+  // rot_accel tau^2 / 2, w0 = omega_rot likewise (initial_given). rot_file (<mvrotfile>):
+  // file_time and file_angle, interpolated linearly.
+  Vec3 lin_velocity{};             ///< [m/s]
+  Vec3 lin_accel{};                ///< [m/s^2]
+  double rot_accel = 0.0;          ///< [rad/s^2]
+  bool initial_given = true;       ///< rect_ace / rot_ace: <velini> was given
+  std::vector<double> file_angle;  ///< rot_file: angle at each file_time [rad]
+  /// chain: the movements in the order they run from <begin mov>; each runs for its duration
+  /// (<= 0: until the end), from where the previous left the boundary, then hands over to
+  /// segments[next[k]] (-1: none, the boundary stays where it is). Their start is 0 (tau of
+  /// the chain) and their turns/axis those of the chain.
+  std::vector<Motion> segments;
+  std::vector<int> next;
+  /// <begin finish>: the motion stops at this time [s] (held where it is), if set.
+  std::optional<double> finish;
   // paddle_law: a wavemaker law of wavetheory (paddle_law.hpp): <flap>, <piston_spectrum>,
   // <flap_spectrum>, <piston_solitary>, <piston_focused>, <flap_focused>. A piston moves its
   // X(t) along piston_dir; a flap (and mvrot, mvrotsinu) turns about the axis through

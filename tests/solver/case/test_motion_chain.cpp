@@ -1,0 +1,162 @@
+// DualSPHysics's motion chains and the movements beyond the sinusoids (case_special.cpp's
+// read_motion, bodies/motion.cpp): each movement continues from where the previous one left
+// the boundary, for its duration, then hands over to its next (a loop runs on), and
+// <begin finish> stops it. Checked against positions worked out by hand from the movements'
+// definitions (piecewise constant velocity and acceleration, a file's angles), and every
+// malformed or unsupported chain refused naming the element.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "case_text.hpp"
+#include "wavetank/solver/bodies/motion.hpp"
+
+namespace wavetank::solver::test {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Case with_motion(const std::string& objreal) {
+  CaseText t = paddle_tank();
+  t.casedef_extra = "<motion><objreal ref=\"10\">" + objreal + "</objreal></motion>";
+  return t.read();
+}
+
+// The template's own loop (GenCase_CaseTemplate.xml, objreal 11, in the x-z plane of a 2D
+// case and at a fifth of its speed): 0.5 s at (0.2, 0, -0.2) m/s, 0.5 s back, again and again
+// from t = 0.01 s, until finish = 2 s.
+TEST(MotionChain, LoopOfTwoRectilinearMovesUntilFinish) {
+  const Case c = with_motion(R"(<begin mov="1" start="0.01" finish="2" />
+      <mvrect id="1" duration="0.5" next="2"><vel x="0.2" y="0" z="-0.2" /></mvrect>
+      <mvrect id="2" duration="0.5" next="1"><vel x="-0.2" y="0" z="0.2" /></mvrect>)");
+  ASSERT_EQ(c.motions.size(), 1u);
+  const Motion& m = c.motions[0];
+  EXPECT_EQ(m.type, Motion::Type::chain);
+  ASSERT_EQ(m.segments.size(), 2u);
+  // (t, x / 0.2): out for 0.5 s from 0.01, back for 0.5 s, repeated.
+  const std::pair<double, double> expect[] = {{0.0, 0.0},   {0.26, 0.25}, {0.51, 0.5},
+                                              {0.76, 0.25}, {1.01, 0.0},  {1.31, 0.3},
+                                              {1.76, 0.25}, {1.99, 0.02}};
+  for (auto [t, y] : expect) {
+    const MotionSample s = sample_motion(m, t);
+    EXPECT_NEAR(s.displacement[0], 0.2 * y, 1e-12) << "t = " << t;
+    EXPECT_NEAR(s.displacement[2], -0.2 * y, 1e-12) << "t = " << t;
+    EXPECT_NEAR(s.displacement[1], 0.0, 1e-15);
+  }
+  EXPECT_NEAR(sample_motion(m, 1.3).velocity[0], 0.2, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 1.8).velocity[0], -0.2, 1e-12);
+  // After finish (t = 2: x = 0.002) it stays, at rest.
+  for (double t : {2.0, 2.4, 10.0}) {
+    const MotionSample s = sample_motion(m, t);
+    EXPECT_NEAR(s.displacement[0], 0.002, 1e-12);
+    EXPECT_NEAR(s.velocity[0], 0.0, 1e-15);
+  }
+}
+
+// A constant-acceleration movement without <velini> starts at the velocity its predecessor
+// ended with: 1 m/s for 1 s, then -0.5 m/s^2 for 2 s (to rest at x = 1 + 2 - 1 = 2 m), then a
+// pause, then 0.5 m/s^2 from rest (velini 0) for 1 s.
+TEST(MotionChain, AccelerationContinuesThePreviousVelocity) {
+  const Case c = with_motion(R"(<begin mov="1" start="0" />
+      <mvrect id="1" duration="1" next="2"><vel x="1" y="0" z="0" /></mvrect>
+      <mvrectace id="2" duration="2" next="3"><ace x="-0.5" y="0" z="0" /></mvrectace>
+      <wait id="3" duration="0.5" next="4" />
+      <mvrectace id="4" duration="1"><velini x="0" y="0" z="0" /><ace x="0.5" y="0" z="0" /></mvrectace>)");
+  const Motion& m = c.motions[0];
+  EXPECT_NEAR(sample_motion(m, 0.5).displacement[0], 0.5, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 2.0).displacement[0], 1.0 + 1.0 - 0.25, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 2.0).velocity[0], 0.5, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 3.0).displacement[0], 2.0, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 3.3).displacement[0], 2.0, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 3.3).velocity[0], 0.0, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 4.5).displacement[0], 2.25, 1e-12);
+  // The chain ended (no next): the boundary stays where it was left, at rest.
+  EXPECT_NEAR(sample_motion(m, 9.0).displacement[0], 2.25, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 9.0).velocity[0], 0.0, 1e-12);
+}
+
+// Turns about one axis: 90 deg/s for 1 s, then -90 deg/s^2 for 1 s (3 pi / 4 at its end).
+TEST(MotionChain, TurnsAboutOneAxis) {
+  const Case c = with_motion(R"(<begin mov="1" start="0" />
+      <mvrot id="1" duration="1" anglesunits="degrees" next="2"><vel ang="90" />
+        <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>
+      <mvrotace id="2" duration="1" anglesunits="degrees"><ace ang="-90" />
+        <axisp1 x="0" y="-1" z="0" /><axisp2 x="0" y="3" z="0" /></mvrotace>)");
+  const Motion& m = c.motions[0];
+  EXPECT_TRUE(m.turns);
+  EXPECT_NEAR(m.axis_dir[1], 1.0, 1e-15);
+  EXPECT_NEAR(sample_motion(m, 0.5).angle, kPi / 4, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 2.0).angle, 0.75 * kPi, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 1.5).angular_velocity, kPi / 4, 1e-12);
+}
+
+// <mvrotfile>: time and angle columns, in anglesunits, interpolated linearly (a rolling tank).
+TEST(MotionChain, RotationFromAFile) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "mvrotfile";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "roll.csv") << "time;angle\n0;0\n1;10\n2;-10\n";
+  CaseText t = paddle_tank();
+  t.casedef_extra = R"(<motion><objreal ref="10"><begin mov="1" start="0" />
+      <mvrotfile id="1" duration="100" anglesunits="degrees"><file name="roll.csv" />
+      <axisp1 x="0.3" y="-0.01" z="0" /><axisp2 x="0.3" y="0.02" z="0" /></mvrotfile>
+      </objreal></motion>)";
+  const Case c = read_case_text(t.str(), (dir / "case.xml").string(), dir);
+  const Motion& m = c.motions[0];
+  EXPECT_EQ(m.type, Motion::Type::rot_file);
+  EXPECT_TRUE(m.turns);
+  const double deg = kPi / 180.0;
+  EXPECT_NEAR(sample_motion(m, 0.5).angle, 5 * deg, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 1.5).angle, 0.0, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 1.5).angular_velocity, -20 * deg, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 5.0).angle, -10 * deg, 1e-12);
+}
+
+TEST(MotionChain, BadChainsAreRefusedNamingTheElement) {
+  struct Bad {
+    std::string obj, says;
+  } cases[] = {
+      {R"(<begin mov="1" start="0" /><mvrect id="1" duration="1" next="2"><vel x="1" y="0" z="0" /></mvrect>
+          <mvrot id="2" duration="1" anglesunits="degrees"><vel ang="90" />
+          <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>)",
+       "mixing translations and turns"},
+      {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="degrees" next="2"><vel ang="90" />
+          <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>
+          <mvrot id="2" duration="1" anglesunits="degrees"><vel ang="90" />
+          <axisp1 x="1" y="0" z="0" /><axisp2 x="1" y="1" z="0" /></mvrot>)",
+       "different axes"},
+      {R"(<begin mov="1" start="0" /><mvnull id="1" /><mvnull id="1" />)",
+       "a second movement with id 1"},
+      {R"(<begin mov="1" start="1" finish="0.5" /><mvnull id="1" />)", "must be after start"},
+      {R"(<begin mov="3" start="0" /><mvnull id="1" />)", "no movement with id 3"},
+      {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="grads"><vel ang="90" />
+          <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>)",
+       "expected degrees or radians"},
+  };
+  for (const Bad& b : cases) {
+    SCOPED_TRACE(b.obj);
+    try {
+      (void)with_motion(b.obj);
+      ADD_FAILURE() << "accepted";
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("test.xml:"), std::string::npos) << what;
+      EXPECT_NE(what.find(b.says), std::string::npos) << what;
+    }
+  }
+}
+
+// A movement the chain never reaches is read past with a warning naming it.
+TEST(MotionChain, UnreachedMovementIsNamedInAWarning) {
+  const Case c = with_motion(R"(<begin mov="1" start="0" /><mvnull id="1" />
+      <mvrect id="7" duration="1"><vel x="1" y="0" z="0" /></mvrect>)");
+  bool named = false;
+  for (const std::string& w : c.warnings) named |= w.find("movement id 7") != std::string::npos;
+  EXPECT_TRUE(named);
+}
+
+}  // namespace
+}  // namespace wavetank::solver::test
