@@ -61,9 +61,22 @@ MooringSystem::MooringSystem(const MooringConfig& config, MooringOptions options
     if (lc.anchor_point >= 0 && lc.anchor_point == lc.fairlead_point)
       throw std::invalid_argument(fmt::format("{}: mooring {}: both ends on point {}",
                                               config_.source, lc.name, lc.anchor_point));
+    std::size_t ab = kNoBody;
+    if (lc.anchor_on_body) {
+      if (lc.anchor_point >= 0)
+        throw std::invalid_argument(
+            fmt::format("{}: mooring {}: its anchor end is on both a body ({}) and a connection "
+                        "point ({})",
+                        config_.source, lc.name, lc.anchor_body_ref, lc.anchor_point));
+      ab = body_index(lc.anchor_body_ref);
+      if (lc.water_depth < 0.0 && b == kNoBody && config_.bodies[ab].water_depth >= 0.0)
+        lc.water_depth = config_.bodies[ab].water_depth;
+    }
     lines_.emplace_back(lc, env);
     line_body_.push_back(b);
     fair_local_.push_back(b == kNoBody ? Vec3{} : lc.fairlead - config_.bodies[b].centre);
+    anchor_body_.push_back(ab);
+    anchor_local_.push_back(ab == kNoBody ? Vec3{} : lc.anchor - config_.bodies[ab].centre);
     const Line& line = lines_.back();
     const LineStability s = line_stability(lc, env, line.ba(), line.seabed_z());
     stability_.lines.push_back(s);
@@ -115,6 +128,16 @@ Vec3 MooringSystem::fairlead_point(std::size_t i, const BodyPose& pose) const {
 
 Vec3 MooringSystem::fairlead_velocity(std::size_t i, const BodyPose& pose) const {
   return pose.velocity + cross(pose.angular_velocity, rotate(pose.rotation, fair_local_[i]));
+}
+
+void MooringSystem::move_body_anchor(std::size_t i, const std::vector<BodyPose>& poses,
+                                     double tau) {
+  const std::size_t ab = anchor_body_[i];
+  if (ab == kNoBody) return;
+  const BodyPose& pose = poses[ab];
+  const Vec3 arm = rotate(pose.rotation, anchor_local_[i]);
+  const Vec3 v = pose.velocity + cross(pose.angular_velocity, arm);
+  lines_[i].set_anchor(pose.position + arm + tau * v, v);
 }
 
 void MooringSystem::record(std::size_t i, double t) {
@@ -171,15 +194,18 @@ void MooringSystem::substeps(double t, double dt, const std::vector<BodyPose>& p
       if (track) record(i, t + dt);  // its tensions and forces are zero from now on
       continue;
     }
-    const BodyPose& pose = poses[line_body_[i]];
-    const Vec3 p0 = fairlead_point(i, pose);
-    const Vec3 vp = fairlead_velocity(i, pose);
     Line& line = lines_[i];
+    // Its fairlead on its body, or held on a fixed connection point.
+    const bool on_body = line_body_[i] != kNoBody;
+    const Vec3 p0 = on_body ? fairlead_point(i, poses[line_body_[i]]) : line.positions().back();
+    const Vec3 vp = on_body ? fairlead_velocity(i, poses[line_body_[i]]) : Vec3{};
     line.set_fairlead(p0, vp);
+    move_body_anchor(i, poses, 0.0);
     const LineStability& s = stability_.lines[i];
     for (long k = 0; k < n; ++k) {
       const double tau = static_cast<double>(k + 1) * h;
       line.advance(h, p0 + tau * vp, vp);
+      move_body_anchor(i, poses, tau);
       if (track) record(i, t + static_cast<double>(k) * h);
       if (options_.check_stability && !s.may_touch_seabed && line.touched_seabed() &&
           h > s.dt_contact)
@@ -215,7 +241,9 @@ void MooringSystem::substeps_with_points(double t, long n, double h,
   const MooringEnvironment& env = config_.env;
   std::vector<Vec3> p0(lines_.size()), vp(lines_.size());
   for (std::size_t i = 0; i < lines_.size(); ++i) {
-    if (broken_[i] || line_body_[i] == kNoBody) continue;
+    if (broken_[i]) continue;
+    move_body_anchor(i, poses, 0.0);
+    if (line_body_[i] == kNoBody) continue;
     p0[i] = fairlead_point(i, poses[line_body_[i]]);
     vp[i] = fairlead_velocity(i, poses[line_body_[i]]);
     lines_[i].set_fairlead(p0[i], vp[i]);
@@ -230,6 +258,7 @@ void MooringSystem::substeps_with_points(double t, long n, double h,
         line.advance(h, p0[i] + (static_cast<double>(k + 1) * h) * vp[i], vp[i]);
       else
         line.advance(h, line.positions().back(), line.velocities().back());
+      move_body_anchor(i, poses, static_cast<double>(k + 1) * h);
       if (track) record(i, tk);
       const LineStability& s = stability_.lines[i];
       if (options_.check_stability && !s.may_touch_seabed && line.touched_seabed() &&
@@ -290,13 +319,17 @@ std::vector<BodyLoad> MooringSystem::loads(double t, const std::vector<BodyPose>
   else if (config_.ramp_time > 0.0)
     factor = std::min(1.0, (t - config_.start_time) / config_.ramp_time);
   std::vector<BodyLoad> out(config_.bodies.size());
-  for (std::size_t i = 0; i < lines_.size(); ++i) {
-    if (broken_[i] || line_body_[i] == kNoBody) continue;
-    const std::size_t b = line_body_[i];
-    const Vec3 f = factor * lines_[i].fairlead_force();
-    const Vec3 arm = lines_[i].positions().back() - poses.at(b).position;
+  auto add = [&](std::size_t b, const Vec3& force, const Vec3& at) {
+    const Vec3 f = factor * force;
     out[b].force += f;
-    out[b].moment += cross(arm, f);
+    out[b].moment += cross(at - poses.at(b).position, f);
+  };
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    if (broken_[i]) continue;
+    if (line_body_[i] != kNoBody)
+      add(line_body_[i], lines_[i].fairlead_force(), lines_[i].positions().back());
+    if (anchor_body_[i] != kNoBody)  // a line between two bodies pulls both
+      add(anchor_body_[i], lines_[i].anchor_force(), lines_[i].positions().front());
   }
   return out;
 }

@@ -41,8 +41,7 @@ void read_props(const XmlWhere& x, const pugi::xml_node& n, RawProps& r,
     int count = 0;
     for (const pugi::xml_node d : n.children(c.name())) count += is_active(d) ? 1 : 0;
     const std::string name = c.name();
-    if (count > 1 && name.find("connection") == std::string::npos && name != "fix" &&
-        name != "vessel")
+    if (count > 1 && name.find("connect") == std::string::npos && name != "fix" && name != "vessel")
       x.fail(c, fmt::format("<{}> is given more than once in <{}>", name, n.name()));
   }
   const bool has_e = static_cast<bool>(n.child("e")), has_ea = static_cast<bool>(n.child("ea"));
@@ -173,8 +172,93 @@ void read_solver_options(const XmlWhere& x, const pugi::xml_node& so, MooringEnv
   if (so.child("tmaxIC")) positive("tmaxIC", env.tmax_ic, true);
 }
 
+// A <connect> of <connects>: a free connection point (MoorDynPlus IConnection of type connect).
+struct ConnectDef {
+  std::uint32_t conref = 0;
+  std::size_t point = 0;  ///< index in MooringConfig::points
+  pugi::xml_node node;
+  bool used = false;
+};
+
+std::uint32_t whole(const XmlWhere& x, const pugi::xml_node& n, const char* attr) {
+  const double v = x.number(n, attr);
+  if (v < 0.0 || v > 4294967295.0 || v != std::floor(v))
+    x.fail(n, fmt::format("{} must be a whole number >= 0, got {}", attr, v));
+  return static_cast<std::uint32_t>(v);
+}
+
+// <connects><connect conref="K" x y z [M] [V]><coeffini cda ca/></connect></connects>
+// (MoorDynPlus MoorDynPlus::ReadXml and IConnection::ReadXml): conref required and unique,
+// x, y, z [m] required, M [kg] and V [m^3] default 0, <coeffini> optional with both cda [m^2]
+// and ca [-]. Every connect is a free point: fixed points are the lines' <fixconnection>.
+std::vector<ConnectDef> read_connects(const XmlWhere& x, const pugi::xml_node& md,
+                                      MooringConfig& cfg) {
+  std::vector<ConnectDef> defs;
+  pugi::xml_node connects;
+  for (const pugi::xml_node c : md.children("connects")) {
+    if (!is_active(c)) continue;
+    if (connects) x.fail(c, "only one <connects> section is allowed");
+    connects = c;
+  }
+  if (!connects) return defs;
+  x.check_children(connects, "connect");
+  for (const pugi::xml_node c : connects.children("connect")) {
+    if (!is_active(c)) continue;
+    x.check_children(c, "coeffini");
+    ConnectDef d;
+    d.conref = whole(x, c, "conref");
+    d.node = c;
+    for (const ConnectDef& o : defs)
+      if (o.conref == d.conref)
+        x.fail(c, fmt::format("connect conref={} is given twice (first at {})", d.conref,
+                              x.where(o.node)));
+    MooringPoint p;
+    p.name = fmt::format("connect {}", d.conref);
+    p.position = x.point(c);
+    p.fixed = false;
+    const std::optional<double> m = x.opt_number(c, "M"), v = x.opt_number(c, "V");
+    p.mass = m.value_or(0.0);
+    p.volume = v.value_or(0.0);
+    if (p.mass < 0.0) x.fail(c, fmt::format("M (mass, kg) must be >= 0, got {}", p.mass));
+    if (p.volume < 0.0) x.fail(c, fmt::format("V (volume, m^3) must be >= 0, got {}", p.volume));
+    if (const pugi::xml_node k = c.child("coeffini")) {
+      p.cda = x.number(k, "cda");
+      p.ca = x.number(k, "ca");
+      if (p.cda < 0.0) x.fail(k, fmt::format("cda (drag area, m^2) must be >= 0, got {}", p.cda));
+      if (p.ca < 0.0)
+        x.fail(k, fmt::format("ca (added-mass coefficient) must be >= 0, got {}", p.ca));
+    }
+    // MoorDynPlus (IConnection::CalculateMassVol) replaces M = 0 and V = 0 by estimates from
+    // the attached lines' end nodes; here, as in MoorDyn v2, the point then has no mass or
+    // volume of its own (the end nodes' mass and buoyancy still act on it). Said, not silent.
+    if (p.mass == 0.0 || p.volume == 0.0)
+      cfg.warnings.push_back(fmt::format(
+          "{}: connect conref={} has {}: the point has none of its own (MoorDyn v2's Point; "
+          "MoorDynPlus would substitute an estimate from the attached line ends); give M and V "
+          "to set them",
+          x.where(c), d.conref,
+          p.mass == 0.0 && p.volume == 0.0 ? "M = 0 and V = 0"
+          : p.mass == 0.0                  ? "M = 0"
+                                           : "V = 0"));
+    d.point = cfg.points.size();
+    cfg.points.push_back(p);
+    defs.push_back(d);
+  }
+  return defs;
+}
+
+// One end of a line as written.
+struct RawEnd {
+  enum Kind { kFixed, kVessel, kConnect } kind = kFixed;
+  pugi::xml_node node;
+  Vec3 pos{};  ///< [m]
+  std::uint32_t body = 0;
+  int point = -1;
+};
+
 LineConfig read_line(const XmlWhere& x, const pugi::xml_node& ln, const RawProps& defaults,
-                     std::size_t index, std::vector<std::string>& warnings) {
+                     std::size_t index, std::vector<ConnectDef>& connects, MooringConfig& cfg) {
+  std::vector<std::string>& warnings = cfg.warnings;
   x.check_children(
       ln, std::string(kPropNames) + " depth fix fixconnection vessel vesselconnection connect");
   LineConfig lc;
@@ -195,40 +279,80 @@ LineConfig read_line(const XmlWhere& x, const pugi::xml_node& ln, const RawProps
   r.p.ea = r.ea ? *r.ea : *r.e * std::numbers::pi / 4.0 * r.p.diameter * r.p.diameter;
   lc.props = r.p;
 
-  int fixes = 0, vessels = 0;
+  std::vector<RawEnd> ends;
   for (const pugi::xml_node c : ln.children()) {
     const std::string name = c.name();
-    if (!is_active(c)) continue;
-    if (name == "connect")
-      x.fail(c,
-             "connection nodes (<connect>, <connects>) are not implemented: attach each "
-             "line to an anchor (<fixconnection>) and a body (<vesselconnection>)");
+    if (c.type() != pugi::node_element || !is_active(c)) continue;
+    RawEnd e;
+    e.node = c;
     if (name == "fix" || name == "fixconnection") {
-      lc.anchor = x.point(c);
+      e.kind = RawEnd::kFixed;
+      e.pos = x.point(c);
       if (c.attribute("bodyref"))
         warnings.push_back(x.where(c) + ": bodyref of a fixed connection is ignored (it is fixed)");
-      ++fixes;
     } else if (name == "vessel" || name == "vesselconnection") {
-      lc.fairlead = x.point(c);
-      const double ref = x.number(c, "bodyref");
-      if (ref < 0.0 || ref != static_cast<double>(static_cast<std::uint32_t>(ref)))
-        x.fail(c, fmt::format("bodyref must be a whole mkbound >= 0, got {}", ref));
-      lc.body_ref = static_cast<std::uint32_t>(ref);
-      ++vessels;
+      e.kind = RawEnd::kVessel;
+      e.pos = x.point(c);
+      e.body = whole(x, c, "bodyref");
+    } else if (name == "connect") {
+      e.kind = RawEnd::kConnect;
+      const std::uint32_t ref = whole(x, c, "conref");
+      if (connects.empty())
+        x.fail(c, fmt::format("connect conref={}: there is no <connects> section declaring the "
+                              "connection points",
+                              ref));
+      ConnectDef* def = nullptr;
+      for (ConnectDef& d : connects)
+        if (d.conref == ref) def = &d;
+      if (!def) x.fail(c, fmt::format("connect conref={} is not declared in <connects>", ref));
+      def->used = true;
+      e.point = int(def->point);
+      e.pos = cfg.points[def->point].position;
+    } else {
+      continue;
+    }
+    ends.push_back(e);
+  }
+  if (ends.size() != 2)
+    x.fail(ln, fmt::format("a line needs exactly two connections (<fixconnection>, "
+                           "<vesselconnection> or <connect conref>); found {}",
+                           ends.size()));
+  // MoorDynPlus ILine::ConfigLine: a fixed end is the anchor (node 0); of two vessel or two
+  // connect ends the lower one is; of a vessel and a connect end, the connect end is.
+  const RawEnd *anchor = &ends[0], *fair = &ends[1];
+  if (ends[0].kind == RawEnd::kFixed && ends[1].kind == RawEnd::kFixed)
+    x.fail(ln,
+           "both ends are <fixconnection>: a line between two fixed points is not "
+           "supported; attach one end to a body or a connect");
+  if (ends[1].kind == RawEnd::kFixed) {
+    std::swap(anchor, fair);
+  } else if (ends[0].kind != RawEnd::kFixed) {
+    if (ends[0].kind == ends[1].kind) {
+      if (ends[0].pos[2] > ends[1].pos[2]) std::swap(anchor, fair);
+    } else if (ends[0].kind == RawEnd::kVessel) {
+      std::swap(anchor, fair);
     }
   }
-  if (fixes != 1 || vessels != 1)
-    x.fail(ln, fmt::format("a line needs exactly one <fixconnection> (anchor) and one "
-                           "<vesselconnection> (fairlead); found {} and {}",
-                           fixes, vessels));
+  lc.anchor = anchor->pos;
+  lc.fairlead = fair->pos;
+  if (anchor->kind == RawEnd::kVessel) {
+    lc.anchor_on_body = true;
+    lc.anchor_body_ref = anchor->body;
+  }
+  lc.anchor_point = anchor->point;
+  lc.body_ref = fair->body;
+  lc.fairlead_point = fair->point;
+  if (anchor->point >= 0 && anchor->point == fair->point)
+    x.fail(ln, fmt::format("both ends are on {}", cfg.points[std::size_t(fair->point)].name));
   // A line shorter than its span starts stretched: the first step sees EA * strain at once, an
-  // impulse no tank experiment has: refused, not warned (docs/bad-inputs.md).
+  // impulse no tank experiment has: refused, not warned (docs/bad-inputs.md). An end on a free
+  // point is only where the static solve starts from, and is not checked.
   const double dx = lc.fairlead[0] - lc.anchor[0], dy = lc.fairlead[1] - lc.anchor[1],
                dz = lc.fairlead[2] - lc.anchor[2];
   const double span = std::sqrt(dx * dx + dy * dy + dz * dz);
-  if (lc.props.length < span)
-    x.fail(ln, fmt::format("{}: unstretched <length> {:g} m is shorter than the anchor-fairlead "
-                           "distance {:.6g} m (the line would start stretched); expected a "
+  if (anchor->point < 0 && fair->point < 0 && lc.props.length < span)
+    x.fail(ln, fmt::format("{}: unstretched <length> {:g} m is shorter than the distance {:.6g} m "
+                           "between its ends (the line would start stretched); expected a "
                            "length >= {:.6g} m",
                            lc.name, lc.props.length, span, span));
   return lc;
@@ -258,8 +382,9 @@ MooringConfig read_moorings(const pugi::xml_node& moorings, const MooringReadCon
   if (const pugi::xml_node n = moorings.child("savevtk_points"))
     if (x.boolean(n, "value", false))
       cfg.warnings.push_back(
-          fmt::format("{}: VTK files of the connection points are not written (this model has "
-                      "no connection points; the lines' VTK files are <savevtk_moorings>)",
+          fmt::format("{}: VTK files of the connection points are not written (the lines' VTK "
+                      "files, <savevtk_moorings>, show their ends; mooring.csv has the points' "
+                      "positions)",
                       x.where(n)));
   if (const pugi::xml_node n = moorings.child("savecsv_points")) (void)x.boolean(n, "value", true);
 
@@ -274,8 +399,6 @@ MooringConfig read_moorings(const pugi::xml_node& moorings, const MooringReadCon
   const XmlWhere xm(root.source, root.doc ? std::string_view(root.text) : ctx.text);
   const pugi::xml_node md = root.node;
   xm.check_children(md, "solverOptions bodies connects lines savedata");
-  if (const pugi::xml_node c = md.child("connects"))
-    if (c.first_child()) xm.fail(c, "connection nodes (<connects>) are not implemented");
   for (const pugi::xml_node so : md.children("solverOptions"))
     read_solver_options(xm, so, cfg.env, cfg.warnings);
 
@@ -309,16 +432,25 @@ MooringConfig read_moorings(const pugi::xml_node& moorings, const MooringReadCon
     xm.check_children(ld, kPropNames);
     read_props(xm, ld, defaults, cfg.warnings);
   }
+  std::vector<ConnectDef> connects = read_connects(xm, md, cfg);
   for (const pugi::xml_node ln : lines.children("line")) {
     if (!is_active(ln)) continue;
-    LineConfig lc = read_line(xm, ln, defaults, cfg.lines.size(), cfg.warnings);
-    bool body_known = false;
-    for (const MooringBody& b : cfg.bodies) body_known = body_known || b.ref == lc.body_ref;
-    if (!body_known)
-      xm.fail(ln, fmt::format("the fairlead's bodyref {} is not in <bodies>", lc.body_ref));
+    LineConfig lc = read_line(xm, ln, defaults, cfg.lines.size(), connects, cfg);
+    auto require_body = [&](std::uint32_t ref, const char* end) {
+      bool known = false;
+      for (const MooringBody& b : cfg.bodies) known = known || b.ref == ref;
+      if (!known) xm.fail(ln, fmt::format("the {}'s bodyref {} is not in <bodies>", end, ref));
+    };
+    if (lc.fairlead_point < 0) require_body(lc.body_ref, "fairlead");
+    if (lc.anchor_on_body) require_body(lc.anchor_body_ref, "anchor end");
     cfg.lines.push_back(lc);
   }
   if (cfg.lines.empty()) xm.fail(lines, "no active <line>");
+  for (const ConnectDef& d : connects)
+    if (!d.used)
+      xm.fail(d.node, fmt::format("connect conref={} is not attached to any <line> (a free point "
+                                  "without lines has nothing to hold it)",
+                                  d.conref));
 
   if (const pugi::xml_node sd = md.child("savedata")) {
     xm.check_children(sd, "time tension force velocity position");

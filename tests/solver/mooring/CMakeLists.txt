@@ -9,6 +9,6 @@ target_compile_definitions(test_solver_mooring PRIVATE
 # Against MoorDyn-C's reference outputs (data/README.md): the study's line and a grounded chain
 # catenary under a prescribed fairlead motion.
 wavetank_test(test_solver_mooring_moordyn validation test_moordyn_reference.cpp
-  LIBS wavetank::solver wavetank::analysis)
+  LIBS wavetank::solver wavetank::analysis pugixml::pugixml)
 target_compile_definitions(test_solver_mooring_moordyn PRIVATE
   MOORING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

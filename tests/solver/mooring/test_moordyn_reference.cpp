@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <pugixml.hpp>
+
 #include "helpers.hpp"
 #include "wavetank/analysis/readers.hpp"
 #include "wavetank/solver/mooring/mooring_system.hpp"
@@ -204,24 +206,9 @@ TEST(MoorDynReference, ThreeLineSpreadMooringOfAMovingBody) {
   }
 }
 
-TEST(MoorDynReference, ClumpWeightOnAFreeConnectionPoint) {
-  // Case (d): a 1000 kg, 0.1 m^3 clump (CdA 0.5 m^2, Ca 1) on a free connection point between
-  // two chains as in (b): anchor at (-60, 0, -20) - 30 m, 15 segments - clump - 35 m,
-  // 15 segments - fairlead at (0, 0, -5); surge 0 to 3 m over T = 10 s.
+// Case (d): the comparison of a clump weight system with MoorDyn-C's reference.
+void check_clump(mr::MooringSystem& sys) {
   const an::TimeSeries ref = an::read_csv(kData + "/clump_weight_moordyn.csv");
-  mr::MooringConfig c = reference_chain(15);
-  c.points.push_back({"anchor", {-60.0, 0.0, -20.0}, true, 0.0, 0.0, 0.0, 0.0});
-  c.points.push_back({"clump", {-32.0, 0.0, -17.0}, false, 1000.0, 0.1, 0.5, 1.0});
-  mr::LineConfig lower = c.lines[0], upper = c.lines[0];
-  lower.name = "line 0";
-  lower.props.length = 30.0;
-  lower.anchor_point = 0;
-  lower.fairlead_point = 1;
-  upper.name = "line 1";
-  upper.props.length = 35.0;
-  upper.anchor_point = 1;
-  c.lines = {lower, upper};
-  mr::MooringSystem sys(c);
   const auto ours = run(sys, surge(1.5, 10.0, 30.0), 30.0, 0.1);
   ASSERT_FALSE(ours.empty());
   // The static state: both lines' end tensions within 0.5 % of the upper line's pretension.
@@ -241,6 +228,46 @@ TEST(MoorDynReference, ClumpWeightOnAFreeConnectionPoint) {
       EXPECT_LT(cmp.rms, 0.02 * cmp.peak);
     }
   }
+}
+
+TEST(MoorDynReference, ClumpWeightOnAFreeConnectionPoint) {
+  // Case (d): a 1000 kg, 0.1 m^3 clump (CdA 0.5 m^2, Ca 1) on a free connection point between
+  // two chains as in (b): anchor at (-60, 0, -20) - 30 m, 15 segments - clump - 35 m,
+  // 15 segments - fairlead at (0, 0, -5); surge 0 to 3 m over T = 10 s.
+  mr::MooringConfig c = reference_chain(15);
+  c.points.push_back({"anchor", {-60.0, 0.0, -20.0}, true, 0.0, 0.0, 0.0, 0.0});
+  c.points.push_back({"clump", {-32.0, 0.0, -17.0}, false, 1000.0, 0.1, 0.5, 1.0});
+  mr::LineConfig lower = c.lines[0], upper = c.lines[0];
+  lower.name = "line 0";
+  lower.props.length = 30.0;
+  lower.anchor_point = 0;
+  lower.fairlead_point = 1;
+  upper.name = "line 1";
+  upper.props.length = 35.0;
+  upper.anchor_point = 1;
+  c.lines = {lower, upper};
+  mr::MooringSystem sys(c);
+  check_clump(sys);
+}
+
+TEST(MoorDynReference, ClumpWeightOnAConnectOfTheMoorDynPlusXml) {
+  // Case (d) written in MoorDynPlus's XML (data/clump_weight_moordynplus.xml): the clump is a
+  // <connects><connect conref="1" M V><coeffini cda ca/> that the two lines' <connect
+  // conref="1"/> attach to, the anchor a <fixconnection>.
+  const std::string path = kData + "/clump_weight_moordynplus.xml";
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(path.c_str()));
+  mr::MooringReadContext ctx;
+  ctx.source = path;
+  ctx.gravity = 9.81;
+  ctx.rho_w = 1025.0;
+  ctx.bodies.push_back(mr::MooringBody{1, {0.0, 0.0, -5.0}, -1.0});
+  const mr::MooringConfig c = mr::read_moorings(doc.child("moorings"), ctx);
+  ASSERT_EQ(c.points.size(), 1u);
+  ASSERT_EQ(c.lines.size(), 2u);
+  EXPECT_TRUE(c.warnings.empty());  // M and V given: nothing to say
+  mr::MooringSystem sys(c);
+  check_clump(sys);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <pugixml.hpp>
 
@@ -138,8 +139,8 @@ TEST(MooringXml, ErrorsNameTheFileLineAndElement) {
   EXPECT_NE(msg.find("test.xml:8:"), std::string::npos) << msg;  // the <line> is on line 8
   msg = error_of(block("", "<waveKin value=\"1\"/>"));
   EXPECT_NE(msg.find("waveKin"), std::string::npos) << msg;
-  msg = error_of(block("<connect conref=\"1\"/>"));
-  EXPECT_NE(msg.find("not implemented"), std::string::npos) << msg;
+  msg = error_of(block("<connect conref=\"1\"/>"));  // three connections, no <connects>
+  EXPECT_NE(msg.find("no <connects>"), std::string::npos) << msg;
   msg = error_of(block("<segments value=\"12\"/>"));
   EXPECT_NE(msg.find("more than once"), std::string::npos) << msg;
   const std::string frac = block("", "", "2.5");
@@ -190,6 +191,132 @@ TEST(MooringXml, CaseWithoutTheBodyCentreNamesTheCentreArgument) {
   EXPECT_NE(mc.notes[0].find("read_mooring_case(centre)"), std::string::npos) << mc.notes[0];
   EXPECT_NE(mc.notes[0].find("0.5"), std::string::npos) << mc.notes[0];
   std::filesystem::remove(file);
+}
+
+// A <moordyn> block with <connects> `connects` and the <line>s `lines` (body 7 at the origin).
+std::string connect_block(const std::string& connects, const std::string& lines) {
+  return "<moorings>\n<moordyn>\n<solverOptions><waterDepth value=\"10\"/></solverOptions>\n"
+         "<bodies><body ref=\"7\"/></bodies>\n" +
+         connects +
+         "\n<lines>\n<linedefault><ea value=\"1e5\"/><diameter value=\"0.01\"/>"
+         "<massDenInAir value=\"0.5\"/><segments value=\"4\"/></linedefault>\n" +
+         lines + "\n</lines>\n</moordyn>\n</moorings>\n";
+}
+
+const std::string kClump =
+    "<connects><connect conref=\"3\" x=\"-2\" y=\"0\" z=\"-6\" M=\"5\" V=\"0.001\">"
+    "<coeffini cda=\"0.02\" ca=\"0.8\"/></connect></connects>";
+const std::string kTwoLines =
+    "<line><fixconnection x=\"-5\" y=\"0\" z=\"-10\"/><connect conref=\"3\"/>"
+    "<length value=\"6\"/></line>\n"
+    "<line><connect conref=\"3\"/><vesselconnection bodyref=\"7\" x=\"0\" y=\"0\" z=\"-1\"/>"
+    "<length value=\"6\"/></line>";
+
+TEST(MooringXml, ConnectsAreFreePointsWithMoorDynPlusAttributes) {
+  const mr::MooringConfig c = read(connect_block(kClump, kTwoLines));
+  ASSERT_EQ(c.points.size(), 1u);
+  const mr::MooringPoint& p = c.points[0];
+  EXPECT_FALSE(p.fixed);
+  EXPECT_NEAR(p.position[0], -2.0, 1e-15);
+  EXPECT_NEAR(p.position[2], -6.0, 1e-15);
+  EXPECT_NEAR(p.mass, 5.0, 1e-15);
+  EXPECT_NEAR(p.volume, 0.001, 1e-18);
+  EXPECT_NEAR(p.cda, 0.02, 1e-15);
+  EXPECT_NEAR(p.ca, 0.8, 1e-15);
+  ASSERT_EQ(c.lines.size(), 2u);
+  // A fixed end is node 0; of a vessel and a connect end, the connect end is (ILine::ConfigLine).
+  EXPECT_EQ(c.lines[0].anchor_point, -1);
+  EXPECT_NEAR(c.lines[0].anchor[0], -5.0, 1e-15);
+  EXPECT_EQ(c.lines[0].fairlead_point, 0);
+  EXPECT_EQ(c.lines[1].anchor_point, 0);
+  EXPECT_EQ(c.lines[1].fairlead_point, -1);
+  EXPECT_EQ(c.lines[1].body_ref, 7u);
+  EXPECT_TRUE(c.warnings.empty());
+  // M and V default to 0 (the point has only its lines' end masses), and the reader says so.
+  const mr::MooringConfig d = read(connect_block(
+      "<connects><connect conref=\"3\" x=\"-2\" y=\"0\" z=\"-6\"/></connects>", kTwoLines));
+  EXPECT_NEAR(d.points[0].mass, 0.0, 0.0);
+  EXPECT_NEAR(d.points[0].cda, 0.0, 0.0);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("M = 0 and V = 0"), std::string::npos) << d.warnings[0];
+  EXPECT_NE(d.warnings[0].find("test.xml:"), std::string::npos) << d.warnings[0];
+  // Two connect ends: the lower one is node 0.
+  const mr::MooringConfig e = read(connect_block(
+      "<connects><connect conref=\"1\" x=\"0\" y=\"0\" z=\"-2\" M=\"1\" V=\"1e-3\"/>"
+      "<connect conref=\"2\" x=\"0\" y=\"0\" z=\"-8\" M=\"1\" V=\"1e-3\"/></connects>",
+      "<line><connect conref=\"1\"/><connect conref=\"2\"/><length value=\"7\"/></line>"
+      "<line><fixconnection x=\"0\" y=\"0\" z=\"-10\"/><connect conref=\"2\"/>"
+      "<length value=\"2.5\"/></line>"
+      "<line><connect conref=\"1\"/><vesselconnection bodyref=\"7\" x=\"0\" y=\"0\" z=\"0\"/>"
+      "<length value=\"2.5\"/></line>"));
+  EXPECT_EQ(e.lines[0].anchor_point, 1);
+  EXPECT_EQ(e.lines[0].fairlead_point, 0);
+}
+
+TEST(MooringXml, MalformedConnectsAreNamedErrors) {
+  struct Case {
+    std::string connects, lines, expected;
+  };
+  const std::string one_line =
+      "<line><fixconnection x=\"-5\" y=\"0\" z=\"-10\"/>"
+      "<vesselconnection bodyref=\"7\" x=\"0\" y=\"0\" z=\"-1\"/><length value=\"12\"/></line>";
+  const std::vector<Case> cases = {
+      {"<connects><connect x=\"0\" y=\"0\" z=\"-5\"/></connects>", kTwoLines,
+       "missing attribute 'conref'"},
+      {"<connects><connect conref=\"1.5\" x=\"0\" y=\"0\" z=\"-5\"/></connects>", kTwoLines,
+       "conref must be a whole number >= 0, got 1.5"},
+      {"<connects><connect conref=\"3\" x=\"0\" z=\"-5\"/></connects>", kTwoLines,
+       "missing attribute 'y'"},
+      {"<connects><connect conref=\"3\" x=\"0\" y=\"0\" z=\"-5\" M=\"-1\"/></connects>", kTwoLines,
+       "M (mass, kg) must be >= 0, got -1"},
+      {"<connects><connect conref=\"3\" x=\"0\" y=\"0\" z=\"-5\" V=\"-2\"/></connects>", kTwoLines,
+       "V (volume, m^3) must be >= 0"},
+      {"<connects><connect conref=\"3\" x=\"0\" y=\"0\" z=\"-5\"><coeffini cda=\"0.1\"/>"
+       "</connect></connects>",
+       kTwoLines, "missing attribute 'ca'"},
+      {"<connects><connect conref=\"3\" x=\"0\" y=\"0\" z=\"-5\"><coeffini cda=\"-0.1\" "
+       "ca=\"1\"/></connect></connects>",
+       kTwoLines, "cda (drag area, m^2) must be >= 0"},
+      {"<connects><connect conref=\"3\" x=\"0\" y=\"0\" z=\"-5\"><forceini x=\"1\"/>"
+       "</connect></connects>",
+       kTwoLines, "<forceini>"},
+      {"<connects><connect conref=\"3\" x=\"0\" y=\"0\" z=\"-5\"/>"
+       "<connect conref=\"3\" x=\"1\" y=\"0\" z=\"-5\"/></connects>",
+       kTwoLines, "connect conref=3 is given twice"},
+      {kClump + "<connects/>", kTwoLines, "only one <connects>"},
+      {"<connects><point conref=\"3\"/></connects>", kTwoLines, "<point>"},
+      {kClump,
+       "<line><fixconnection x=\"-5\" y=\"0\" z=\"-10\"/><connect conref=\"4\"/>"
+       "<length value=\"6\"/></line>",
+       "connect conref=4 is not declared in <connects>"},
+      {"", kTwoLines, "there is no <connects> section"},
+      {kClump, one_line, "connect conref=3 is not attached to any <line>"},
+      {kClump, "<line><connect conref=\"3\"/><connect conref=\"3\"/><length value=\"6\"/></line>",
+       "both ends are on connect 3"},
+      {kClump,
+       "<line><fixconnection x=\"-5\" y=\"0\" z=\"-10\"/><connect conref=\"3\"/>"
+       "<vesselconnection bodyref=\"7\" x=\"0\" y=\"0\" z=\"-1\"/>"
+       "<length value=\"6\"/></line>",
+       "exactly two connections"},
+      {kClump, "<line><connect conref=\"3\"/><length value=\"6\"/></line>",
+       "exactly two connections (<fixconnection>, <vesselconnection> or <connect conref>); "
+       "found 1"},
+      {"",
+       "<line><fixconnection x=\"-5\" y=\"0\" z=\"-10\"/><fixconnection x=\"5\" y=\"0\" "
+       "z=\"-10\"/><length value=\"12\"/></line>",
+       "both ends are <fixconnection>"},
+      {kClump,
+       "<line><fixconnection x=\"-5\" y=\"0\" z=\"-10\"/><connect conref=\"3\"/>"
+       "<length value=\"6\"/></line><line><connect conref=\"3\"/><vesselconnection "
+       "bodyref=\"8\" x=\"0\" y=\"0\" z=\"-1\"/><length value=\"6\"/></line>",
+       "the fairlead's bodyref 8 is not in <bodies>"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.expected);
+    const std::string msg = error_of(connect_block(c.connects, c.lines));
+    EXPECT_NE(msg.find(c.expected), std::string::npos) << msg;
+    EXPECT_NE(msg.find("test.xml:"), std::string::npos) << msg;  // file, line and column
+  }
 }
 
 }  // namespace

@@ -51,13 +51,20 @@ struct LineProperties {
   int segments = 0;            ///< number of segments N [-]
 };
 
-/// One line: properties plus its two ends. The anchor is fixed; the fairlead follows a body.
+/// One line: properties plus its two ends. The anchor end (node 0) is fixed, on a connection
+/// point, or on a body (a line between two bodies); the fairlead end (node N) follows a body
+/// or a connection point.
 struct LineConfig {
   std::string name;  ///< "line 0", ... (for messages)
   LineProperties props;
   Vec3 anchor{};               ///< anchor (fixconnection) position [m]
   Vec3 fairlead{};             ///< fairlead (vesselconnection) initial position [m]
   std::uint32_t body_ref = 0;  ///< the body (mkbound) the fairlead belongs to
+  /// A line between two bodies (MoorDynPlus: two <vesselconnection>): the anchor end at
+  /// `anchor` (its position at t = 0 [m]) moves with body `anchor_body_ref` (mkbound), which
+  /// receives the line's net force on node 0 as the fairlead's body receives node N's.
+  bool anchor_on_body = false;
+  std::uint32_t anchor_body_ref = 0;
   /// Connection points (MooringConfig::points) the ends are attached to, or -1: the anchor
   /// end at `anchor`, the fairlead end on body `body_ref`. An end on a point starts at the
   /// point's position (`anchor`/`fairlead` are then ignored).

@@ -137,6 +137,10 @@ class MooringSystem {
   std::vector<Line> lines_;
   std::vector<Vec3> fair_local_;  ///< fairlead in the body frame, relative to the centre
   std::vector<std::size_t> line_body_;
+  /// A line between two bodies: its anchor end's body (kNoBody: none) and that end in the body
+  /// frame, relative to the centre [m].
+  std::vector<std::size_t> anchor_body_;
+  std::vector<Vec3> anchor_local_;
   std::vector<char> broken_;
   std::vector<EndTensions> tensions_;
   StabilityReport stability_;
@@ -150,6 +154,9 @@ class MooringSystem {
 
   Vec3 fairlead_point(std::size_t line, const BodyPose& pose) const;
   Vec3 fairlead_velocity(std::size_t line, const BodyPose& pose) const;
+  /// Moves the anchor end of a line between two bodies to where its body takes it `tau` [s]
+  /// after the poses' time (its velocity from the pose); no-op for other lines.
+  void move_body_anchor(std::size_t line, const std::vector<BodyPose>& poses, double tau);
   void record(std::size_t line, double t);
   void substeps(double t, double dt, const std::vector<BodyPose>& poses, bool track);
   void substeps_with_points(double t, long n, double h, const std::vector<BodyPose>& poses,

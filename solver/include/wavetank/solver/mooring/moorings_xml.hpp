@@ -4,8 +4,11 @@
 //
 // <e> is Young's modulus [N/m^2]: MoorDynPlus sets EA = E pi d^2 / 4 (ILine::Setup), so the
 // seed's <e value="1.59e9"/> with d = 2 mm gives EA = 4995 N. <ea> gives EA [N] directly; both
-// in one line is an error, as in MoorDynPlus. Unknown elements and unsupported options
-// (<connects>, waveKin != 0) are errors naming FILE:LINE:COL and the element.
+// in one line is an error, as in MoorDynPlus. <connects><connect conref x y z M V> declares
+// free connection points (coeffini cda, ca), which a line's <connect conref="..."/> attaches
+// to; a line with two <vesselconnection> joins two bodies. Of a line's two ends, node 0 (the
+// "anchor" end) is chosen as MoorDynPlus's ILine::ConfigLine does. Unknown elements and
+// unsupported options (waveKin != 0) are errors naming FILE:LINE:COL and the element.
 #pragma once
 
 #include <cstdint>
