@@ -29,7 +29,7 @@ namespace mr = wavetank::solver::mooring;
 namespace {
 struct MooringOptions {
   std::string case_file;
-  std::string motion;
+  std::vector<std::string> motion;  ///< one per moored body, in the order of <bodies>
   std::string out;
   std::optional<double> tmax;
   std::optional<double> dt_out;
@@ -89,7 +89,19 @@ void run_mooring(const MooringOptions& o) {
     throw std::invalid_argument(with_flags(e.what(), kMooringFlags));
   }
   for (auto& note : mc.notes) note = with_flags(note, kMooringFlags);
-  const mr::PrescribedMotion motion = read_motion(o.motion);
+  const std::size_t nb = mc.config.bodies.size();
+  if (o.motion.size() != nb) {
+    std::vector<std::string> refs;
+    for (const auto& b : mc.config.bodies) refs.push_back(std::to_string(b.ref));
+    throw UsageError(fmt::format(
+        "{} --motion file(s) given for {} moored bod{} ({}): give one --motion per body, in "
+        "the order of <bodies>",
+        o.motion.size(), nb, nb == 1 ? "y" : "ies", fmt::join(refs, ", ")));
+  }
+  std::vector<mr::PrescribedMotion> motions;
+  for (const std::string& m : o.motion) motions.push_back(read_motion(m));
+  double motion_end = motions.front().t.back();
+  for (const auto& m : motions) motion_end = std::min(motion_end, m.t.back());
   std::vector<std::string> warnings;
 
   mr::StandaloneOptions so;
@@ -103,12 +115,12 @@ void run_mooring(const MooringOptions& o) {
   } else {
     so.t_max = mc.time_max;
     if (!(so.t_max > 0.0)) throw UsageError("the case gives no TimeMax: give --tmax S");
-    if (motion.t.back() < so.t_max) {
+    if (motion_end < so.t_max) {
       warnings.push_back(
           fmt::format("the motion ends at {} s, before the case's TimeMax {} s: "
                       "the run stops there (use --tmax to choose)",
-                      motion.t.back(), so.t_max));
-      so.t_max = motion.t.back();
+                      motion_end, so.t_max));
+      so.t_max = motion_end;
     }
   }
   so.dt_outer = std::min(so.dt_out, 1e-3);
@@ -139,7 +151,7 @@ void run_mooring(const MooringOptions& o) {
     fmt::print(stderr, "\rmooring: t = {:.3f} / {:.3f} s", t, tmax);
     if (t >= tmax) fmt::print(stderr, "\n");
   };
-  const mr::StandaloneResult res = mr::run_standalone(sys, {motion}, so, on_sample, progress);
+  const mr::StandaloneResult res = mr::run_standalone(sys, motions, so, on_sample, progress);
   if (!tens.flush() || !nodes.flush()) throw std::runtime_error("write failed in " + o.out);
   for (const auto& w : res.warnings) warnings.push_back(w);
   if (res.relaxation.ran && !res.relaxation.converged)
@@ -155,26 +167,29 @@ void run_mooring(const MooringOptions& o) {
     const auto& lc = sys.line(i).config();
     const auto& s = st.lines[i];
     const auto& mx = res.max[i];
-    lines.push_back({{"name", lc.name},
-                     {"body", lc.body_ref},
-                     {"ea", lc.props.ea},
-                     {"length", lc.props.length},
-                     {"segments", lc.props.segments},
-                     {"ba", sys.line(i).ba()},
-                     {"omega_axial", s.omega_axial},
-                     {"zeta_axial", s.zeta_axial},
-                     {"may_touch_seabed", s.may_touch_seabed},
-                     {"stability_limit", s.dt_limit},
-                     {"initial_fairlead_tension", res.relaxation.fairlead_tensions[i]},
-                     {"static_iterations", res.relaxation.static_lines[i].iterations},
-                     {"static_residual", res.relaxation.static_lines[i].residual},
-                     {"static_force_scale", res.relaxation.static_lines[i].scale},
-                     {"static_converged", res.relaxation.static_lines[i].converged},
-                     {"fairlead_tension_max", mx.fairlead_peak},
-                     {"fairlead_tension_max_time", mx.fairlead_peak_time},
-                     {"anchor_tension_max", mx.anchor_peak},
-                     {"anchor_tension_max_time", mx.anchor_peak_time},
-                     {"broken", sys.broken(i)}});
+    lines.push_back(
+        {{"name", lc.name},
+         {"body", lc.fairlead_point >= 0 ? nlohmann::json(nullptr) : nlohmann::json(lc.body_ref)},
+         {"anchor_body",
+          lc.anchor_on_body ? nlohmann::json(lc.anchor_body_ref) : nlohmann::json(nullptr)},
+         {"ea", lc.props.ea},
+         {"length", lc.props.length},
+         {"segments", lc.props.segments},
+         {"ba", sys.line(i).ba()},
+         {"omega_axial", s.omega_axial},
+         {"zeta_axial", s.zeta_axial},
+         {"may_touch_seabed", s.may_touch_seabed},
+         {"stability_limit", s.dt_limit},
+         {"initial_fairlead_tension", res.relaxation.fairlead_tensions[i]},
+         {"static_iterations", res.relaxation.static_lines[i].iterations},
+         {"static_residual", res.relaxation.static_lines[i].residual},
+         {"static_force_scale", res.relaxation.static_lines[i].scale},
+         {"static_converged", res.relaxation.static_lines[i].converged},
+         {"fairlead_tension_max", mx.fairlead_peak},
+         {"fairlead_tension_max_time", mx.fairlead_peak_time},
+         {"anchor_tension_max", mx.anchor_peak},
+         {"anchor_tension_max_time", mx.anchor_peak_time},
+         {"broken", sys.broken(i)}});
   }
   std::vector<std::string> outputs{(out / "mooring.csv").string(),
                                    (out / "mooring_nodes.csv").string()};
@@ -201,6 +216,7 @@ void run_mooring(const MooringOptions& o) {
   if (o.json) {
     print_json(doc, {{"t_max", "s"},
                      {"body", "1"},
+                     {"anchor_body", "1"},
                      {"dt_out", "s"},
                      {"dt_m", "s"},
                      {"stability_limit", "s"},
@@ -259,7 +275,8 @@ void add_mooring(CLI::App& app) {
       ->required();
   sub->add_option("--motion", opts->motion,
                   "CSV: t [s], x, y, z [m] (displacement of the body from rest) "
-                  "[, roll, pitch, yaw [rad] about its centre]")
+                  "[, roll, pitch, yaw [rad] about its centre]; once per moored body, in the "
+                  "order of <bodies>")
       ->required();
   sub->add_option("-o,--out", opts->out, "Output folder")->required();
   sub->add_option("--tmax", opts->tmax, "End time [s] (default: the case's TimeMax)");

@@ -48,18 +48,36 @@ mr::PrescribedMotion surge(double amplitude, double period, double t_max) {
   return m;
 }
 
-// Our run: static initial state, then the motion; one sample per output interval.
-std::vector<mr::MooringSample> run(mr::MooringSystem& sys, const mr::PrescribedMotion& motion,
-                                   double t_max, double dt_out) {
+// Our run: static initial state, then the motions (one per body); one sample per output
+// interval.
+std::vector<mr::MooringSample> run(mr::MooringSystem& sys,
+                                   const std::vector<mr::PrescribedMotion>& motions, double t_max,
+                                   double dt_out) {
   mr::StandaloneOptions o;
   o.t_max = t_max;
   o.dt_out = dt_out;
   o.dt_outer = 1e-3;
   std::vector<mr::MooringSample> out;
   const mr::StandaloneResult r =
-      mr::run_standalone(sys, {motion}, o, [&](const mr::MooringSample& s) { out.push_back(s); });
+      mr::run_standalone(sys, motions, o, [&](const mr::MooringSample& s) { out.push_back(s); });
   EXPECT_TRUE(r.relaxation.static_converged);
   return out;
+}
+
+std::vector<mr::MooringSample> run(mr::MooringSystem& sys, const mr::PrescribedMotion& motion,
+                                   double t_max, double dt_out) {
+  return run(sys, std::vector<mr::PrescribedMotion>{motion}, t_max, dt_out);
+}
+
+mr::MooringConfig read_xml(const std::string& path, const std::vector<mr::MooringBody>& bodies) {
+  pugi::xml_document doc;
+  if (!doc.load_file(path.c_str())) throw std::runtime_error("cannot parse " + path);
+  mr::MooringReadContext ctx;
+  ctx.source = path;
+  ctx.gravity = 9.81;
+  ctx.rho_w = 1025.0;
+  ctx.bodies = bodies;
+  return mr::read_moorings(doc.child("moorings"), ctx);
 }
 
 struct Comparison {
@@ -254,20 +272,54 @@ TEST(MoorDynReference, ClumpWeightOnAConnectOfTheMoorDynPlusXml) {
   // Case (d) written in MoorDynPlus's XML (data/clump_weight_moordynplus.xml): the clump is a
   // <connects><connect conref="1" M V><coeffini cda ca/> that the two lines' <connect
   // conref="1"/> attach to, the anchor a <fixconnection>.
-  const std::string path = kData + "/clump_weight_moordynplus.xml";
-  pugi::xml_document doc;
-  ASSERT_TRUE(doc.load_file(path.c_str()));
-  mr::MooringReadContext ctx;
-  ctx.source = path;
-  ctx.gravity = 9.81;
-  ctx.rho_w = 1025.0;
-  ctx.bodies.push_back(mr::MooringBody{1, {0.0, 0.0, -5.0}, -1.0});
-  const mr::MooringConfig c = mr::read_moorings(doc.child("moorings"), ctx);
+  const mr::MooringConfig c = read_xml(kData + "/clump_weight_moordynplus.xml",
+                                       {mr::MooringBody{1, {0.0, 0.0, -5.0}, -1.0}});
   ASSERT_EQ(c.points.size(), 1u);
   ASSERT_EQ(c.lines.size(), 2u);
   EXPECT_TRUE(c.warnings.empty());  // M and V given: nothing to say
   mr::MooringSystem sys(c);
   check_clump(sys);
+}
+
+TEST(MoorDynReference, ChainBetweenTwoBodiesOneOfThemMoving) {
+  // Case (e): a 50 m chain (as in (b), 20 segments) between body 1 at (-20, 0, -6) and body 2
+  // at (20, 0, -4), read from MoorDynPlus's XML (two <vesselconnection>); body 1, at the
+  // line's node 0, moves 0 to 3 m outward and 0 to 1 m up over T = 10 s, body 2 is held.
+  // MoorDyn-C: the same line between two coupled points, only the first moved.
+  const an::TimeSeries ref = an::read_csv(kData + "/two_bodies_moordyn.csv");
+  const mr::MooringConfig c = read_xml(
+      kData + "/two_bodies_moordynplus.xml",
+      {mr::MooringBody{1, {-20.0, 0.0, -6.0}, -1.0}, mr::MooringBody{2, {20.0, 0.0, -4.0}, -1.0}});
+  ASSERT_EQ(c.lines.size(), 1u);
+  ASSERT_TRUE(c.lines[0].anchor_on_body);
+  mr::MooringSystem sys(c);
+  ASSERT_EQ(sys.config().bodies[0].ref, 1u);
+  mr::PrescribedMotion m1 = surge(-1.5, 10.0, 30.0), m2 = surge(0.0, 10.0, 30.0);
+  for (Vec3& d : m1.displacement) d[2] = -d[0] / 3.0;
+  const auto ours = run(sys, {m1, m2}, 30.0, 0.1);
+  ASSERT_FALSE(ours.empty());
+  const double t0 = channel(ref, "line0_fairlead_tension").values[0];
+  EXPECT_NEAR(ours[0].tensions[0].fairlead, t0, 0.005 * t0);
+  EXPECT_NEAR(ours[0].tensions[0].anchor, channel(ref, "line0_anchor_tension").values[0],
+              0.005 * t0);
+  for (const bool fairlead : {true, false}) {
+    SCOPED_TRACE(fairlead ? "fairlead (body 2)" : "anchor end (body 1)");
+    const Comparison cmp = compare_peaks(ours, ref, 0, 10.0, fairlead);
+    EXPECT_LT(cmp.worst_absolute, 0.02 * cmp.peak) << "at t = " << cmp.worst_absolute_time;
+    EXPECT_LT(cmp.rms, 0.02 * cmp.peak);
+  }
+  // The force on each body, every row: MoorDyn's force on each coupled point, within 2 % of
+  // the pretension. Body 1 feels the net force on node 0, body 2 that on node N.
+  double worst = 0.0;
+  for (std::size_t k = 0; k < ours.size(); ++k)
+    for (int a = 0; a < 3; ++a) {
+      const std::string ax(1, "xyz"[a]);
+      worst = std::max(worst, std::abs(ours[k].tensions[0].anchor_force[std::size_t(a)] -
+                                       channel(ref, "point0_f" + ax).values[k]));
+      worst = std::max(worst, std::abs(ours[k].tensions[0].fairlead_force[std::size_t(a)] -
+                                       channel(ref, "point1_f" + ax).values[k]));
+    }
+  EXPECT_LT(worst, 0.02 * t0);
 }
 
 }  // namespace

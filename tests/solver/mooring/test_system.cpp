@@ -173,4 +173,61 @@ TEST(MooringSystem, TensionCsvHasANamedColumnWithUnitForEveryValue) {
   EXPECT_NEAR(value("line0_broken [-]"), 0.0, 0.0);
 }
 
+// A line between two bodies (MoorDynPlus's two <vesselconnection>): both bodies are pulled.
+// At rest the line is in equilibrium under the two end forces and its own weight, so the
+// forces of the line on the bodies add up to its wet weight (Newton's third law on the whole
+// line); with the ends at one height, symmetry splits the weight equally and the horizontal
+// pulls are equal and opposite.
+TEST(MooringSystem, LineBetweenTwoBodiesPullsBothAndTheirForcesCarryItsWeight) {
+  mr::MooringEnvironment env = deep_env();
+  mr::LineProperties p = neutral_line(1.0e6, 25.0, 20, 0.02);
+  p.mass_per_length *= 3.0;  // wet weight 2 rho_w A g per metre
+  mr::MooringConfig cfg;
+  cfg.source = "test";
+  cfg.env = env;
+  // Centres 5 m above the ends, so that each moment has an arm.
+  cfg.bodies = {mr::MooringBody{1, {-10.0, 0.0, 0.0}, -1.0},
+                mr::MooringBody{2, {10.0, 0.0, 0.0}, -1.0}};
+  mr::LineConfig l;
+  l.name = "line 0";
+  l.props = p;
+  l.anchor = {-10.0, 0.0, -5.0};
+  l.anchor_on_body = true;
+  l.anchor_body_ref = 1;
+  l.fairlead = {10.0, 0.0, -5.0};
+  l.body_ref = 2;
+  cfg.lines = {l};
+  mr::MooringSystem sys(cfg);
+  const mr::RelaxationReport rep = sys.relax();
+  ASSERT_TRUE(rep.static_converged);
+  const auto loads = sys.loads(0.0, rest_pose(cfg));
+  ASSERT_EQ(loads.size(), 2u);
+  const double w = sys.line(0).wet_weight_per_length() * p.length;  // [N]
+  ASSERT_GT(w, 0.0);
+  const Vec3& fa = loads[0].force;
+  const Vec3& fb = loads[1].force;
+  for (int c = 0; c < 2; ++c) EXPECT_NEAR(fa[c] + fb[c], 0.0, 1e-6 * w) << "component " << c;
+  EXPECT_NEAR(fa[2] + fb[2], -w, 1e-6 * w);
+  EXPECT_NEAR(fa[2], -0.5 * w, 1e-6 * w);
+  EXPECT_GT(fa[0], 0.1 * w);  // body 1 is pulled towards body 2
+  EXPECT_NEAR(fa[1], 0.0, 1e-9 * w);
+  // The loads are the net forces on the end nodes, with their moments about each centre:
+  // r x F with r = (0, 0, -5) m.
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(fa[c], sys.line(0).anchor_force()[c], 1e-9 * w);
+    EXPECT_NEAR(fb[c], sys.line(0).fairlead_force()[c], 1e-9 * w);
+  }
+  EXPECT_NEAR(loads[0].moment[1], -5.0 * fa[0], 1e-9 * w);
+  EXPECT_NEAR(loads[1].moment[1], -5.0 * fb[0], 1e-9 * w);
+  EXPECT_NEAR(loads[0].moment[0], 0.0, 1e-9 * w);
+
+  // Both bodies carried 1 m along y together for one outer step: both ends follow.
+  std::vector<mr::BodyPose> poses = rest_pose(cfg);
+  for (mr::BodyPose& b : poses) b.velocity = {0.0, 1.0, 0.0};
+  sys.step(0.0, 1e-3, poses);
+  EXPECT_NEAR(sys.line(0).positions().front()[1], 1e-3, 1e-12);
+  EXPECT_NEAR(sys.line(0).positions().back()[1], 1e-3, 1e-12);
+  EXPECT_NEAR(sys.line(0).velocities().front()[1], 1.0, 1e-12);
+}
+
 }  // namespace
