@@ -191,6 +191,16 @@ void run_mooring(const MooringOptions& o) {
          {"anchor_tension_max_time", mx.anchor_peak_time},
          {"broken", sys.broken(i)}});
   }
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t p = 0; p < st.points.size(); ++p) {
+    const auto& ps = st.points[p];
+    const bool free = std::isfinite(ps.dt_limit);
+    points.push_back({{"name", sys.config().points[p].name},
+                      {"fixed", sys.config().points[p].fixed},
+                      {"omega", ps.omega},
+                      {"zeta", ps.zeta},
+                      {"stability_limit", free ? nlohmann::json(ps.dt_limit) : nullptr}});
+  }
   std::vector<std::string> outputs{(out / "mooring.csv").string(),
                                    (out / "mooring_nodes.csv").string()};
   if (vtk) outputs.push_back(vtk->collection().string());
@@ -209,6 +219,7 @@ void run_mooring(const MooringOptions& o) {
                                 {"converged", res.relaxation.converged},
                                 {"time", res.relaxation.time}}},
                               {"lines", lines},
+                              {"points", points},
                               {"samples", res.samples},
                               {"outputs", outputs},
                               {"notes", mc.notes},
@@ -226,6 +237,8 @@ void run_mooring(const MooringOptions& o) {
                      {"segments", "1"},
                      {"ba", "N s"},
                      {"omega_axial", "rad/s"},
+                     {"omega", "rad/s"},
+                     {"zeta", "1"},
                      {"zeta_axial", "1"},
                      {"relaxed_fairlead_tension", "N"},
                      {"initial_fairlead_tension", "N"},

@@ -88,6 +88,28 @@ MooringSystem::MooringSystem(const MooringConfig& config, MooringOptions options
           "(the line starts stretched)",
           lc.name, lc.props.length, span));
   }
+  // The free points' own limits (stability.hpp): each attached end segment's stiffness,
+  // damping and end node mass.
+  for (std::size_t p = 0; p < config_.points.size(); ++p) {
+    const MooringPoint& pc = config_.points[p];
+    std::vector<PointAttachment> ends;
+    for (std::size_t i = 0; i < lines_.size() && !pc.fixed; ++i) {
+      const LineConfig& c = config_.lines[i];
+      const Line& line = lines_[i];
+      for (const bool fair : {false, true}) {
+        if ((fair ? c.fairlead_point : c.anchor_point) != int(p)) continue;
+        const int other = fair ? c.anchor_point : c.fairlead_point;
+        const double l = line.segment_length();
+        ends.push_back(
+            {c.props.ea / l, line.ba() / l, 0.5 * c.props.mass_per_length * l,
+             line.segments() >= 2 || (other >= 0 && !config_.points[std::size_t(other)].fixed)});
+      }
+    }
+    stability_.points.push_back(
+        pc.fixed ? PointStability{0, 0, 0, 0, 0, std::numeric_limits<double>::infinity()}
+                 : point_stability(pc.mass, ends));
+    stability_.limit = std::min(stability_.limit, stability_.points.back().dt_limit);
+  }
   broken_.assign(lines_.size(), 0);
   tensions_.assign(lines_.size(), EndTensions{});
   stability_.dt_m_auto = env.dt_m_auto;
@@ -99,6 +121,22 @@ MooringSystem::MooringSystem(const MooringConfig& config, MooringOptions options
       std::size_t worst = 0;
       for (std::size_t i = 0; i < stability_.lines.size(); ++i)
         if (stability_.lines[i].dt_limit < stability_.lines[worst].dt_limit) worst = i;
+      std::size_t worst_point = 0;
+      for (std::size_t p = 0; p < stability_.points.size(); ++p)
+        if (stability_.points[p].dt_limit < stability_.points[worst_point].dt_limit)
+          worst_point = p;
+      if (!stability_.points.empty() &&
+          (stability_.lines.empty() ||
+           stability_.points[worst_point].dt_limit < stability_.lines[worst].dt_limit)) {
+        const PointStability& s = stability_.points[worst_point];
+        throw std::invalid_argument(fmt::format(
+            "{}: dtM = {:g} s is above the explicit stability limit {:g} s of connection point "
+            "{} (its mass {:g} kg with its end nodes', on the attached segments' stiffness "
+            "{:g} N/m: omega = {:g} rad/s, zeta = {:.3g}): set dtM <= {:g} s or dtM "
+            "auto=\"true\", or give the point more mass",
+            config_.source, env.dt_m, stability_.limit, config_.points[worst_point].name, s.mass,
+            s.stiffness, s.omega, s.zeta, stability_.limit));
+      }
       const LineStability& s = stability_.lines[worst];
       throw std::invalid_argument(fmt::format(
           "{}: dtM = {:g} s is above the explicit stability limit {:g} s of mooring {} (highest "

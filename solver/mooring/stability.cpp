@@ -55,4 +55,22 @@ LineStability line_stability(const LineConfig& line, const MooringEnvironment& e
   return s;
 }
 
+PointStability point_stability(double mass, const std::vector<PointAttachment>& ends) {
+  PointStability s;
+  s.mass = mass;
+  for (const PointAttachment& e : ends) {
+    s.mass += e.m;
+    s.stiffness += e.other_free ? 2.0 * e.k : e.k;
+    s.damping += e.other_free ? 2.0 * e.c : e.c;
+  }
+  if (!(s.stiffness > 0.0) || !(s.mass > 0.0)) {
+    s.dt_limit = std::numeric_limits<double>::infinity();
+    return s;
+  }
+  s.omega = std::sqrt(s.stiffness / s.mass);
+  s.zeta = s.damping / (2.0 * std::sqrt(s.stiffness * s.mass));
+  s.dt_limit = symplectic_euler_limit(s.omega, s.zeta);
+  return s;
+}
+
 }  // namespace wavetank::solver::mooring

@@ -121,4 +121,106 @@ TEST(MooringStability, TheChainGrowsJustAboveTheLimitAndNotBelow) {
   EXPECT_GT(growth(1.05, -0.8), 1e3);
 }
 
+// A light free point (0.1 kg) between two taut single-segment lines, one to an anchor and one
+// to a body: no interior node, so the lines set no limit, and the point's own oscillator is
+// the only integrated mode, exactly: along the lines omega^2 = (k_1 + k_2) / (M + w l / 2 x 2)
+// (Cat = 0: no added mass along them), damped by BA_1/l + BA_2/l.
+mr::MooringConfig light_point(double ba) {
+  mr::MooringEnvironment env = deep_env();
+  mr::LineProperties p = neutral_line(1.0e5, 1.0, 1);
+  p.ba = ba;
+  auto cfg = single_line(env, p, {0.0, 0.0, 0.0}, {2.02, 0.0, 0.0});
+  cfg.points.push_back({"buoy", {1.01, 0.0, 0.0}, false, 0.1, 0.0, 0.0, 0.0});
+  mr::LineConfig a = cfg.lines[0], b = cfg.lines[0];
+  a.fairlead_point = 0;
+  b.name = "line 1";
+  b.anchor_point = 0;
+  cfg.lines = {a, b};
+  return cfg;
+}
+
+// Growth of the point's displacement from a 1e-9 m kick along the lines, stepped at
+// h = factor x the point's reported limit (the check off).
+double point_growth(double factor, double ba) {
+  mr::MooringConfig cfg = light_point(ba);
+  cfg.env.dt_m_auto = false;
+  cfg.env.dt_m = 1.0;
+  const double limit = mr::MooringSystem(cfg, {false}).stability().points.at(0).dt_limit;
+  cfg.env.dt_m = factor * limit;
+  mr::MooringSystem sys(cfg, {false});
+  std::vector<double> st = sys.state();
+  // The state ends with the point's position and velocity: kick its x.
+  st[st.size() - 6] += 1e-9;
+  sys.set_state(st);
+  const auto poses = rest_pose(cfg);
+  double amp = 0.0;
+  for (int k = 0; k < 4000 && amp < 1e-5; ++k) {
+    sys.step(k * cfg.env.dt_m, cfg.env.dt_m, poses);
+    amp = std::max(amp, std::abs(sys.point_position(0)[0] - 1.01));
+  }
+  return amp / 1e-9;
+}
+
+TEST(MooringStability, LightPointLimitIsItsOwnOscillatorAndBindsOnSingleSegmentLines) {
+  const mr::MooringConfig cfg = light_point(0.0);
+  const mr::MooringSystem sys(cfg, {false});
+  ASSERT_EQ(sys.stability().points.size(), 1u);
+  const mr::PointStability& ps = sys.stability().points[0];
+  const double w = cfg.lines[0].props.mass_per_length;
+  const double omega = std::sqrt(2.0e5 / (0.1 + w));  // k1 + k2 on M + two half-segments
+  EXPECT_NEAR(ps.omega, omega, 1e-9 * omega);
+  EXPECT_NEAR(ps.dt_limit, 2.0 / omega, 1e-9 / omega);
+  EXPECT_NEAR(sys.stability().limit, ps.dt_limit, 0.0);  // the lines have no interior node
+  // Brute force: just below the limit the kick stays bounded, just above it grows, with and
+  // without the lines' internal damping.
+  EXPECT_LT(point_growth(0.95, 0.0), 10.0);
+  EXPECT_GT(point_growth(1.05, 0.0), 1e3);
+  EXPECT_LT(point_growth(0.95, -0.8), 10.0);
+  EXPECT_GT(point_growth(1.05, -0.8), 1e3);
+}
+
+TEST(MooringStability, LightPointThatBlewUpIsNowSteppedBelowItsLimitOrRefused) {
+  // dtM = 10 ms, 6.7 times the point's limit: before the point had a limit, auto dtM kept it
+  // (the lines gave none) and the point blew up.
+  mr::MooringConfig cfg = light_point(-0.8);
+  cfg.env.dt_m = 1e-2;
+  EXPECT_GT(point_growth(1e-2 / mr::MooringSystem(cfg, {false}).stability().limit, -0.8), 1e3);
+  // auto: dtM = half the point's limit, and the kicked point stays put.
+  cfg.env.dt_m_auto = true;
+  mr::MooringSystem sys(cfg);
+  EXPECT_NEAR(sys.dt_m(), 0.5 * sys.stability().points[0].dt_limit, 1e-18);
+  std::vector<double> st = sys.state();
+  st[st.size() - 6] += 1e-6;
+  sys.set_state(st);
+  for (int k = 0; k < 200; ++k) sys.step(k * 1e-2, 1e-2, rest_pose(cfg));
+  EXPECT_LT(std::abs(sys.point_position(0)[0] - 1.01), 1e-6);
+  // A fixed dtM above it is refused, naming the point and the limit.
+  cfg.env.dt_m_auto = false;
+  try {
+    mr::MooringSystem refused(cfg);
+    ADD_FAILURE() << "dtM above the point's limit was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("connection point buoy"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("stability limit"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("dtM = 0.01 s"), std::string::npos) << msg;
+  }
+}
+
+TEST(MooringStability, PointOnMultiSegmentLinesDoesNotLowerTheLinesLimit) {
+  // With interior nodes, the point's bound 2 sum k / (M + sum m) is a mediant of the lines'
+  // 2 k / m (stability.hpp): never below their limit, whatever the point's mass.
+  for (const double mass : {0.0, 1e-3, 10.0}) {
+    mr::MooringConfig cfg = light_point(0.0);
+    cfg.points[0].mass = mass;
+    cfg.lines[0].props.segments = 4;
+    cfg.lines[1].props.segments = 7;
+    cfg.lines[1].props.ea = 3.0e5;
+    const mr::MooringSystem sys(cfg, {false});
+    const double lines =
+        std::min(sys.stability().lines[0].dt_limit, sys.stability().lines[1].dt_limit);
+    EXPECT_GE(sys.stability().points[0].dt_limit, lines) << "M = " << mass << " kg";
+  }
+}
+
 }  // namespace

@@ -50,7 +50,9 @@ struct EndTensions {
 
 struct StabilityReport {
   std::vector<LineStability> lines;
-  double limit = 0.0;  ///< smallest line limit [s]
+  /// Per connection point (config().points): a free point's limit; a fixed point's is +inf.
+  std::vector<PointStability> points;
+  double limit = 0.0;  ///< smallest limit of the lines and the free points [s]
   double dt_m = 0.0;   ///< the dtM in use (after auto) [s]
   bool dt_m_auto = false;
 };

@@ -45,4 +45,35 @@ bool line_may_touch_seabed(const LineConfig& line, double seabed_z);
 LineStability line_stability(const LineConfig& line, const MooringEnvironment& env, double ba,
                              double seabed_z);
 
+/// One line end attached to a free connection point, as its stability limit sees it.
+struct PointAttachment {
+  double k = 0.0;  ///< stiffness of the end segment EA/l [N/m]
+  double c = 0.0;  ///< its internal damping BA/l [N s/m]
+  double m = 0.0;  ///< dry mass of the end node, w l / 2 [kg] (it moves with the point)
+  /// The segment's other node is integrated too (an interior node, or another free point),
+  /// rather than held by an anchor or a body.
+  bool other_free = false;
+};
+
+/// The limit of a free connection point (MoorDyn's Point), whose node is integrated by the
+/// same semi-implicit Euler scheme. Its row of the stiffness matrix has K_pp = sum k and an
+/// off-diagonal k for each attached segment whose other node is integrated; Gershgorin's
+/// bound on omega^2 is then (K_pp + sum_other_free k) / m_p with m_p = M + sum m, the point's
+/// mass and the dry masses of its end nodes (added mass, which only lowers omega, left out, as
+/// for the lines). Likewise for the damping, which makes zeta = C / (2 sqrt(K m_p)). With
+/// multi-segment lines this never binds below the lines' own limits (a mediant of their
+/// k/m), but a point on single-segment lines has no interior node to limit dtM: there, and
+/// in that case exactly (its neighbours held), it is the point's own oscillator.
+struct PointStability {
+  double mass = 0.0;       ///< m_p [kg]
+  double stiffness = 0.0;  ///< K, the Gershgorin bound [N/m]
+  double damping = 0.0;    ///< C [N s/m]
+  double omega = 0.0;      ///< sqrt(K / m_p) [rad/s]
+  double zeta = 0.0;       ///< [-]
+  double dt_limit = 0.0;   ///< [s] (+inf for a fixed point or one without lines)
+};
+
+/// The limit of a free point of mass `mass` [kg] with the line ends `ends` attached.
+PointStability point_stability(double mass, const std::vector<PointAttachment>& ends);
+
 }  // namespace wavetank::solver::mooring
