@@ -59,10 +59,16 @@ Line::Line(const LineConfig& config, const MooringEnvironment& env) : config_(co
   const double depth = config.water_depth >= 0.0 ? config.water_depth : env.water_depth;
   require(depth > 0.0, config, fmt::format("water depth must be > 0 m, got {}", depth));
   seabed_z_ = env.free_surface - depth;
-  require(config.anchor[2] >= seabed_z_ - 1e-12, config,
-          fmt::format("the anchor (z = {} m) is below the seabed (z = {} m = freesurface - "
-                      "waterDepth)",
-                      config.anchor[2], seabed_z_));
+  require(std::isfinite(env.seabed_dzdx) && std::isfinite(env.seabed_dzdy), config,
+          "the seabed slope must be finite");
+  bed_n_ = Vec3{-env.seabed_dzdx, -env.seabed_dzdy, 1.0};
+  bed_n_ = (1.0 / norm(bed_n_)) * bed_n_;
+  require(seabed_penetration(config.anchor) <= 1e-12, config,
+          fmt::format(
+              "the anchor (z = {} m) is below the seabed (z = {} m = freesurface - "
+              "waterDepth{})",
+              config.anchor[2], seabed_height(config.anchor[0], config.anchor[1]),
+              env.seabed_dzdx != 0.0 || env.seabed_dzdy != 0.0 ? " + dzdx x + dzdy y there" : ""));
   const Vec3 span = config.fairlead - config.anchor;
   require(norm(span) > 0.0, config, "anchor and fairlead are at the same point");
 
@@ -75,6 +81,15 @@ Line::Line(const LineConfig& config, const MooringEnvironment& env) : config_(co
   seg_axial_.assign(n_, 0.0);
   seg_wet_.assign(n_, 1.0);
   seg_vec_.assign(n_, Vec3{});
+}
+
+double Line::seabed_height(double x, double y) const {
+  return seabed_z_ + env_.seabed_dzdx * x + env_.seabed_dzdy * y;
+}
+
+double Line::seabed_penetration(const Vec3& r) const {
+  // The vertical gap to the plane times n_z is the distance along the normal.
+  return (seabed_height(r[0], r[1]) - r[2]) * bed_n_[2];
 }
 
 double Line::wet_weight_per_length() const {
@@ -131,7 +146,7 @@ double Line::potential_energy() const {
     const double len = (i == 0 || i == n_) ? 0.5 * l_ : l_;
     const double wet_len = 0.5 * l_ * ((i > 0 ? wet[i - 1] : 0.0) + (i < n_ ? wet[i] : 0.0));
     e += (p.mass_per_length * len - env_.rho_w * area_ * wet_len) * env_.gravity * r_[i][2];
-    const double pen = std::max(seabed_z_ - r_[i][2], 0.0);
+    const double pen = std::max(seabed_penetration(r_[i]), 0.0);
     e += 0.5 * env_.k_bot * p.diameter * len * pen * pen;
   }
   return e;
@@ -194,22 +209,25 @@ void Line::evaluate(std::vector<Vec3>& accel) {
     const Vec3 vp = vrel - vq;
     f += (0.5 * rho_w * cdn * d * wet_len * norm(vp)) * vp;
     f += (0.5 * rho_w * cdt * std::numbers::pi * d * wet_len * norm(vq)) * vq;
-    // Seabed: vertical spring-damper per contact area d l (Hall & Goupee 2015 eq. 9), and
-    // MoorDynPlus's saturated-damping friction: F = min-switch(mu fricDamp |v_h|, mu |B_z|).
+    // Seabed: spring-damper per contact area d l along the bed's normal n (Hall & Goupee 2015
+    // eq. 9, vertical on a flat bed), and MoorDynPlus's saturated-damping friction against
+    // the velocity along the bed: F = min-switch(mu fricDamp |v_t|, mu |B_n|).
     Vec3 b{};
-    if (r_[i][2] < seabed_z_) {
+    const double pen = seabed_penetration(r_[i]);
+    if (pen > 0.0) {
       touched_ = true;
-      b[2] = ((seabed_z_ - r_[i][2]) * env_.k_bot - v_[i][2] * env_.c_bot) * d * len;
+      const Vec3& n = bed_n_;
+      const double vn = dot(v_[i], n);
+      const double bn = (pen * env_.k_bot - vn * env_.c_bot) * d * len;
+      b = bn * n;
       const double mu = env_.friction_coefficient;
       if (mu > 0.0) {
-        const double f_max = std::abs(b[2]) * mu;
-        const double vh = std::hypot(v_[i][0], v_[i][1]);
+        const double f_max = std::abs(bn) * mu;
+        const Vec3 vt = v_[i] - vn * n;
+        const double vh = norm(vt);
         double f_fric = vh * mu * env_.fric_damp;
         if (f_fric > env_.stat_dyn_fric_scale * f_max) f_fric = f_max;
-        if (vh > 0.0) {
-          b[0] = -f_fric * v_[i][0] / vh;
-          b[1] = -f_fric * v_[i][1] / vh;
-        }
+        if (vh > 0.0) b -= (f_fric / vh) * vt;
       }
     }
     bed_[i] = b;

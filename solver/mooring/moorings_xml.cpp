@@ -127,7 +127,8 @@ void read_solver_options(const XmlWhere& x, const pugi::xml_node& so, MooringEnv
                          std::vector<std::string>& warnings) {
   x.check_children(so,
                    "waterDepth freesurface kBot cBot dtM waveKin writeUnits frictionCoefficient "
-                   "fricDamp statDynFricScale dtIC cdScaleIC threshIC tmaxIC timeMax");
+                   "fricDamp statDynFricScale dtIC cdScaleIC threshIC tmaxIC timeMax "
+                   "seabedSlope");
   if (auto v = x.child_value(so, "waterDepth")) env.water_depth = *v;
   if (auto v = x.child_value(so, "freesurface")) env.free_surface = *v;
   if (auto v = x.child_value(so, "kBot")) env.k_bot = *v;
@@ -152,6 +153,17 @@ void read_solver_options(const XmlWhere& x, const pugi::xml_node& so, MooringEnv
   if (auto v = x.child_value(so, "cdScaleIC")) env.cd_scale_ic = *v;
   if (auto v = x.child_value(so, "threshIC")) env.thresh_ic = *v;
   if (auto v = x.child_value(so, "tmaxIC")) env.tmax_ic = *v;
+  // A wavetank extension (MoorDynPlus has a flat bed only): the bed as the plane
+  // z = freesurface - waterDepth + dzdx x + dzdy y.
+  if (const pugi::xml_node b = so.child("seabedSlope")) {
+    env.seabed_dzdx = x.opt_number(b, "dzdx").value_or(0.0);
+    env.seabed_dzdy = x.opt_number(b, "dzdy").value_or(0.0);
+    if (!b.attribute("dzdx") && !b.attribute("dzdy"))
+      x.fail(b, "give the slope as dzdx and/or dzdy (the bed's rise per metre along x and y)");
+    if (std::hypot(env.seabed_dzdx, env.seabed_dzdy) > 1.0)
+      x.fail(b, fmt::format("a seabed slope of {:g} m/m (over 45 degrees) is not a seabed",
+                            std::hypot(env.seabed_dzdx, env.seabed_dzdy)));
+  }
   if (const pugi::xml_node t = so.child("timeMax"))
     warnings.push_back(x.where(t) + ": timeMax is ignored: the run time is the case's TimeMax");
   auto positive = [&](const char* name, double v, bool zero_ok) {

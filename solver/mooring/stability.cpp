@@ -17,16 +17,20 @@ double symplectic_euler_limit(double omega, double zeta) {
   return 2.0 / ((std::sqrt(1.0 + zeta * zeta) + zeta) * omega);
 }
 
-bool line_may_touch_seabed(const LineConfig& line, double seabed_z) {
+bool line_may_touch_seabed(const LineConfig& line, double seabed_z, double dzdx, double dzdy) {
+  Vec3 n{-dzdx, -dzdy, 1.0};
+  n = (1.0 / norm(n)) * n;
   const Vec3 span = line.fairlead - line.anchor;
   const double c = 0.5 * norm(span);
   const double a = 0.5 * std::max(line.props.length, 2.0 * c);
   const double b = std::sqrt(std::max(0.0, a * a - c * c));
-  const double uz = c > 0.0 ? span[2] / (2.0 * c) : 1.0;
-  // Half-extent along z of the spheroid with semi-axes a (along the span) and b.
-  const double half_z = std::sqrt(a * a * uz * uz + b * b * (1.0 - uz * uz));
-  const double lowest = 0.5 * (line.anchor[2] + line.fairlead[2]) - half_z;
-  return lowest <= seabed_z + 0.1 * line.props.length;
+  const double un = c > 0.0 ? dot(span, n) / (2.0 * c) : 1.0;
+  // Half-extent along n of the spheroid with semi-axes a (along the span) and b; the lowest
+  // point's height above the plane (distance along n) against the margin.
+  const double half_n = std::sqrt(a * a * un * un + b * b * (1.0 - un * un));
+  const Vec3 centre = 0.5 * (line.anchor + line.fairlead);
+  const double above = dot(centre - Vec3{0.0, 0.0, seabed_z}, n) - half_n;
+  return above <= 0.1 * line.props.length;
 }
 
 LineStability line_stability(const LineConfig& line, const MooringEnvironment& env, double ba,
@@ -50,7 +54,7 @@ LineStability line_stability(const LineConfig& line, const MooringEnvironment& e
   s.omega_contact = std::sqrt(k_total / m);
   s.zeta_contact = c_total / (2.0 * std::sqrt(k_total * m));
   s.dt_contact = symplectic_euler_limit(s.omega_contact, s.zeta_contact);
-  s.may_touch_seabed = line_may_touch_seabed(line, seabed_z);
+  s.may_touch_seabed = line_may_touch_seabed(line, seabed_z, env.seabed_dzdx, env.seabed_dzdy);
   s.dt_limit = s.may_touch_seabed ? std::min(s.dt_axial, s.dt_contact) : s.dt_axial;
   return s;
 }

@@ -108,11 +108,15 @@ Eigen::SparseMatrix<double> hessian(const StaticSystem& s, const Dofs& d, double
       add_block(a, b, k, -1.0);
       add_block(b, a, k, -1.0);
     }
+    // A node below the bed: kBot d len n n^T (n the bed's normal; e_z e_z^T on a flat bed).
     const double kb = line.environment().k_bot * line.config().props.diameter * l;
+    const Vec3& bn = line.seabed_normal();
+    const Eigen::Vector3d nb(bn[0], bn[1], bn[2]);
+    const Eigen::Matrix3d nn = nb * nb.transpose();
     for (int k = 0; k <= n; ++k) {
       const Eigen::Index j = d.dof(li, k);
-      if (j >= 0 && r[std::size_t(k)][2] < line.seabed_z())
-        t.emplace_back(j + 2, j + 2, (k == 0 || k == n) ? 0.5 * kb : kb);
+      if (j >= 0 && line.seabed_penetration(r[std::size_t(k)]) > 0.0)
+        add_block(j, j, ((k == 0 || k == n) ? 0.5 * kb : kb) * nn, 1.0);
     }
   }
   for (Eigen::Index j = 0; j < d.size; ++j) t.emplace_back(j, j, lambda);
@@ -147,17 +151,22 @@ std::vector<Vec3> initial_guess(const Line& line) {
   const int n = line.segments();
   if (chord >= len) return along({a, b}, n);
   const bool heavy = line.wet_weight_per_length() > 0.0;
-  // Heavy line with its lower end on the bed: along the bed towards the other end, then
-  // straight up to it; the bed length L_B makes the path L long:
-  // L_B + sqrt((X - L_B)^2 + Z^2) = L  =>  L_B = (L^2 - X^2 - Z^2) / (2 (L - X)).
+  // Heavy line with its lower end on the bed: along the bed towards the other end (the unit
+  // vector e in the bed plane, horizontally towards it), then straight to it; the bed length
+  // L_B makes the path L long: L_B + |D - L_B e| = L  =>  L_B = (L^2 - |D|^2) / (2 (L - D.e)),
+  // D from the lower end to the other ((L^2 - X^2 - Z^2) / (2 (L - X)) on a flat bed).
   const Vec3& lo = a[2] <= b[2] ? a : b;
   const Vec3& hi = a[2] <= b[2] ? b : a;
-  const double x = std::hypot(hi[0] - lo[0], hi[1] - lo[1]), z = hi[2] - lo[2];
-  if (heavy && lo[2] - line.seabed_z() <= 1e-3 * len && x > 0.0) {
-    const double lb = (len * len - x * x - z * z) / (2.0 * (len - x));
-    if (lb > 0.0 && lb < x) {
-      const Vec3 dir{(hi[0] - lo[0]) / x, (hi[1] - lo[1]) / x, 0.0};
-      const Vec3 touch{lo[0] + lb * dir[0], lo[1] + lb * dir[1], line.seabed_z()};
+  const double x = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  if (heavy && -line.seabed_penetration(lo) <= 1e-3 * len && x > 0.0) {
+    const double ex = (hi[0] - lo[0]) / x, ey = (hi[1] - lo[1]) / x;
+    const Vec3& bn = line.seabed_normal();
+    const double rise = -(bn[0] * ex + bn[1] * ey) / bn[2];  // the bed's slope along (ex, ey)
+    const Vec3 e = (1.0 / std::sqrt(1.0 + rise * rise)) * Vec3{ex, ey, rise};
+    const Vec3 dv = hi - lo;
+    const double lb = (len * len - dot(dv, dv)) / (2.0 * (len - dot(dv, e)));
+    const Vec3 touch = lo + lb * e;
+    if (lb > 0.0 && lb < dot(dv, e) && touch[2] < hi[2]) {
       std::vector<Vec3> r = along({lo, touch, hi}, n);
       if (&lo != &a) std::reverse(r.begin(), r.end());
       return r;
@@ -173,7 +182,7 @@ std::vector<Vec3> initial_guess(const Line& line) {
   side = (1.0 / norm(side)) * side;
   const double depth = std::sqrt(std::max(0.25 * len * len - 0.25 * chord * chord, 0.0));
   Vec3 apex = 0.5 * (a + b) + depth * side;
-  apex[2] = std::max(apex[2], line.seabed_z());
+  apex[2] = std::max(apex[2], line.seabed_height(apex[0], apex[1]));
   return along({a, apex, b}, n);
 }
 

@@ -220,4 +220,67 @@ TEST(MooringLine, SeabedFrictionSaturatesAtMuTimesTheNormalForce) {
   EXPECT_NEAR(line.seabed_force()[1][1], -0.4 * 200.0 * 1e-4, 1e-12);
 }
 
+// A sloped bed, z = -1 + 0.3 x - 0.2 y: a node below it is pushed along the plane's normal
+// by kBot d len times its distance to the plane (computed here from the geometry), the
+// friction acts along the plane against the sliding velocity, and at rest the node forces
+// are minus the gradient of the line's potential energy (central differences: an independent
+// code path through potential_energy()).
+TEST(MooringLine, SlopedSeabedPushesAlongItsNormalAndIsTheEnergysGradient) {
+  mr::MooringEnvironment env = deep_env();
+  env.free_surface = 0.0;
+  env.water_depth = 1.0;
+  env.seabed_dzdx = 0.3;
+  env.seabed_dzdy = -0.2;
+  env.friction_coefficient = 0.4;
+  env.fric_damp = 200.0;
+  mr::LineConfig cfg;
+  cfg.name = "slope";
+  cfg.props = neutral_line(1e3, 1.2, 4, 0.01);
+  cfg.props.mass_per_length *= 2.0;
+  cfg.anchor = {0.0, 0.0, -0.9};
+  cfg.fairlead = {1.0, 0.2, 0.0};
+  mr::Line line(cfg, env);
+  const double nn = std::sqrt(1.0 + 0.09 + 0.04);
+  const Vec3 n{-0.3 / nn, 0.2 / nn, 1.0 / nn};
+  auto below = [&](const Vec3& r) { return ((-1.0 + 0.3 * r[0] - 0.2 * r[1]) - r[2]) / nn; };
+  std::vector<Vec3> r = line.positions(), v(5, Vec3{});
+  r[1] = {0.25, 0.1, -0.95};  // 0.13 m below the bed's height there
+  r[2] = {0.5, 0.0, -0.87};   // 0.02 m below
+  r[3] = {0.8, 0.1, -0.6};    // above
+  line.set_state(r, v);
+  std::vector<Vec3> a;
+  line.evaluate(a);
+  const double l = 0.3;
+  for (int i = 1; i <= 3; ++i) {
+    const double pen = std::max(below(r[std::size_t(i)]), 0.0);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(line.seabed_force()[std::size_t(i)][c], env.k_bot * 0.01 * l * pen * n[c],
+                  1e-9 * env.k_bot * 0.01 * l * 0.13)
+          << "node " << i << " component " << c;
+  }
+  for (int i = 1; i <= 3; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double e = 1e-7;
+      std::vector<Vec3> rp = r, rm = r;
+      rp[std::size_t(i)][std::size_t(c)] += e;
+      rm[std::size_t(i)][std::size_t(c)] -= e;
+      mr::Line lp(cfg, env), lm(cfg, env);
+      lp.set_state(rp, v);
+      lm.set_state(rm, v);
+      const double grad = (lp.potential_energy() - lm.potential_energy()) / (2.0 * e);
+      EXPECT_NEAR(line.node_force()[std::size_t(i)][c], -grad, 1e-5 * std::max(1.0, std::abs(grad)))
+          << "node " << i << " component " << c;
+    }
+  // Sliding along the bed at 0.5 m/s (the direction n x e_x lies in the plane): friction
+  // mu |B_n| against the motion, nothing more along the normal.
+  const Vec3 t0{0.0, n[2], -n[1]};  // n x (1, 0, 0)
+  const Vec3 t{t0[0] / mag(t0), t0[1] / mag(t0), t0[2] / mag(t0)};
+  v[1] = {0.5 * t[0], 0.5 * t[1], 0.5 * t[2]};
+  line.set_state(r, v);
+  line.evaluate(a);
+  const double bn = env.k_bot * 0.01 * l * below(r[1]);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(line.seabed_force()[1][std::size_t(c)], bn * n[c] - 0.4 * bn * t[c], 1e-9 * bn);
+}
+
 }  // namespace

@@ -319,4 +319,26 @@ TEST(MooringXml, MalformedConnectsAreNamedErrors) {
   }
 }
 
+TEST(MooringXml, SeabedSlopeIsReadAndBadSlopesAreNamed) {
+  const mr::MooringConfig c = read(block("", "<seabedSlope dzdx=\"0.1\" dzdy=\"-0.02\"/>"));
+  EXPECT_NEAR(c.env.seabed_dzdx, 0.1, 1e-15);
+  EXPECT_NEAR(c.env.seabed_dzdy, -0.02, 1e-15);
+  EXPECT_NEAR(read(block("")).env.seabed_dzdx, 0.0, 0.0);  // flat unless given
+  std::string msg = error_of(block("", "<seabedSlope/>"));
+  EXPECT_NE(msg.find("dzdx and/or dzdy"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("test.xml:"), std::string::npos) << msg;
+  msg = error_of(block("", "<seabedSlope dzdy=\"1.5\"/>"));
+  EXPECT_NE(msg.find("not a seabed"), std::string::npos) << msg;
+  // The block's anchor, (0.5, 0, -0.9), is under a bed z = -1 + 0.3 x (-0.85 at x = 0.5).
+  mr::MooringConfig above = read(block("", "<seabedSlope dzdx=\"0.3\"/>"));
+  try {
+    mr::MooringSystem sys(above);
+    ADD_FAILURE() << "an anchor below the sloped bed was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("below the seabed"), std::string::npos) << m;
+    EXPECT_NE(m.find("dzdx x + dzdy y"), std::string::npos) << m;
+  }
+}
+
 }  // namespace

@@ -14,6 +14,7 @@
 // H on the grounded part and sqrt(H^2 + (w (s - L_B))^2) above it.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -198,6 +199,94 @@ TEST(MooringStatic, WeightHangingOnAFreePointBetweenTwoLines) {
   mr::BodyPose none;
   sys.step(0.0, 0.01, {none});
   EXPECT_NEAR(sys.point_position(2)[2], p[2], 1e-7);
+}
+
+// The same grounded chain on a bed rising along x with slope s = dz/dx (angle theta), the
+// anchor downhill on the bed: the frictionless grounded part lies along the slope with its
+// tension growing uphill by the weight's component w sin(theta) per unit length, and leaves
+// the bed tangentially; above it the elastic catenary starts with the vertical force
+// V_0 = H tan(theta) (Irvine 1981, "Cable Structures", sec. 2.2, an elastic catenary between
+// end forces):
+//   x = H/w [asinh(V_F/H) - asinh(V_0/H)] + H L_S / EA
+//   z = H/w [sqrt(1 + (V_F/H)^2) - sqrt(1 + (V_0/H)^2)] + (V_F^2 - V_0^2) / (2 EA w)
+// with L_S = L - L_B and V_F = V_0 + w L_S. Unknowns H and L_B from the fairlead's position.
+struct SlopeTouchdown {
+  double w, ea, length, theta;
+  double h = 0.0, lb = 0.0;
+  double anchor_tension() const { return h / std::cos(theta) - w * std::sin(theta) * lb; }
+  std::array<double, 2> fairlead_from_anchor() const {
+    const double ta = anchor_tension();
+    const double g = lb + (ta * lb + 0.5 * w * std::sin(theta) * lb * lb) / ea;  // stretched
+    const double ls = length - lb, v0 = h * std::tan(theta), vf = v0 + w * ls;
+    return {g * std::cos(theta) + h / w * (std::asinh(vf / h) - std::asinh(v0 / h)) + h * ls / ea,
+            g * std::sin(theta) +
+                h / w * (std::sqrt(1.0 + vf * vf / (h * h)) - std::sqrt(1.0 + v0 * v0 / (h * h))) +
+                (vf * vf - v0 * v0) / (2.0 * ea * w)};
+  }
+  double tension(double s) const {  // at unstretched arc length s from the anchor
+    if (s <= lb) return anchor_tension() + w * std::sin(theta) * s;
+    return std::hypot(h, h * std::tan(theta) + w * (s - lb));
+  }
+  bool solve(double x, double z) {
+    h = 0.5 * w * x;
+    lb = 0.3 * length;
+    for (int it = 0; it < 200; ++it) {
+      const auto f = fairlead_from_anchor();
+      const double r0 = f[0] - x, r1 = f[1] - z;
+      if (std::hypot(r0, r1) < 1e-11 * length) return lb > 0.0 && anchor_tension() > 0.0;
+      double j[2][2];
+      for (int k = 0; k < 2; ++k) {
+        SlopeTouchdown p = *this, m = *this;
+        const double e = 1e-6 * (k == 0 ? h : length);
+        (k == 0 ? p.h : p.lb) += e;
+        (k == 0 ? m.h : m.lb) -= e;
+        const auto fp = p.fairlead_from_anchor(), fm = m.fairlead_from_anchor();
+        j[0][k] = (fp[0] - fm[0]) / (2 * e);
+        j[1][k] = (fp[1] - fm[1]) / (2 * e);
+      }
+      const double det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+      double dh = -(j[1][1] * r0 - j[0][1] * r1) / det, dl = -(-j[1][0] * r0 + j[0][0] * r1) / det;
+      while (h + dh <= 0.0 || lb + dl <= 0.0 || lb + dl >= length) dh *= 0.5, dl *= 0.5;
+      h += dh;
+      lb += dl;
+    }
+    return false;
+  }
+};
+
+TEST(MooringStatic, GroundedChainOnASlopeMatchesTheElasticCatenaryWithTouchdown) {
+  const double slope = 0.05;
+  mr::MooringConfig c = grounded_chain(200);
+  c.env.seabed_dzdx = slope;
+  c.env.friction_coefficient = 0.0;
+  c.lines[0].anchor = {-55.0, 0.0, -20.0 - 55.0 * slope};  // on the bed, downhill
+  mr::MooringSystem sys(c);
+  const mr::RelaxationReport rep = sys.relax();
+  ASSERT_TRUE(rep.static_converged)
+      << rep.static_lines[0].iterations << " iterations, residual " << rep.static_residual << " N";
+  const mr::Line& line = sys.line(0);
+  SlopeTouchdown cat{line.wet_weight_per_length(), c.lines[0].props.ea, c.lines[0].props.length,
+                     std::atan(slope)};
+  ASSERT_TRUE(cat.solve(55.0, 15.0 + 55.0 * slope)) << cat.h << " " << cat.lb;
+  const double l = c.lines[0].props.length / 200;
+  const mr::EndTensions t = sys.tensions()[0];
+  const double tf = cat.tension(cat.length);
+  EXPECT_NEAR(mag(t.fairlead_force), tf, 0.005 * tf);
+  EXPECT_NEAR(t.fairlead, cat.tension(cat.length - 0.5 * l), 0.005 * tf);
+  EXPECT_NEAR(-t.fairlead_force[0], cat.h, 0.005 * cat.h);
+  // Up the slope the grounded part loses w sin(theta) per metre towards the anchor: the
+  // anchor's end segment carries the tension half a segment up from it.
+  const double ta = cat.tension(0.5 * l);
+  EXPECT_NEAR(t.anchor, ta, 0.005 * ta);
+  EXPECT_LT(ta, 0.97 * cat.h / std::cos(cat.theta));  // the slope's effect is resolved
+  // Touchdown: the last node pressed into the bed (the line leaves it tangentially, so a
+  // distance threshold would find it late) within two segments of L_B.
+  int last_grounded = 0;
+  for (int i = 0; i <= 200; ++i)
+    if (line.seabed_penetration(line.positions()[std::size_t(i)]) > 0.0) last_grounded = i;
+  EXPECT_NEAR(last_grounded * l, cat.lb, 2.0 * l);
+  // The stability analysis sees the sloped bed under the line.
+  EXPECT_TRUE(sys.stability().lines[0].may_touch_seabed);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // One mooring line as a lumped-mass model in MoorDyn's formulation (Hall & Goupee 2015,
 // "Validation of a lumped-mass mooring line model with DeepCwind semisubmersible model test
 // data", Ocean Engineering 104, 590-603, sec. 2): N segments, N+1 nodes; node 0 is the anchor
-// (fixed), node N the fairlead (kinematic, moved by its body); the interior nodes carry mass,
+// (fixed, or moved by a connection point or a second body), node N the fairlead (kinematic,
+// moved by its body or a connection point); the interior nodes carry mass,
 // added mass, wet weight, Morison drag in still water and seabed contact, and are integrated
 // with the semi-implicit (symplectic) Euler scheme, whose stability limit stability.hpp gives.
 #pragma once
@@ -28,7 +29,13 @@ class Line {
   double area() const { return area_; }  ///< pi d^2 / 4 [m^2]
   /// Wet weight per unit length, fully submerged: (w - rho_w A) g [N/m].
   double wet_weight_per_length() const;
-  double seabed_z() const { return seabed_z_; }  ///< [m]
+  double seabed_z() const { return seabed_z_; }  ///< the bed's height at x = y = 0 [m]
+  /// The bed's height under (x, y): seabed_z() + dzdx x + dzdy y [m].
+  double seabed_height(double x, double y) const;
+  /// Upward unit normal of the bed plane (-dzdx, -dzdy, 1) / sqrt(1 + dzdx^2 + dzdy^2).
+  const Vec3& seabed_normal() const { return bed_n_; }
+  /// Depth of r below the bed plane, along its normal (<= 0 above it) [m].
+  double seabed_penetration(const Vec3& r) const;
   const MooringEnvironment& environment() const { return env_; }
 
   const std::vector<Vec3>& positions() const { return r_; }   ///< node positions [m]
@@ -68,7 +75,8 @@ class Line {
   double anchor_tension() const;
   /// Potential energy of the current node positions [J]: segment strain energy
   /// EA/(2l) max(l_s - l, 0)^2, wet weight W_i z_i of every node (W_i with the wetted length
-  /// of this state) and seabed spring kBot d len max(z_bed - z, 0)^2 / 2. At rest the interior
+  /// of this state) and seabed spring kBot d len max(delta, 0)^2 / 2, delta the node's depth
+  /// below the bed plane along its normal (seabed_penetration). At rest the interior
   /// node forces are minus its gradient (exactly where the wetted lengths do not change).
   double potential_energy() const;
   /// Net force on every node at the last evaluation (N+1; at rest, the interior ones are the
@@ -86,6 +94,7 @@ class Line {
   MooringEnvironment env_;
   int n_ = 0;
   double l_ = 0.0, ba_ = 0.0, area_ = 0.0, seabed_z_ = 0.0;
+  Vec3 bed_n_{0.0, 0.0, 1.0};
   double drag_scale_ = 1.0;
   bool touched_ = false;
   std::vector<Vec3> r_, v_, force_, bed_, accel_;

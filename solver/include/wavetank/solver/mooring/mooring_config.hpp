@@ -31,7 +31,10 @@ struct MooringEnvironment {
   double cd_scale_ic = 5.0;  ///< dynamic relaxation: drag coefficients multiplied by this [-]
   double thresh_ic = 0.001;  ///< dynamic relaxation: relative fairlead tension change [-]
   double tmax_ic = 0.0;      ///< dynamic relaxation: maximum relaxation time [s] (0: none)
-  double seabed_z() const { return free_surface - water_depth; }  ///< [m]
+  /// A sloped seabed, the plane z = seabed_z() + dzdx x + dzdy y (water_depth is then the
+  /// depth at x = y = 0); contact acts along its normal [-] (0, 0: flat).
+  double seabed_dzdx = 0.0, seabed_dzdy = 0.0;
+  double seabed_z() const { return free_surface - water_depth; }  ///< at x = y = 0 [m]
 };
 
 /// Mechanical and hydrodynamic properties of one line (MoorDynPlus <line>, MoorDyn line type).

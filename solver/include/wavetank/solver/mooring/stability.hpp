@@ -37,9 +37,11 @@ struct LineStability {
 };
 
 /// Whether a line of unstretched length L between its anchor and fairlead can reach within
-/// 0.1 L of the seabed: the lowest point of the ellipsoid with foci at the ends and major axis
-/// L (the region an inextensible line can occupy), with the 0.1 L margin for body motion.
-bool line_may_touch_seabed(const LineConfig& line, double seabed_z);
+/// 0.1 L of the seabed: the point of the ellipsoid with foci at the ends and major axis L (the
+/// region an inextensible line can occupy) lowest along the bed's normal, with the 0.1 L
+/// margin for body motion. The bed is the plane z = seabed_z + dzdx x + dzdy y [m].
+bool line_may_touch_seabed(const LineConfig& line, double seabed_z, double dzdx = 0.0,
+                           double dzdy = 0.0);
 
 /// The limits of one line (BA already resolved to N s; seabed_z [m]).
 LineStability line_stability(const LineConfig& line, const MooringEnvironment& env, double ba,

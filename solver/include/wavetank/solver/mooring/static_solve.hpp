@@ -2,7 +2,7 @@
 // at which tension, wet weight and seabed contact balance (no drag, damping or friction at
 // rest). The equilibrium minimises the potential energy
 //     E(r) = sum_segments EA/(2l) max(l_s - l, 0)^2 + sum_nodes W_i z_i
-//            + sum_nodes kBot d len_i max(z_bed - z_i, 0)^2 / 2,
+//            + sum_nodes kBot d len_i max(delta_i, 0)^2 / 2,
 // which is convex in the node positions (a non-decreasing convex function of the convex l_s,
 // plus linear and convex quadratic terms), so Newton's method on grad E = 0 with an energy
 // line search (Armijo) and Levenberg-Marquardt regularisation for slack segments reaches it
@@ -10,7 +10,8 @@
 // The Hessian of a taut segment (Irvine 1981, "Cable Structures", sec. 4, the tangent stiffness
 // of a cable element) is
 //     K = EA/l [ u u^T + (1 - l/l_s) (I - u u^T) ],   u = (r_b - r_a)/l_s,
-// and that of a node below the bed kBot d len e_z e_z^T. Partly wetted segments make W_i
+// and that of a node below the bed kBot d len n n^T (delta_i its depth below the bed plane
+// along the plane's normal n, e_z on a flat bed). Partly wetted segments make W_i
 // depend on z; their derivative is left out of the Hessian (a quasi-Newton step).
 #pragma once
 
