@@ -84,7 +84,9 @@ class MooringSystem {
  public:
   /// Builds the lines, computes the stability limit and fixes dtM: with env.dt_m_auto,
   /// dtM = min(dt_m, auto_safety * limit); otherwise a dt_m above the limit is an error
-  /// naming dtM and the limit. Every line's fairlead body must be in config.bodies.
+  /// naming dtM and the limit (the lines' and the free points', stability.hpp). Every body a
+  /// line end is on (fairlead, or anchor end of a line between two bodies) must be in
+  /// config.bodies.
   explicit MooringSystem(const MooringConfig& config, MooringOptions options = {});
 
   const MooringConfig& config() const { return config_; }
