@@ -311,6 +311,18 @@ void MooringSystem::substeps_with_points(double t, long n, double h,
       Vec3 f{0.0, 0.0, env.gravity * (env.rho_w * pc.volume - pc.mass)};
       const double sp = norm(pv_[p]);
       f -= (0.5 * env.rho_w * pc.cda * sp) * pv_[p];
+      // The quadratic drag linearised, dF/dv = -rho_w CdA |v| along v: the explicit update
+      // of v overshoots and grows once h rho_w CdA |v| / m > 2 (m the point's mass with its
+      // end nodes', as in its stability limit). Refused before it blows up.
+      const double m_p = stability_.points[p].mass;
+      if (options_.check_stability && h * env.rho_w * pc.cda * sp > 2.0 * m_p)
+        throw std::runtime_error(fmt::format(
+            "mooring: connection point {} moves at {:.3g} m/s at t = {:g} s, where its drag "
+            "makes the explicit step unstable: h rho_w CdA |v| / m = {:.3g} > 2 (CdA = {:g} "
+            "m^2, m = {:g} kg with its end nodes'); reduce dtM below {:.3g} s or give the "
+            "point more mass",
+            pc.name, sp, t + static_cast<double>(k) * h, h * env.rho_w * pc.cda * sp / m_p, pc.cda,
+            m_p, 2.0 * m_p / (env.rho_w * pc.cda * sp)));
       Mat3 m{};
       for (int a = 0; a < 3; ++a) m[a][a] = pc.mass + env.rho_w * pc.volume * pc.ca;
       for (std::size_t i = 0; i < lines_.size(); ++i) {

@@ -223,4 +223,49 @@ TEST(MooringStability, PointOnMultiSegmentLinesDoesNotLowerTheLinesLimit) {
   }
 }
 
+TEST(MooringStability, PointDragAboveTheExplicitLimitIsRefusedBeforeItBlowsUp) {
+  // A 10 g point with a 1 m^2 drag area thrown at 10 m/s: h rho_w CdA |v| / m is far above 2
+  // at dtM = 0.5 ms (below the point's stiffness limit, 0.93 ms), so the explicit update of
+  // its velocity overshoots each step and grows.
+  mr::MooringConfig cfg = light_point(0.0);
+  cfg.points[0].mass = 0.01;
+  cfg.points[0].cda = 1.0;
+  cfg.lines[0].props.length = cfg.lines[1].props.length = 1.5;  // slack: drag alone
+  cfg.env.dt_m_auto = false;
+  cfg.env.dt_m = 5e-4;
+  auto thrown = [&](mr::MooringSystem& sys) {
+    std::vector<double> st = sys.state();
+    st[st.size() - 2] = 10.0;  // v_y
+    sys.set_state(st);
+  };
+  {
+    mr::MooringSystem sys(cfg, {false});  // the check off: it blows up
+    thrown(sys);
+    double v = 10.0;
+    for (int k = 0; k < 5 && std::isfinite(v) && v < 1e6; ++k) {
+      sys.step(k * 5e-4, 5e-4, rest_pose(cfg));
+      v = std::abs(sys.point_velocity(0)[1]);
+    }
+    EXPECT_TRUE(!std::isfinite(v) || v > 1e6) << v;
+  }
+  mr::MooringSystem sys(cfg);
+  thrown(sys);
+  try {
+    sys.step(0.0, 5e-4, rest_pose(cfg));
+    ADD_FAILURE() << "the unstable drag step was taken";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("connection point buoy"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("reduce dtM"), std::string::npos) << msg;
+  }
+  // At dtM = 1 us (h rho_w CdA |v| / m = 0.35) the drag slows the point down, no overshoot.
+  cfg.env.dt_m = 1e-6;
+  mr::MooringSystem slow(cfg);
+  thrown(slow);
+  slow.step(0.0, 1e-4, rest_pose(cfg));
+  const double v1 = slow.point_velocity(0)[1];
+  EXPECT_GT(v1, 0.0);
+  EXPECT_LT(v1, 10.0);
+}
+
 }  // namespace
