@@ -50,7 +50,9 @@ struct EndTensions {
 
 struct StabilityReport {
   std::vector<LineStability> lines;
-  double limit = 0.0;  ///< smallest line limit [s]
+  /// Per connection point (config().points): a free point's limit; a fixed point's is +inf.
+  std::vector<PointStability> points;
+  double limit = 0.0;  ///< smallest limit of the lines and the free points [s]
   double dt_m = 0.0;   ///< the dtM in use (after auto) [s]
   bool dt_m_auto = false;
 };
@@ -82,7 +84,9 @@ class MooringSystem {
  public:
   /// Builds the lines, computes the stability limit and fixes dtM: with env.dt_m_auto,
   /// dtM = min(dt_m, auto_safety * limit); otherwise a dt_m above the limit is an error
-  /// naming dtM and the limit. Every line's fairlead body must be in config.bodies.
+  /// naming dtM and the limit (the lines' and the free points', stability.hpp). Every body a
+  /// line end is on (fairlead, or anchor end of a line between two bodies) must be in
+  /// config.bodies.
   explicit MooringSystem(const MooringConfig& config, MooringOptions options = {});
 
   const MooringConfig& config() const { return config_; }
@@ -137,6 +141,10 @@ class MooringSystem {
   std::vector<Line> lines_;
   std::vector<Vec3> fair_local_;  ///< fairlead in the body frame, relative to the centre
   std::vector<std::size_t> line_body_;
+  /// A line between two bodies: its anchor end's body (kNoBody: none) and that end in the body
+  /// frame, relative to the centre [m].
+  std::vector<std::size_t> anchor_body_;
+  std::vector<Vec3> anchor_local_;
   std::vector<char> broken_;
   std::vector<EndTensions> tensions_;
   StabilityReport stability_;
@@ -150,6 +158,9 @@ class MooringSystem {
 
   Vec3 fairlead_point(std::size_t line, const BodyPose& pose) const;
   Vec3 fairlead_velocity(std::size_t line, const BodyPose& pose) const;
+  /// Moves the anchor end of a line between two bodies to where its body takes it `tau` [s]
+  /// after the poses' time (its velocity from the pose); no-op for other lines.
+  void move_body_anchor(std::size_t line, const std::vector<BodyPose>& poses, double tau);
   void record(std::size_t line, double t);
   void substeps(double t, double dt, const std::vector<BodyPose>& poses, bool track);
   void substeps_with_points(double t, long n, double h, const std::vector<BodyPose>& poses,
