@@ -1,8 +1,12 @@
 // The seed's 2D numerical flume under wave C (H = 2.67 cm, T = 0.9 s, d = 0.13 m, Madsen
-// second-order piston) at dp = 0.01: at the gauge 1.035 m from the paddle the mean
-// zero-up-crossing wave height is within 8 % of 2.67 cm and the mean period within 1 % of
-// 0.9 s (REFERENCE.md, Table 6.2), and no fluid is lost before the beach. The case is the
-// seed's geometry built in code (make_flume_case); data/flume2d holds the same flume as XML.
+// second-order piston) at dp = 0.01: at the gauge 1.035 m from the paddle the wave height is
+// within 8 % of 2.67 cm and the mean zero-up-crossing period within 1 % of 0.9 s
+// (REFERENCE.md, Table 6.2), and no fluid is lost before the beach. The height is twice the
+// first harmonic's amplitude, fitted by least squares at 1/T over the window (Emery & Thomson
+// 2001, sec. 5.5; the crest-to-trough height of a Stokes second-order wave): the mean of each
+// wave's highest and lowest sample picks up the gauge's sample-to-sample jitter at this dp,
+// 1.4 particles per wave amplitude (a last-bit change of the stroke once moved it 13 %). The case
+// is the seed's geometry built in code (make_flume_case); data/flume2d holds the same flume as XML.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +17,7 @@
 #include <numeric>
 #include <vector>
 
+#include "wavetank/analysis/waves.hpp"
 #include "wavetank/solver/case_builder.hpp"
 #include "wavetank/solver/gauges.hpp"
 #include "wavetank/solver/simulation.hpp"
@@ -58,20 +63,20 @@ void wave_c(BoundaryMethod boundary, SlipMode slip = SlipMode::vel0, bool no_pen
     }
   }
   ASSERT_GE(up.size(), 5u);
-  double hsum = 0.0;
-  for (std::size_t w = 0; w + 1 < at.size(); ++w) {
-    double hi = -1e9, lo = 1e9;
-    for (std::size_t i = at[w]; i < at[w + 1]; ++i) {
-      hi = std::max(hi, eta[i]);
-      lo = std::min(lo, eta[i]);
-    }
-    hsum += hi - lo;
-  }
-  const double h_mean = hsum / double(at.size() - 1);
   const double period = (up.back() - up.front()) / double(up.size() - 1);
-  std::printf("flume2d wave C dp 0.01: mean H = %.5f m over %zu waves, mean T = %.5f s\n", h_mean,
-              at.size() - 1, period);
-  EXPECT_NEAR(h_mean, 0.0267, 0.08 * 0.0267);
+  // Over whole waves, from the first up-crossing to the last.
+  wavetank::analysis::Signal whole;
+  for (std::size_t i = at.front(); i < at.back(); ++i) {
+    whole.t.push_back(t[i]);
+    whole.x.push_back(eta[i]);
+  }
+  const auto fit = wavetank::analysis::harmonic_fit(whole, 1.0 / 0.9, 3);
+  const double h1 = 2.0 * fit.harmonics.at(0).amplitude;
+  std::printf(
+      "flume2d wave C dp 0.01: H = 2 a1 = %.5f m (a2 = %.5f m) over %zu waves, mean T = "
+      "%.5f s\n",
+      h1, fit.harmonics.at(1).amplitude, at.size() - 1, period);
+  EXPECT_NEAR(h1, 0.0267, 0.08 * 0.0267);
   EXPECT_NEAR(period, 0.9, 0.01 * 0.9);
   // No fluid is lost between the paddle and the beach's toe (x = 1.2 m): the wave the gauge
   // sees travels there. On the beach, the run-up's thin tongue may reach the density floor
