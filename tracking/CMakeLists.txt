@@ -12,10 +12,13 @@ if(WAVETANK_HAVE_TRACKING)
     src/calibration.cpp
     src/calibration_io.cpp
     src/lens.cpp
+    src/consistency.cpp
+    src/gap_fill.cpp
     src/tracker.cpp
     src/trajectory_io.cpp
     src/figure.cpp
-    src/synth.cpp)
+    src/synth.cpp
+    src/synth_occluders.cpp)
   target_include_directories(wavetank_tracking SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(wavetank_tracking PUBLIC ${OpenCV_LIBS}
                         PRIVATE tomlplusplus::tomlplusplus)

@@ -101,6 +101,7 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
     }
     const int n = std::min(ns, static_cast<int>((s1 - s0) / h) + 1);
     if (n < 5) continue;
+    ++res.rays_above;
     // Profile averaged over three parallel lines 1 px apart (tangential), against noise.
     for (int i = 0; i < n; ++i) {
       const double s = s0 + i * h;

@@ -9,6 +9,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "synth_occluders.hpp"
 #include "wavetank/tracking/video.hpp"
 
 namespace wavetank::tracking {
@@ -35,6 +36,11 @@ void validate(const SynthOptions& o) {
   check(o.submergence >= 0.0 && o.submergence <= 1.0, "submergence: expected 0..1 (of D)");
   check(o.paddle == "left" || o.paddle == "right",
         "paddle: expected left or right, got '" + o.paddle + "'");
+  for (const auto* iv : {&o.occlusions, &o.out_of_view, &o.hands, &o.splashes})
+    for (const auto& [t0, t1] : *iv)
+      check(t1 > t0,
+            "interval " + std::to_string(t0) + "," + std::to_string(t1) + ": expected t0 < t1 [s]");
+  check(o.occluder_blur >= 0.0, "occluder blur: expected a sigma >= 0 [px]");
 }
 
 double rest_x(const SynthOptions& o) { return o.x0 > 0.0 ? o.x0 : 0.5 * o.width; }
@@ -89,6 +95,7 @@ std::vector<SynthTruth> synth_truth(const SynthOptions& o) {
     s.marker_x_px = s.x_px + moff * s.radius_px * std::cos(ang);
     s.marker_z_px = s.z_px - moff * s.radius_px * std::sin(ang);
     s.visible = !in_any(s.t, o.occlusions) && !in_any(s.t, o.out_of_view);
+    s.visible_fraction = detail::visible_fraction(o, s);
   }
   return out;
 }
@@ -190,6 +197,7 @@ cv::Mat synth_frame(const SynthOptions& o, const SynthTruth& s, const cv::Mat& b
                     cv::Scalar(45, 40, 40), cv::FILLED);
     }
   }
+  detail::draw_occluders(o, s.t, img);
   if (o.blur > 0.0) cv::GaussianBlur(img, img, cv::Size(0, 0), o.blur);
   cv::Mat out;
   if (o.noise > 0.0) {
@@ -225,12 +233,12 @@ void write_synthetic_video(const SynthOptions& o, const std::filesystem::path& v
   if (!out) throw std::runtime_error("cannot open '" + truth_csv.string() + "' for writing");
   out.precision(10);
   out << "frame,t [s],x_px [px],z_px [px],radius_px [px],surge [m],heave [m],pitch [rad],"
-         "marker_x_px [px],marker_z_px [px],visible\n";
+         "marker_x_px [px],marker_z_px [px],visible,visible_fraction [-]\n";
   for (int i = 0; i < n; ++i) {
     const auto& s = truth[static_cast<std::size_t>(i)];
     out << i << ',' << s.t << ',' << s.x_px << ',' << s.z_px << ',' << s.radius_px << ',' << s.surge
         << ',' << s.heave << ',' << s.pitch << ',' << s.marker_x_px << ',' << s.marker_z_px << ','
-        << (s.visible ? 1 : 0) << '\n';
+        << (s.visible ? 1 : 0) << ',' << s.visible_fraction << '\n';
   }
   if (!out) throw std::runtime_error("error writing '" + truth_csv.string() + "'");
 }

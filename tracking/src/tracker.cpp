@@ -45,11 +45,12 @@ cv::Rect around(cv::Point2d c, double half_w, double half_h) {
 }
 
 /// The key template's box for a buoy of centre c and radius r [px]: its upper part, from
-/// 0.95 r to 0.15 r above the centre and 0.7 r either side, so that neither the background
-/// nor the waterline (which do not move with the buoy) dominate the correlation.
+/// 0.95 r to 0.3 r above the centre and 0.7 r either side, so that neither the background
+/// nor the waterline (which do not move with the buoy, and rise to 0.15 r above the centre
+/// of a buoy floating half-submerged in a wave) dominate the correlation.
 cv::Rect upper_key_box(cv::Point2d c, double r) {
   return cv::Rect(static_cast<int>(c.x - 0.7 * r), static_cast<int>(c.y - 0.95 * r),
-                  static_cast<int>(1.4 * r), static_cast<int>(0.8 * r));
+                  static_cast<int>(1.4 * r), static_cast<int>(0.65 * r));
 }
 
 /// Per-frame detection in pixels, before any conversion to metres.
@@ -58,17 +59,23 @@ struct Detection {
   cv::Point2d c;
   double r = kNaN;
   double quality = 0.0, residual = kNaN, sigma = kNaN;
+  double coverage = -1.0;  ///< outline: inlier rays / rays above the water [-]
   std::string method;
   std::optional<cv::Point2d> marker;
+  bool trusted = false;  ///< passed the consistency checks (consistency.hpp)
+  double u_px = kNaN;    ///< standard uncertainty of one coordinate [px]
+  std::string why;       ///< the failed check when found but not trusted
 };
 
 /// The detectors and the state that carries from frame to frame.
 class FrameTracker {
  public:
-  FrameTracker(const TrackOptions& o, cv::Size size) : o_(o), size_(size) {}
+  FrameTracker(const TrackOptions& o, cv::Size size)
+      : o_(o), size_(size), judge_(o.consistency), model_(o.consistency.model_frames) {}
 
   Detection step(const cv::Mat& bgr, const cv::Mat& grey, long frame);
   bool locked() const { return locked_; }
+  const ConsistencyJudge& judge() const { return judge_; }
 
  private:
   Detection outline(const cv::Mat& grey, long frame);
@@ -77,6 +84,7 @@ class FrameTracker {
   cv::Rect search_window(double half) const;
   bool plausible_jump(cv::Point2d c) const;
   void accept(const Detection& d);
+  void check(Detection& d, const cv::Mat& grey, long frame, bool fallback);
 
   const TrackOptions& o_;
   cv::Size size_;
@@ -89,6 +97,8 @@ class FrameTracker {
   std::unique_ptr<TemplateMatcher> key_;
   std::optional<HsvRange> colour_;
   std::optional<cv::Point2d> marker_last_;
+  ConsistencyJudge judge_;
+  MotionModel model_;
 };
 
 cv::Rect FrameTracker::search_window(double half) const {
@@ -105,6 +115,41 @@ bool FrameTracker::plausible_jump(cv::Point2d c) const {
   const double lim =
       std::max(10.0, 3.0 * cv::norm(vel_) + (std::isfinite(r_ref_) ? 0.3 * r_ref_ : 20.0));
   return cv::norm(c - (last_ + vel_)) < lim;
+}
+
+void FrameTracker::check(Detection& d, const cv::Mat& grey, long frame, bool fallback) {
+  FrameEvidence e;
+  e.method = d.method;
+  e.fallback = fallback;
+  if (d.method == "template") {
+    // The template's systematic offset from the outline, learnt on this clip.
+    d.c += judge_.template_bias();
+    e.score = d.quality;
+  } else if (key_ && o_.method != Method::template_match) {
+    // The independent template estimate, searched a few pixels around this frame's centre.
+    const cv::Point2d tl = d.c - key_->offset();
+    const cv::Rect win(static_cast<int>(tl.x) - 6, static_cast<int>(tl.y) - 6,
+                       key_->size().width + 13, key_->size().height + 13);
+    const auto t = key_->match(grey, win, 0.0);
+    if (t.ok) {
+      e.templ = t.centre;
+      e.score = t.score;
+    }
+  }
+  e.centre = d.c;
+  e.fit_sigma = std::isfinite(d.sigma) ? d.sigma : 0.0;
+  e.coverage = d.coverage;
+  e.residual = d.method == "outline" && std::isfinite(d.residual) ? d.residual : -1.0;
+  e.predict = model_.predict(frame);
+  e.prediction_age = model_.age(frame);
+  const FrameVerdict v = judge_.judge(e);
+  d.trusted = v.ok;
+  d.u_px = v.uncertainty_px;
+  d.why = v.why;
+  if (v.healthy) judge_.learn(e);
+  // The motion model follows the frames it can trust: ok ones, and healthy ones that the
+  // template confirms (so that a manoeuvre the model did not foresee does not lock it out).
+  if (v.ok || (v.healthy && v.template_agrees)) model_.add(frame, d.c);
 }
 
 void FrameTracker::accept(const Detection& d) {
@@ -160,6 +205,7 @@ Detection FrameTracker::outline(const cv::Mat& grey, long /*frame*/) {
   d.residual = res->fit.rms;
   d.sigma = std::max(res->fit.sigma_cx, res->fit.sigma_cy);
   d.quality = res->inlier_fraction;
+  d.coverage = res->rays_above > 0 ? static_cast<double>(res->fit.used) / res->rays_above : 0.0;
   r_hist_.push_back(c.r);
   if (r_hist_.size() <= 15) r_ref_ = median(r_hist_);
   (void)contrast_ref_;
@@ -245,18 +291,21 @@ Detection FrameTracker::step(const cv::Mat& bgr, const cv::Mat& grey, long frame
       break;
     case Method::automatic: {
       d = outline(grey, frame);
-      if (d.ok && !key_ && std::isfinite(r_ref_)) {
-        // Key: the buoy's upper part (above the waterline, which does not move with it).
-        const cv::Rect b = upper_key_box(d.c, r_ref_);
-        if ((b & cv::Rect(0, 0, size_.width, size_.height)) == b)
-          key_ = std::make_unique<TemplateMatcher>(grey, b, d.c);
-      }
       if (!d.ok && (o_.colour || o_.colour_region)) d = colour(bgr, frame);
       if (!d.ok && key_) d = templ(grey, frame);
       break;
     }
   }
+  // The key template (the outline and auto methods): taken from the first outline, it is the
+  // independent estimate every later outline is checked against, and auto's fallback.
+  if (d.ok && d.method == "outline" && !key_ && std::isfinite(r_ref_)) {
+    // Key: the buoy's upper part (above the waterline, which does not move with it).
+    const cv::Rect b = upper_key_box(d.c, r_ref_);
+    if ((b & cv::Rect(0, 0, size_.width, size_.height)) == b)
+      key_ = std::make_unique<TemplateMatcher>(grey, b, d.c);
+  }
   if (d.ok) {
+    check(d, grey, frame, o_.method == Method::automatic && d.method != "outline");
     accept(d);
     if (o_.pitch && std::isfinite(d.r)) {
       if (!colour_) colour_ = o_.colour ? *o_.colour : pick_colour(bgr, *o_.colour_region);
@@ -347,6 +396,20 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
                                 num(o.rest_window->second) + ": expected t0 < t1 [s]");
   if (o.paddle != "left" && o.paddle != "right")
     throw std::invalid_argument("TrackOptions::paddle '" + o.paddle + "': expected left or right");
+  if (o.fill != Fill::none && !(o.fill_max_gap > 0.0))
+    throw std::invalid_argument("TrackOptions::fill_max_gap " + num(o.fill_max_gap) +
+                                ": expected a duration > 0 [s]");
+  if (!(o.consistency.k > 0.0))
+    throw std::invalid_argument("TrackOptions::consistency.k " + num(o.consistency.k) +
+                                ": expected a factor > 0 [-]");
+  if (!(o.consistency.max_uncertainty_px > 0.0))
+    throw std::invalid_argument("TrackOptions::consistency.max_uncertainty_px " +
+                                num(o.consistency.max_uncertainty_px) +
+                                ": expected a length > 0 [px]");
+  if (o.consistency.model_frames < 5)
+    throw std::invalid_argument("TrackOptions::consistency.model_frames " +
+                                std::to_string(o.consistency.model_frames) +
+                                ": expected at least 5 frames for the cubic");
   if (o.method == Method::template_match && !o.roi)
     throw std::invalid_argument(
         "TrackOptions::method template needs the key template's box: TrackOptions::roi");
@@ -389,7 +452,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
         trail.push_back(d.c);
         if (trail.size() > 90) trail.pop_front();
       }
-      draw_overlay(bgr, d, trail, stamp * 1e-3, d.ok ? "ok" : "lost");
+      draw_overlay(bgr, d, trail, stamp * 1e-3, !d.ok ? "lost" : d.trusted ? "ok" : "suspect");
       overlay.write(bgr);
     }
     dets.push_back(std::move(d));
@@ -401,10 +464,13 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
   res.warnings = res.time.warnings;
   res.frames = frame;
 
-  // Samples in pixels with status.
+  // Samples in pixels with status: a found frame is ok only when the checks passed; the first
+  // trusted frame after a loss (suspect frames in between or not) is `reacquired`.
   res.samples.resize(dets.size());
-  bool prev_ok = true;
-  bool any_ok = false;
+  bool after_loss = false;
+  bool any_found = false;
+  std::string first_why;
+  double first_why_t = 0.0;
   for (std::size_t i = 0; i < dets.size(); ++i) {
     const Detection& d = dets[i];
     Sample& s = res.samples[i];
@@ -417,16 +483,30 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
       s.z_px = d.c.y;
       s.radius_px = d.r;
       s.residual = d.residual;
-      s.status = (!prev_ok && any_ok) ? "reacquired" : "ok";
+      if (d.trusted) {
+        s.status = after_loss ? "reacquired" : "ok";
+        after_loss = false;
+      } else {
+        s.status = "suspect";
+        s.why = d.why;
+        ++res.suspect;
+        if (first_why.empty()) {
+          first_why = d.why;
+          first_why_t = s.t;
+        }
+      }
       ++res.tracked;
-      any_ok = true;
+      any_found = true;
     } else {
       s.x_px = s.z_px = s.radius_px = s.residual = kNaN;
       s.status = "lost";
       ++res.lost;
+      if (any_found) after_loss = true;
     }
-    prev_ok = d.ok;
   }
+  res.sigma_outline_px = ft.judge().sigma_outline();
+  res.sigma_template_px = ft.judge().sigma_template();
+  res.sigma_model_px = ft.judge().sigma_prediction();
   if (res.tracked == 0) {
     throw std::runtime_error("video '" + video.string() + "': the buoy was found in no frame (" +
                              method_name(o.method) + " method" +
@@ -484,7 +564,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
     const Detection& d = dets[i];
     s.x = s.z = s.uncertainty = kNaN;
     if (!d.ok || res.scale_source == "none") {
-      s.uncertainty = d.ok ? d.sigma : kNaN;
+      s.uncertainty = d.ok ? d.u_px : kNaN;
       continue;
     }
     const cv::Point2d u = map ? map->undistort(d.c) : d.c;
@@ -499,7 +579,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
       s.x = scale * u.x;
       s.z = scale * (size.height - 1 - u.y);
     }
-    s.uncertainty = d.sigma * scale;
+    s.uncertainty = d.u_px * scale;
   }
   if (res.diameter_scale && have_ref) {
     // Both scales: report how well they agree near the rest position.
@@ -523,7 +603,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
       double sx = 0, sz = 0;
       int n = 0;
       for (const auto& s : res.samples)
-        if (in_rest(s.t) && s.status != "lost") {
+        if (in_rest(s.t) && (s.status == "ok" || s.status == "reacquired")) {
           sx += s.x;
           sz += s.z;
           ++n;
@@ -535,7 +615,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
       res.rest = {sx / n, sz / n};
     } else {
       for (const auto& s : res.samples)
-        if (s.status != "lost") {
+        if (s.status == "ok" || s.status == "reacquired") {
           res.rest = {s.x, s.z};
           break;
         }
@@ -593,6 +673,13 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
                            " frames lost (status 'lost' in the CSV), " +
                            std::to_string(res.reacquisitions) + " re-acquisition(s)");
   }
+  if (res.suspect > 0) {
+    res.warnings.push_back(std::to_string(res.suspect) + " of " + std::to_string(res.frames) +
+                           " frames suspect (status 'suspect' in the CSV: found, but a check "
+                           "failed; the first at t = " +
+                           num(first_why_t) + " s: " + first_why + ")");
+  }
+  res.filled = fill_gaps(res.samples, o.fill, o.fill_max_gap);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;
 }

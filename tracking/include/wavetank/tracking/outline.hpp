@@ -38,6 +38,7 @@ struct OutlineResult {
   bool ok = false;
   CircleFit fit;                          ///< the circle and its standard errors
   int edge_points = 0;                    ///< edge points found above the waterline [-]
+  int rays_above = 0;                     ///< rays searched above the waterline [-]
   double inlier_fraction = 0.0;           ///< RANSAC inliers / edge points [-]
   std::optional<double> waterline_left;   ///< waterline row left of the buoy [px]
   std::optional<double> waterline_right;  ///< waterline row right of the buoy [px]

@@ -47,21 +47,29 @@ struct SynthOptions {
   double noise = 3.0;                                  ///< sensor noise sigma [grey levels]
   std::vector<std::pair<double, double>> occlusions;   ///< [t0, t1] [s]: a bar hides the buoy
   std::vector<std::pair<double, double>> out_of_view;  ///< [t0, t1] [s]: buoy not in the frame
-  std::uint64_t seed = 1;                              ///< noise and background texture seed
+  /// [t0, t1] [s]: a hand (arm from the top, palm, fingers) sweeps across the buoy, from 3 R
+  /// left of its rest position to 3 R right of it, in front of the glass (out of focus).
+  std::vector<std::pair<double, double>> hands;
+  /// [t0, t1] [s]: a splash: 40 droplets thrown from the waterline within +-1.2 R of the rest
+  /// column, 0.6..1.6 R high, ballistic.
+  std::vector<std::pair<double, double>> splashes;
+  double occluder_blur = 2.0;  ///< defocus of the hand, Gaussian sigma [px]
+  std::uint64_t seed = 1;      ///< noise and background texture seed
 };
 
 /// The true state of the buoy in one frame.
 struct SynthTruth {
-  double t = 0.0;            ///< [s]
-  double x_px = 0.0;         ///< centre column [px]
-  double z_px = 0.0;         ///< centre row [px] (downwards)
-  double radius_px = 0.0;    ///< [px]
-  double surge = 0.0;        ///< from rest, positive away from the paddle [m]
-  double heave = 0.0;        ///< from rest, positive up [m]
-  double pitch = 0.0;        ///< counter-clockwise in the image [rad]
-  double marker_x_px = 0.0;  ///< marker centre column [px]
-  double marker_z_px = 0.0;  ///< marker centre row [px]
-  bool visible = true;       ///< false while occluded or out of view
+  double t = 0.0;                 ///< [s]
+  double x_px = 0.0;              ///< centre column [px]
+  double z_px = 0.0;              ///< centre row [px] (downwards)
+  double radius_px = 0.0;         ///< [px]
+  double surge = 0.0;             ///< from rest, positive away from the paddle [m]
+  double heave = 0.0;             ///< from rest, positive up [m]
+  double pitch = 0.0;             ///< counter-clockwise in the image [rad]
+  double marker_x_px = 0.0;       ///< marker centre column [px]
+  double marker_z_px = 0.0;       ///< marker centre row [px]
+  bool visible = true;            ///< false while fully hidden (bar) or out of view
+  double visible_fraction = 1.0;  ///< share of the disc not behind an occluder [-]
 };
 
 /// The true trajectory of the clip described by `o` (no rendering).

@@ -15,6 +15,8 @@
 
 #include "wavetank/tracking/calibration.hpp"
 #include "wavetank/tracking/colour.hpp"
+#include "wavetank/tracking/consistency.hpp"
+#include "wavetank/tracking/gap_fill.hpp"
 #include "wavetank/tracking/outline.hpp"
 #include "wavetank/tracking/timebase.hpp"
 #include "wavetank/tracking/video.hpp"
@@ -46,13 +48,22 @@ struct TrackOptions {
   /// right; "right": to its left).
   std::string paddle = "left";
   OutlineParams outline;
+  /// The per-frame checks that decide between `ok` and `suspect` (consistency.hpp).
+  ConsistencyParams consistency;
+  /// Interpolation of the `lost` and `suspect` frames (marked `filled`); none by default.
+  Fill fill = Fill::none;
+  double fill_max_gap = 0.3;  ///< longest gap filled, between the trusted frames either side [s]
   double min_template_score = 0.6;  ///< NCC below this is no match [-]
   int max_lost_local = 10;          ///< lost frames searched near the last position [-]
   long max_frames = 0;              ///< stop after this many frames (0: all)
   std::filesystem::path overlay;    ///< overlay video (.mp4, H.264); empty: none
 };
 
-/// One frame of the trajectory. Lost frames have NaN positions and status "lost".
+/// One frame of the trajectory. Status: "ok" (every check passed: the independent estimates
+/// agree within their uncertainty and the fit is as healthy as the clip's typical frame),
+/// "reacquired" (the first trusted frame after a loss; as trustworthy as ok), "suspect" (the
+/// buoy was found but a check failed: the numbers are the detector's, not to be trusted),
+/// "lost" (not found; NaN positions) or "filled" (interpolated, TrackOptions::fill).
 struct Sample {
   long frame = 0;
   double t = 0.0;            ///< [s]
@@ -70,9 +81,10 @@ struct Sample {
                              ///< template: NCC peak)
   double residual = 0.0;     ///< outline fit RMS [px] (NaN for the other methods)
   double uncertainty = 0.0;  ///< standard uncertainty of a centre coordinate [m] (or [px]
-                             ///< without a scale)
-  std::string status;        ///< "ok", "reacquired" (first frame after a loss) or "lost"
-  std::string method;        ///< detector that produced the sample
+                             ///< without a scale), from the fit and the estimates' agreement
+  std::string status;        ///< "ok", "reacquired", "suspect", "lost" or "filled"
+  std::string method;        ///< detector that produced the sample ("fill-linear", ...)
+  std::string why;           ///< the failed check of a suspect frame ("" otherwise)
 };
 
 struct TrackResult {
@@ -85,7 +97,12 @@ struct TrackResult {
   double diameter_scale_spread = 0.0;    ///< relative MAD of the per-frame diameter scale [-]
   cv::Point2d rest;                      ///< rest position (x, z) [m]
   bool has_pitch = false;
+  /// tracked: frames with a position from a detector (ok, reacquired and suspect).
   long frames = 0, tracked = 0, lost = 0, reacquisitions = 0;
+  long suspect = 0, filled = 0;
+  /// Learnt standard uncertainties of one coordinate (three-cornered hat) [px]: outline,
+  /// template, motion model; NaN where not used.
+  double sigma_outline_px = 0.0, sigma_template_px = 0.0, sigma_model_px = 0.0;
   double seconds = 0.0;  ///< wall time of reading + tracking [s]
   std::vector<std::string> warnings;
 };

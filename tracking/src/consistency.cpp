@@ -1,0 +1,215 @@
+#include "wavetank/tracking/consistency.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+namespace wavetank::tracking {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Before a scatter is learnt (fewer than this many trusted frames), the defaults below hold.
+constexpr int kMinLearnt = 10;
+/// Defaults before learning [px]: an outline fit, a template on a plain sphere (about 0.3 px,
+/// docs/tracking.md), a one-frame extrapolation of wave motion at 30 fps.
+constexpr double kOutline0 = 0.10, kTemplate0 = 0.30, kPredict0 = 0.50;
+/// No learnt scatter is taken below these [px]: H.264 and the pixel grid limit any estimate,
+/// and a clip that starts still would otherwise teach a template and a motion model a scatter
+/// they do not keep once the buoy moves (the key's static corners, the extrapolation; the
+/// cubic's own error on a 30 fps wave record is about 0.3 px, MotionModel::predict).
+constexpr double kFloorOutline = 0.03, kFloorTemplate = 0.10, kFloorModel = 0.30;
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+std::string fmt2(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+}  // namespace
+
+void MotionModel::add(long frame, cv::Point2d c) {
+  // A quadratic across a gap longer than it can bridge would predict nonsense: start again.
+  if (!hist_.empty() && frame - hist_.back().first > 5) hist_.clear();
+  hist_.emplace_back(frame, c);
+  while (static_cast<int>(hist_.size()) > frames_) hist_.pop_front();
+}
+
+std::optional<cv::Point2d> MotionModel::predict(long frame) const {
+  if (hist_.size() < 5 || frame - hist_.back().first > 5) return std::nullopt;
+  // Least squares a + b s + c s^2 + d s^3 with s = frame - the newest frame (well conditioned).
+  // A cubic over six frames extrapolates a wave of 27 frames a period and 32 px amplitude to
+  // 0.3 px, with a noise gain of 3.6 (a quadratic: 1.6 px, its lag).
+  const long t0 = hist_.back().first;
+  cv::Matx44d A = cv::Matx44d::zeros();
+  cv::Vec4d bx(0, 0, 0, 0), bz(0, 0, 0, 0);
+  for (const auto& [f, c] : hist_) {
+    const double s = static_cast<double>(f - t0);
+    const double p[4] = {1.0, s, s * s, s * s * s};
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) A(i, j) += p[i] * p[j];
+      bx[i] += p[i] * c.x;
+      bz[i] += p[i] * c.y;
+    }
+  }
+  cv::Vec4d cx, cz;
+  if (!cv::solve(A, bx, cx, cv::DECOMP_LU) || !cv::solve(A, bz, cz, cv::DECOMP_LU))
+    return std::nullopt;
+  const double s = static_cast<double>(frame - t0);
+  auto at = [s](const cv::Vec4d& c) { return c[0] + s * (c[1] + s * (c[2] + s * c[3])); };
+  return cv::Point2d(at(cx), at(cz));
+}
+
+void RollingScatter::add(cv::Point2d d) {
+  v_.push_back(d);
+  while (static_cast<int>(v_.size()) > window_) v_.pop_front();
+}
+
+double RollingScatter::variance() const {
+  if (v_.empty()) return kNaN;
+  std::vector<double> x, z;
+  for (const auto& d : v_) {
+    x.push_back(d.x);
+    z.push_back(d.y);
+  }
+  auto mad2 = [](std::vector<double> a) {
+    const double m = median_of(a);
+    for (double& v : a) v = std::abs(v - m);
+    const double s = 1.4826 * median_of(a);
+    return s * s;
+  };
+  return 0.5 * (mad2(x) + mad2(z));
+}
+
+cv::Point2d RollingScatter::median() const {
+  if (v_.empty()) return {0.0, 0.0};
+  std::vector<double> x, z;
+  for (const auto& d : v_) {
+    x.push_back(d.x);
+    z.push_back(d.y);
+  }
+  return {median_of(x), median_of(z)};
+}
+
+void RollingMedian::add(double v) {
+  v_.push_back(v);
+  while (static_cast<int>(v_.size()) > window_) v_.pop_front();
+}
+
+double RollingMedian::value() const { return median_of({v_.begin(), v_.end()}); }
+
+ConsistencyJudge::ConsistencyJudge(const ConsistencyParams& p)
+    : p_(p),
+      ot_(p.window),
+      op_(p.window),
+      tp_(p.window),
+      coverage_(p.window),
+      residual_(p.window),
+      loss_(p.window) {}
+
+void ConsistencyJudge::split(double& so2, double& st2, double& sp2) const {
+  so2 = kOutline0 * kOutline0;
+  st2 = kTemplate0 * kTemplate0;
+  sp2 = kPredict0 * kPredict0;
+  const bool ot = ot_.count() >= kMinLearnt, op = op_.count() >= kMinLearnt,
+             tp = tp_.count() >= kMinLearnt;
+  const double fo = kFloorOutline * kFloorOutline, ft = kFloorTemplate * kFloorTemplate,
+               fp = kFloorModel * kFloorModel;
+  if (ot && op && tp) {
+    const double a = ot_.variance(), b = op_.variance(), c = tp_.variance();
+    so2 = std::max(fo, 0.5 * (a + b - c));
+    st2 = std::max(ft, 0.5 * (a + c - b));
+    sp2 = std::max(fp, 0.5 * (b + c - a));
+  } else if (op) {
+    // Two estimates only: the outline keeps its default, the model takes the rest.
+    sp2 = std::max(fp, op_.variance() - so2);
+  }
+}
+
+cv::Point2d ConsistencyJudge::template_bias() const {
+  return ot_.count() >= kMinLearnt ? ot_.median() : cv::Point2d(0.0, 0.0);
+}
+
+double ConsistencyJudge::sigma_outline() const {
+  double a, b, c;
+  split(a, b, c);
+  return std::sqrt(a);
+}
+double ConsistencyJudge::sigma_template() const {
+  double a, b, c;
+  split(a, b, c);
+  return std::sqrt(b);
+}
+double ConsistencyJudge::sigma_prediction() const {
+  double a, b, c;
+  split(a, b, c);
+  return std::sqrt(c);
+}
+
+FrameVerdict ConsistencyJudge::judge(const FrameEvidence& e) const {
+  double so2, st2, sp2;
+  split(so2, st2, sp2);
+  FrameVerdict v;
+  const double own = e.method == "template" ? st2 : so2;
+  const double u = std::max(e.fit_sigma, std::sqrt(own));
+  v.uncertainty_px = u;
+  double worst = 0.0;  // the largest disagreement [px]
+  auto fail = [&](const std::string& why) {
+    if (v.why.empty()) v.why = why;
+  };
+  // Fit health against the clip's typical trusted frame.
+  if (e.coverage >= 0.0 && coverage_.count() >= 5 &&
+      e.coverage < coverage_.value() - p_.coverage_drop)
+    fail("outline coverage " + fmt2(e.coverage) + " below the typical " + fmt2(coverage_.value()));
+  if (e.residual >= 0.0 && residual_.count() >= 5 &&
+      e.residual > p_.residual_factor * residual_.value() + 0.15)
+    fail("outline residual " + fmt2(e.residual) + " px above the typical " +
+         fmt2(residual_.value()) + " px");
+  if (e.score >= 0.0 && loss_.count() >= 5 &&
+      1.0 - e.score > p_.score_loss_factor * loss_.value() + 0.01)
+    fail("template score " + fmt2(e.score) + " below the typical " + fmt2(1.0 - loss_.value()) +
+         " (something in front of the buoy?)");
+  v.healthy = v.why.empty();
+  // Agreement with the independent estimates.
+  if (e.templ && e.method != "template") {
+    const double d = cv::norm(e.centre - (*e.templ + template_bias()));
+    worst = std::max(worst, d);
+    v.template_agrees = d <= p_.k * std::sqrt(u * u + st2);
+    if (!v.template_agrees) fail("disagrees with the template by " + fmt2(d) + " px");
+  }
+  if (e.predict) {
+    const double age = static_cast<double>(std::max(1L, e.prediction_age));
+    const double d = cv::norm(e.centre - *e.predict);
+    worst = std::max(worst, d);
+    if (d > p_.k * std::sqrt(u * u + sp2 * age * age * age * age))
+      fail("disagrees with the motion model by " + fmt2(d) + " px");
+  } else if (e.fallback) {
+    fail("a fallback detector with no motion model to check it");
+  }
+  if (u > p_.max_uncertainty_px) fail("uncertainty " + fmt2(u) + " px");
+  v.ok = v.why.empty();
+  // A flagged frame is no better than its largest disagreement (one coordinate's share).
+  if (!v.ok) v.uncertainty_px = std::max(u, worst / std::sqrt(2.0));
+  return v;
+}
+
+void ConsistencyJudge::learn(const FrameEvidence& e) {
+  if (e.method != "template") {
+    if (e.templ) ot_.add(e.centre - *e.templ);
+    if (e.predict && e.prediction_age == 1) op_.add(e.centre - *e.predict);
+    if (e.templ && e.predict && e.prediction_age == 1)
+      tp_.add(*e.templ + template_bias() - *e.predict);
+  }
+  if (e.coverage >= 0.0) coverage_.add(e.coverage);
+  if (e.residual >= 0.0) residual_.add(e.residual);
+  if (e.score >= 0.0) loss_.add(1.0 - e.score);
+}
+
+}  // namespace wavetank::tracking
