@@ -23,7 +23,8 @@ struct SynthCli {
   tracking::SynthOptions o;
   std::string out;
   std::string size = "1280x720";
-  std::vector<std::string> occlude, hide;
+  std::vector<std::string> occlude, hide, hands, splashes;
+  std::string bitrate;             ///< e.g. "8M", "800k" or bits per second
   std::optional<double> diameter;  ///< [m]; absent: the library's (nanoCIEM buoy)
   std::optional<double> x0, z0;    ///< [px]; absent: the frame's middle
   bool json = false;
@@ -33,6 +34,23 @@ std::pair<double, double> interval(const std::string& text, const std::string& f
   const auto v = parse_numbers(text, 2, flag);
   if (!(v[1] > v[0])) throw UsageError(flag + ": expected t0 < t1 [s], got '" + text + "'");
   return {v[0], v[1]};
+}
+
+/// "8M", "800k", "8000000" -> bits per second.
+double parse_bitrate(const std::string& text) {
+  std::string num = text;
+  double mult = 1.0;
+  if (!num.empty() && (num.back() == 'M' || num.back() == 'm')) {
+    mult = 1e6;
+    num.pop_back();
+  } else if (!num.empty() && (num.back() == 'k' || num.back() == 'K')) {
+    mult = 1e3;
+    num.pop_back();
+  }
+  const auto v = parse_numbers(num, 1, "--bitrate");
+  if (!(v[0] > 0.0))
+    throw UsageError("--bitrate: expected a rate > 0 such as 8M or 800k, got '" + text + "'");
+  return v[0] * mult;
 }
 
 void run(SynthCli& c) {
@@ -61,6 +79,9 @@ void run(SynthCli& c) {
   }
   for (const auto& s : c.occlude) c.o.occlusions.push_back(interval(s, "--occlude"));
   for (const auto& s : c.hide) c.o.out_of_view.push_back(interval(s, "--hide"));
+  for (const auto& s : c.hands) c.o.hands.push_back(interval(s, "--hand"));
+  for (const auto& s : c.splashes) c.o.splashes.push_back(interval(s, "--splash"));
+  if (!c.bitrate.empty()) c.o.bitrate = parse_bitrate(c.bitrate);
   const auto truth = tracking::truth_path_for(c.out);
   int total = 0;
   try {
@@ -73,20 +94,29 @@ void run(SynthCli& c) {
   }
   fmt::print(stderr, "\n");
   if (c.json) {
-    print_json({{"video", c.out},
-                {"truth", truth.string()},
-                {"frames", total},
-                {"width", c.o.width},
-                {"height", c.o.height},
-                {"fps", c.o.fps},
-                {"scale_px_per_m", c.o.scale},
-                {"radius_px", c.o.scale * c.o.radius}},
-               {{"frames", "1"},
-                {"width", "px"},
-                {"height", "px"},
-                {"fps", "1/s"},
-                {"scale_px_per_m", "px/m"},
-                {"radius_px", "px"}});
+    print_json(
+        {{"video", c.out},
+         {"truth", truth.string()},
+         {"frames", total},
+         {"width", c.o.width},
+         {"height", c.o.height},
+         {"fps", c.o.fps},
+         {"scale_px_per_m", c.o.scale},
+         {"radius_px", c.o.scale * c.o.radius},
+         {"bitrate", c.o.bitrate > 0 ? nlohmann::json(c.o.bitrate) : nlohmann::json()},
+         {"lens",
+          {{"camera_matrix",
+            {c.o.width, 0, 0.5 * (c.o.width - 1), 0, c.o.width, 0.5 * (c.o.height - 1), 0, 0, 1}},
+           {"distortion", {c.o.lens_k1, c.o.lens_k2, 0, 0, 0}}}}},
+        {{"frames", "1"},
+         {"width", "px"},
+         {"height", "px"},
+         {"fps", "1/s"},
+         {"scale_px_per_m", "px/m"},
+         {"radius_px", "px"},
+         {"bitrate", "bit/s"},
+         {"camera_matrix", "px"},
+         {"distortion", "1"}});
     return;
   }
   fmt::print("wrote {} ({} frames, {}x{} at {} fps, R = {:.2f} px) and {}\n", c.out, total,
@@ -100,7 +130,10 @@ void add_synth_video(CLI::App& app) {
       "synth-video", "Write a synthetic buoy clip (H.264) and its true trajectory beside it");
   sub->footer(
       "Example:\n  wavetank synth-video -o clip_synthetic.mp4 --duration 4 --still 1 "
-      "--blur 1.2 --noise 3\n  (writes clip_synthetic.truth.csv too)");
+      "--blur 1.2 --noise 3\n  (writes clip_synthetic.truth.csv too)\n"
+      "  wavetank synth-video -o hard.mp4 --duration 4 --still 1 --subframes 5 --noise 2 "
+      "--shot-noise 0.3 --flicker 0.05 --hand 2,2.4 --lens-k1 -0.08 --bitrate 8M --background "
+      "lab --meniscus-band 4 --refraction --caustics 25");
 #ifdef WAVETANK_HAVE_TRACKING
   auto c = std::make_shared<SynthCli>();
   auto& o = c->o;
@@ -133,6 +166,46 @@ void add_synth_video(CLI::App& app) {
   sub->add_option("--noise", o.noise, "Noise sigma [grey levels]")->capture_default_str();
   sub->add_option("--occlude", c->occlude, "Hide the buoy behind a bar during t0,t1 [s]");
   sub->add_option("--hide", c->hide, "Buoy out of view during t0,t1 [s]");
+  sub->add_option("--hand", c->hands,
+                  "A hand sweeps across the buoy during t0,t1 [s] (repeatable)");
+  sub->add_option("--splash", c->splashes,
+                  "A splash of droplets in front of the buoy during t0,t1 [s] (repeatable)");
+  sub->add_option("--occluder-blur", o.occluder_blur, "Defocus of the hand, sigma [px]")
+      ->capture_default_str();
+  sub->add_option("--subframes", o.subframes,
+                  "Motion blur: renders averaged over the exposure per frame (1: none)")
+      ->capture_default_str();
+  sub->add_option("--shutter", o.shutter, "Exposure as a share of the frame interval (0..1]")
+      ->capture_default_str();
+  sub->add_option("--shot-noise", o.shot_noise,
+                  "Photon noise: variance per grey level [grey levels] (variance noise^2 + k I)")
+      ->capture_default_str();
+  sub->add_option("--flicker", o.flicker, "Auto-exposure flicker: relative gain amplitude [-]")
+      ->capture_default_str();
+  sub->add_option("--lens-k1", o.lens_k1, "Radial lens distortion k1 (OpenCV's model, f = width)")
+      ->capture_default_str();
+  sub->add_option("--lens-k2", o.lens_k2, "Radial lens distortion k2")->capture_default_str();
+  sub->add_option("--bitrate", c->bitrate,
+                  "H.264 bit rate through ffmpeg (e.g. 8M: a phone at 720p30); default: OpenCV's");
+  sub->add_option("--background", o.background,
+                  "wall (textured back wall) or lab (out-of-focus lab, flume supports)")
+      ->check(CLI::IsMember({"wall", "lab"}))
+      ->capture_default_str();
+  sub->add_option("--background-blur", o.background_blur, "Defocus of the lab, sigma [px]")
+      ->capture_default_str();
+  sub->add_option("--meniscus-band", o.meniscus_band,
+                  "Height of a bright meniscus band at the glass [px] (0: none)")
+      ->capture_default_str();
+  sub->add_flag("--refraction", o.refraction,
+                "Submerged part magnified through water and glass: (D + d) / (D + d / n)");
+  sub->add_option("--camera-distance", o.camera_distance, "Camera to the glass D [m]")
+      ->capture_default_str();
+  sub->add_option("--wall-to-buoy", o.wall_to_buoy, "Glass to the buoy's plane d [m]")
+      ->capture_default_str();
+  sub->add_option("--water-index", o.water_index, "Refractive index of the water n")
+      ->capture_default_str();
+  sub->add_option("--caustics", o.caustics, "Moving caustics under the water, peak [grey levels]")
+      ->capture_default_str();
   sub->add_option("--seed", o.seed, "Noise and texture seed")->capture_default_str();
   sub->add_flag("--json", c->json, "Print one JSON object");
   sub->callback([c] { run(*c); });

@@ -30,6 +30,8 @@ struct Job {
   std::string video, output, overlay, figure, calibration;
   std::string method = "auto";
   std::string paddle = "left";
+  std::string fill = "none";
+  double fill_max_gap = 0.3;
   std::optional<double> diameter, capture_fps;
   std::string roi, colour, colour_from, rest, rest_xz;
   bool pitch = false, scale_per_frame = false;
@@ -53,6 +55,8 @@ constexpr FieldFlag kTrackFlags[] = {
     {"TrackOptions::paddle", "--paddle"},
     {"TrackOptions::max_frames", "--max-frames"},
     {"TrackOptions::overlay", "--overlay"},
+    {"TrackOptions::fill_max_gap", "--fill-max-gap"},
+    {"TrackOptions::fill", "--fill"},
 };
 
 cv::Rect parse_rect(const std::string& text, const std::string& flag) {
@@ -67,6 +71,7 @@ tk::TrackOptions to_options(const Job& j) {
   try {
     o.method = tk::parse_method(j.method);
     if (!j.colour.empty()) o.colour = tk::parse_colour(j.colour);
+    o.fill = tk::parse_fill(j.fill);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -76,6 +81,7 @@ tk::TrackOptions to_options(const Job& j) {
   o.pitch = j.pitch;
   o.scale_per_frame = j.scale_per_frame;
   o.max_frames = j.max_frames;
+  o.fill_max_gap = j.fill_max_gap;
   if (!j.roi.empty()) o.roi = parse_rect(j.roi, "--roi");
   if (!j.colour_from.empty()) o.colour_region = parse_rect(j.colour_from, "--colour-from");
   if (!j.rest.empty()) {
@@ -97,6 +103,13 @@ const nlohmann::json& track_units() {
   static const nlohmann::json u = {{"frames", "1"},
                                    {"tracked", "1"},
                                    {"lost", "1"},
+                                   {"ok", "1"},
+                                   {"suspect", "1"},
+                                   {"filled", "1"},
+                                   {"fill_max_gap", "s"},
+                                   {"sigma_outline_px", "px"},
+                                   {"sigma_template_px", "px"},
+                                   {"sigma_model_px", "px"},
                                    {"reacquisitions", "1"},
                                    {"width", "px"},
                                    {"height", "px"},
@@ -125,6 +138,14 @@ nlohmann::json summary(const Job& j, const tk::TrackResult& r) {
       {"frames", r.frames},
       {"tracked", r.tracked},
       {"lost", r.lost},
+      {"ok", r.tracked - r.suspect},
+      {"suspect", r.suspect},
+      {"filled", r.filled},
+      {"fill", j.fill},
+      {"fill_max_gap", j.fill_max_gap},
+      {"sigma_outline_px", num(r.sigma_outline_px)},
+      {"sigma_template_px", num(r.sigma_template_px)},
+      {"sigma_model_px", num(r.sigma_model_px)},
       {"reacquisitions", r.reacquisitions},
       {"width", r.video.width},
       {"height", r.video.height},
@@ -198,10 +219,11 @@ void print_summary(const nlohmann::json& d) {
                         d["variable_frame_rate"].get<bool>() ? " (variable)" : "")
           : std::string("n/a");
   fmt::print(
-      "{}: {} frames at {}, {} tracked, {} lost, {} re-acquired; scale {}; surge positive "
-      "away from the paddle ({}); processed at {:.1f} frames/s\n",
-      d["video"].get<std::string>(), d["frames"].get<long>(), rate, d["tracked"].get<long>(),
-      d["lost"].get<long>(), d["reacquisitions"].get<long>(), scale, d["paddle"].get<std::string>(),
+      "{}: {} frames at {}, {} ok, {} suspect, {} lost, {} re-acquired, {} filled; scale {}; "
+      "surge positive away from the paddle ({}); processed at {:.1f} frames/s\n",
+      d["video"].get<std::string>(), d["frames"].get<long>(), rate, d["ok"].get<long>(),
+      d["suspect"].get<long>(), d["lost"].get<long>(), d["reacquisitions"].get<long>(),
+      d["filled"].get<long>(), scale, d["paddle"].get<std::string>(),
       d["processing_fps"].get<double>());
   if (d.contains("surge_range")) {
     fmt::print("  surge {:.4f} .. {:.4f} m, heave {:.4f} .. {:.4f} m\n",
@@ -281,11 +303,15 @@ void apply_toml(const toml::table& t, Job& j, const std::filesystem::path& base,
       j.pitch = flag();
     else if (key == "scale_per_frame")
       j.scale_per_frame = flag();
+    else if (key == "fill")
+      j.fill = str();
+    else if (key == "fill_max_gap")
+      j.fill_max_gap = num();
     else
       throw UsageError(where(v) + ": unknown key '" + key +
                        "' (expected file, output, overlay, figure, calibration, method, diameter, "
                        "capture_fps, paddle, roi, colour, colour_from, rest, rest_xz, pitch, "
-                       "scale_per_frame)");
+                       "scale_per_frame, fill, fill_max_gap)");
   }
 }
 
@@ -328,6 +354,8 @@ void add_track(CLI::App& app) {
   sub->footer(
       "Example:\n  wavetank track data/tracking/nanociem_waveC_synthetic.mp4 --method outline "
       "--diameter 0.06159 --rest 0,0.9 -o traj.csv --figure traj.png\n"
+      "  wavetank track clip.mp4 --diameter 0.06159 --rest 0,0.9 --fill cubic --fill-max-gap 0.2 "
+      "-o traj.csv   (interpolate short gaps, marked 'filled')\n"
       "  wavetank track --batch videos.toml --json   (one [[video]] table per clip, same keys)");
 #ifdef WAVETANK_HAVE_TRACKING
   auto j = std::make_shared<Job>();
@@ -354,6 +382,13 @@ void add_track(CLI::App& app) {
   sub->add_option("--paddle", j->paddle,
                   "Side of the image the paddle is on: surge is positive away from it")
       ->check(CLI::IsMember({"left", "right"}))
+      ->capture_default_str();
+  sub->add_option("--fill", j->fill,
+                  "Interpolate lost and suspect frames (status 'filled'): none, linear, cubic")
+      ->check(CLI::IsMember({"none", "linear", "cubic"}))
+      ->capture_default_str();
+  sub->add_option("--fill-max-gap", j->fill_max_gap,
+                  "Longest gap --fill interpolates, between trusted frames [s]")
       ->capture_default_str();
   sub->add_option("-o,--output", j->output, "Trajectory CSV");
   sub->add_option("--overlay", j->overlay, "Overlay video (.mp4): outline, centre, trail");

@@ -18,7 +18,9 @@ if(WAVETANK_HAVE_TRACKING)
     src/trajectory_io.cpp
     src/figure.cpp
     src/synth.cpp
-    src/synth_occluders.cpp)
+    src/synth_occluders.cpp
+    src/synth_effects.cpp
+    src/synth_encode.cpp)
   target_include_directories(wavetank_tracking SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(wavetank_tracking PUBLIC ${OpenCV_LIBS}
                         PRIVATE tomlplusplus::tomlplusplus)

@@ -80,9 +80,11 @@ TEST(TrackingStatus, NoTrustedFrameOffByMoreThanOnePixelWhenAHandCrossesTheBuoy)
     EXPECT_LE(k.worst, 1.0) << method_name(m);
     EXPECT_GE(k.trusted, 0.9 * k.n) << method_name(m);
     // Every frame with the hand over most of the buoy is flagged.
-    for (std::size_t i = 0; i < truth.size(); ++i)
-      if (truth[i].visible_fraction < 0.5)
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (truth[i].visible_fraction < 0.5) {
         EXPECT_FALSE(trusted(r.samples[i])) << method_name(m) << " frame " << i;
+      }
+    }
   }
 }
 

@@ -19,7 +19,10 @@ constexpr double kOutline0 = 0.10, kTemplate0 = 0.30, kPredict0 = 0.50;
 /// and a clip that starts still would otherwise teach a template and a motion model a scatter
 /// they do not keep once the buoy moves (the key's static corners, the extrapolation; the
 /// cubic's own error on a 30 fps wave record is about 0.3 px, MotionModel::predict).
-constexpr double kFloorOutline = 0.03, kFloorTemplate = 0.10, kFloorModel = 0.30;
+/// Frames of the running median of the template's offset from the outline, used until the
+/// offset's own cubic extrapolation (ConsistencyJudge::template_bias) has enough points.
+constexpr int kBiasFrames = 9;
+constexpr double kFloorOutline = 0.03, kFloorTemplate = 0.15, kFloorModel = 0.30;
 
 double median_of(std::vector<double> v) {
   if (v.empty()) return kNaN;
@@ -79,13 +82,15 @@ double RollingScatter::variance() const {
     x.push_back(d.x);
     z.push_back(d.y);
   }
-  auto mad2 = [](std::vector<double> a) {
+  // The mean square about the median: the frames learnt from are healthy ones, and the
+  // extrapolated estimates have heavier tails than a Gaussian, which the MAD would hide.
+  auto ms = [](const std::vector<double>& a) {
     const double m = median_of(a);
-    for (double& v : a) v = std::abs(v - m);
-    const double s = 1.4826 * median_of(a);
-    return s * s;
+    double s = 0.0;
+    for (double v : a) s += (v - m) * (v - m);
+    return s / static_cast<double>(a.size());
   };
-  return 0.5 * (mad2(x) + mad2(z));
+  return 0.5 * (ms(x) + ms(z));
 }
 
 cv::Point2d RollingScatter::median() const {
@@ -110,6 +115,8 @@ ConsistencyJudge::ConsistencyJudge(const ConsistencyParams& p)
       ot_(p.window),
       op_(p.window),
       tp_(p.window),
+      recent_ot_(kBiasFrames),
+      offset_(p.model_frames),
       coverage_(p.window),
       residual_(p.window),
       loss_(p.window) {}
@@ -124,7 +131,10 @@ void ConsistencyJudge::split(double& so2, double& st2, double& sp2) const {
                fp = kFloorModel * kFloorModel;
   if (ot && op && tp) {
     const double a = ot_.variance(), b = op_.variance(), c = tp_.variance();
-    so2 = std::max(fo, 0.5 * (a + b - c));
+    // The hat assumes independent errors; a template whose error follows the motion (a turning
+    // buoy) breaks that, so the outline never gets more than its difference from the model
+    // leaves after the model's floor.
+    so2 = std::clamp(0.5 * (a + b - c), fo, std::max(fo, b - fp));
     st2 = std::max(ft, 0.5 * (a + c - b));
     sp2 = std::max(fp, 0.5 * (b + c - a));
   } else if (op) {
@@ -133,8 +143,9 @@ void ConsistencyJudge::split(double& so2, double& st2, double& sp2) const {
   }
 }
 
-cv::Point2d ConsistencyJudge::template_bias() const {
-  return ot_.count() >= kMinLearnt ? ot_.median() : cv::Point2d(0.0, 0.0);
+cv::Point2d ConsistencyJudge::template_bias(long frame) const {
+  if (const auto b = offset_.predict(frame)) return *b;
+  return recent_ot_.count() >= 3 ? recent_ot_.median() : cv::Point2d(0.0, 0.0);
 }
 
 double ConsistencyJudge::sigma_outline() const {
@@ -172,14 +183,18 @@ FrameVerdict ConsistencyJudge::judge(const FrameEvidence& e) const {
       e.residual > p_.residual_factor * residual_.value() + 0.15)
     fail("outline residual " + fmt2(e.residual) + " px above the typical " +
          fmt2(residual_.value()) + " px");
-  if (e.score >= 0.0 && loss_.count() >= 5 &&
-      1.0 - e.score > p_.score_loss_factor * loss_.value() + 0.01)
+  // The template as the primary (auto's fallback) must match as well as it typically does; as
+  // the independent check of an outline, a template that matches worse than usual (the buoy
+  // turned, a droplet in front of it) is left out rather than held against the outline, whose
+  // own health checks see what hides the outline.
+  const bool templ_ok = template_healthy(e.score);
+  if (e.method == "template" && !templ_ok)
     fail("template score " + fmt2(e.score) + " below the typical " + fmt2(1.0 - loss_.value()) +
          " (something in front of the buoy?)");
   v.healthy = v.why.empty();
   // Agreement with the independent estimates.
-  if (e.templ && e.method != "template") {
-    const double d = cv::norm(e.centre - (*e.templ + template_bias()));
+  if (e.templ && e.method != "template" && templ_ok) {
+    const double d = cv::norm(e.centre - (*e.templ + template_bias(e.frame)));
     worst = std::max(worst, d);
     v.template_agrees = d <= p_.k * std::sqrt(u * u + st2);
     if (!v.template_agrees) fail("disagrees with the template by " + fmt2(d) + " px");
@@ -200,16 +215,27 @@ FrameVerdict ConsistencyJudge::judge(const FrameEvidence& e) const {
   return v;
 }
 
+bool ConsistencyJudge::template_healthy(double score) const {
+  if (score < 0.0) return false;
+  return loss_.count() < 5 || 1.0 - score <= p_.score_loss_factor * loss_.value() + 0.01;
+}
+
 void ConsistencyJudge::learn(const FrameEvidence& e) {
+  const bool templ_ok = template_healthy(e.score);
   if (e.method != "template") {
-    if (e.templ) ot_.add(e.centre - *e.templ);
+    const cv::Point2d bias = template_bias(e.frame);
+    if (e.templ && templ_ok) ot_.add(e.centre - (*e.templ + bias));
     if (e.predict && e.prediction_age == 1) op_.add(e.centre - *e.predict);
-    if (e.templ && e.predict && e.prediction_age == 1)
-      tp_.add(*e.templ + template_bias() - *e.predict);
+    if (e.templ && templ_ok && e.predict && e.prediction_age == 1)
+      tp_.add(*e.templ + bias - *e.predict);
+    if (e.templ && templ_ok) {
+      recent_ot_.add(e.centre - *e.templ);
+      offset_.add(e.frame, e.centre - *e.templ);
+    }
   }
   if (e.coverage >= 0.0) coverage_.add(e.coverage);
   if (e.residual >= 0.0) residual_.add(e.residual);
-  if (e.score >= 0.0) loss_.add(1.0 - e.score);
+  if (templ_ok) loss_.add(1.0 - e.score);
 }
 
 }  // namespace wavetank::tracking

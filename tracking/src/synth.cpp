@@ -9,6 +9,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "synth_effects.hpp"
+#include "synth_encode.hpp"
 #include "synth_occluders.hpp"
 #include "wavetank/tracking/video.hpp"
 
@@ -41,6 +43,23 @@ void validate(const SynthOptions& o) {
       check(t1 > t0,
             "interval " + std::to_string(t0) + "," + std::to_string(t1) + ": expected t0 < t1 [s]");
   check(o.occluder_blur >= 0.0, "occluder blur: expected a sigma >= 0 [px]");
+  check(o.subframes >= 1 && o.subframes <= 64, "subframes: expected 1..64");
+  check(o.shutter > 0.0 && o.shutter <= 1.0,
+        "shutter: expected a share of the frame interval in (0, 1]");
+  check(o.shot_noise >= 0.0, "shot noise: expected a variance per grey level >= 0");
+  check(o.flicker >= 0.0 && o.flicker < 0.5,
+        "flicker: expected a relative gain amplitude in [0, 0.5)");
+  check(std::abs(o.lens_k1) < 1.0 && std::abs(o.lens_k2) < 1.0, "lens k1, k2: expected |k| < 1");
+  check(o.bitrate == 0.0 || o.bitrate >= 1e4,
+        "bitrate: expected 0 (OpenCV's) or at least 10000 bit/s");
+  check(o.background == "wall" || o.background == "lab",
+        "background: expected wall or lab, got '" + o.background + "'");
+  check(o.background_blur >= 0.0, "background blur: expected a sigma >= 0 [px]");
+  check(o.meniscus_band >= 0.0, "meniscus band: expected a height >= 0 [px]");
+  check(o.camera_distance > 0.0 && o.wall_to_buoy >= 0.0,
+        "camera distance > 0 and wall-to-buoy distance >= 0 expected [m]");
+  check(o.water_index >= 1.0, "water index: expected n >= 1");
+  check(o.caustics >= 0.0, "caustics: expected a peak >= 0 [grey levels]");
 }
 
 double rest_x(const SynthOptions& o) { return o.x0 > 0.0 ? o.x0 : 0.5 * o.width; }
@@ -72,35 +91,53 @@ double waterline_row(const SynthOptions& o, double u, double t) {
 }
 }  // namespace
 
+namespace {
+/// The buoy's state at time t [s]: the motion, the marker, and whether the buoy is in view and
+/// not behind the bar (no visible share, no lens: synth_truth adds those).
+SynthTruth state_at(const SynthOptions& o, double t) {
+  SynthTruth s;
+  const double w = 2.0 * kPi / o.period;
+  const double moff = o.marker == "offset" ? 0.55 : 0.0;
+  s.t = t;
+  const double tau = s.t - o.still;
+  const double rp = ramp(tau, o.period), ph = w * std::max(tau, 0.0);
+  s.heave = rp * o.heave_amplitude * std::sin(ph);
+  // Zero at rest; then -A cos(phi) about the drift: forward (d surge/dt > 0) while eta > 0.
+  s.surge = -rp * o.surge_amplitude * std::cos(ph) + o.surge_drift * std::max(tau, 0.0);
+  s.pitch = rp * o.pitch_amplitude * std::sin(ph + 0.25 * kPi);
+  s.radius_px = o.scale * o.radius;
+  s.x_px = rest_x(o) + away(o) * o.scale * s.surge;
+  s.z_px = rest_z(o) - o.scale * s.heave;
+  // Marker: at angle 90 deg (straight up) at rest, turned by the pitch (counter-clockwise).
+  const double ang = 0.5 * kPi + s.pitch;
+  s.marker_x_px = s.x_px + moff * s.radius_px * std::cos(ang);
+  s.marker_z_px = s.z_px - moff * s.radius_px * std::sin(ang);
+  s.visible = !in_any(s.t, o.occlusions) && !in_any(s.t, o.out_of_view);
+  s.x_px_lens = s.x_px;
+  s.z_px_lens = s.z_px;
+  return s;
+}
+}  // namespace
+
 std::vector<SynthTruth> synth_truth(const SynthOptions& o) {
   validate(o);
   const int n = static_cast<int>(std::floor(o.duration * o.fps + 1e-9));
   std::vector<SynthTruth> out(static_cast<std::size_t>(n));
-  const double w = 2.0 * kPi / o.period;
-  const double moff = o.marker == "offset" ? 0.55 : 0.0;
   for (int i = 0; i < n; ++i) {
     SynthTruth& s = out[static_cast<std::size_t>(i)];
-    s.t = i / o.fps;
-    const double tau = s.t - o.still;
-    const double rp = ramp(tau, o.period), ph = w * std::max(tau, 0.0);
-    s.heave = rp * o.heave_amplitude * std::sin(ph);
-    // Zero at rest; then -A cos(phi) about the drift: forward (d surge/dt > 0) while eta > 0.
-    s.surge = -rp * o.surge_amplitude * std::cos(ph) + o.surge_drift * std::max(tau, 0.0);
-    s.pitch = rp * o.pitch_amplitude * std::sin(ph + 0.25 * kPi);
-    s.radius_px = o.scale * o.radius;
-    s.x_px = rest_x(o) + away(o) * o.scale * s.surge;
-    s.z_px = rest_z(o) - o.scale * s.heave;
-    // Marker: at angle 90 deg (straight up) at rest, turned by the pitch (counter-clockwise).
-    const double ang = 0.5 * kPi + s.pitch;
-    s.marker_x_px = s.x_px + moff * s.radius_px * std::cos(ang);
-    s.marker_z_px = s.z_px - moff * s.radius_px * std::sin(ang);
-    s.visible = !in_any(s.t, o.occlusions) && !in_any(s.t, o.out_of_view);
+    s = state_at(o, i / o.fps);
     s.visible_fraction = detail::visible_fraction(o, s);
+    if (o.lens_k1 != 0.0 || o.lens_k2 != 0.0) {
+      const cv::Point2d d = detail::lens_distort(o, {s.x_px, s.z_px});
+      s.x_px_lens = d.x;
+      s.z_px_lens = d.y;
+    }
   }
   return out;
 }
 
 cv::Mat synth_background(const SynthOptions& o) {
+  if (o.background == "lab") return detail::lab_background(o);
   cv::Mat bg(o.height, o.width, CV_8UC3);
   for (int y = 0; y < o.height; ++y) {
     auto* row = bg.ptr<cv::Vec3b>(y);
@@ -133,7 +170,10 @@ cv::Mat synth_background(const SynthOptions& o) {
   return bg;
 }
 
-cv::Mat synth_frame(const SynthOptions& o, const SynthTruth& s, const cv::Mat& background) {
+namespace {
+/// The scene at the state s (its time s.t): background, buoy, water, occluders, before the
+/// camera (exposure, lens, optics, gain, noise).
+cv::Mat3f render_scene(const SynthOptions& o, const SynthTruth& s, const cv::Mat& background) {
   cv::Mat3f img;
   background.convertTo(img, CV_32FC3);
   const double R = s.radius_px;
@@ -173,11 +213,15 @@ cv::Mat synth_frame(const SynthOptions& o, const SynthTruth& s, const cv::Mat& b
       }
     }
   }
+  std::vector<double> wl(static_cast<std::size_t>(o.width));
+  for (int x = 0; x < o.width; ++x) wl[static_cast<std::size_t>(x)] = waterline_row(o, x, s.t);
+  if (o.refraction) detail::refract_submerged(o, wl, img);
+  detail::add_caustics(o, wl, s.t, img);
   // Water: below the (anti-aliased) water line, tinted and with less contrast; a dark
   // meniscus band 2 px wide at the line.
   const cv::Vec3f water(120.f, 105.f, 60.f);
   for (int x = 0; x < o.width; ++x) {
-    const double yw = waterline_row(o, x, s.t);
+    const double yw = wl[static_cast<std::size_t>(x)];
     const int ys = std::max(0, static_cast<int>(std::floor(yw)) - 2);
     for (int y = ys; y < o.height; ++y) {
       const double a = std::clamp(y - yw + 0.5, 0.0, 1.0) * 0.55;
@@ -197,17 +241,48 @@ cv::Mat synth_frame(const SynthOptions& o, const SynthTruth& s, const cv::Mat& b
                     cv::Scalar(45, 40, 40), cv::FILLED);
     }
   }
+  detail::add_meniscus_band(o, wl, img);
   detail::draw_occluders(o, s.t, img);
-  if (o.blur > 0.0) cv::GaussianBlur(img, img, cv::Size(0, 0), o.blur);
-  cv::Mat out;
-  if (o.noise > 0.0) {
-    cv::Mat3f n(img.size());
-    cv::theRNG().state = o.seed * 7919u + static_cast<std::uint64_t>(s.t * 1e6);
-    cv::randn(n, cv::Scalar::all(0.0), cv::Scalar::all(o.noise));
-    img += n;
+  return img;
+}
+
+bool has_lens(const SynthOptions& o) { return o.lens_k1 != 0.0 || o.lens_k2 != 0.0; }
+
+/// The recorded frame: the exposure (sub-frames), the lens, the optics' blur, the exposure
+/// gain, the sensor noise, 8-bit quantisation (saturating).
+cv::Mat render_frame(const SynthOptions& o, const SynthTruth& s, const cv::Mat& background,
+                     const cv::Mat& map_x, const cv::Mat& map_y) {
+  cv::Mat3f img;
+  if (o.subframes <= 1) {
+    img = render_scene(o, s, background);
+  } else {
+    const double e = o.shutter / o.fps;
+    img = cv::Mat3f::zeros(o.height, o.width);
+    for (int k = 0; k < o.subframes; ++k) {
+      const double tk = s.t + e * ((k + 0.5) / o.subframes - 0.5);
+      img += render_scene(o, state_at(o, tk), background);
+    }
+    img *= 1.0 / o.subframes;
   }
+  if (!map_x.empty()) {
+    cv::Mat3f d;
+    cv::remap(img, d, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    img = d;
+  }
+  if (o.blur > 0.0) cv::GaussianBlur(img, img, cv::Size(0, 0), o.blur);
+  const double gain = detail::exposure_gain(o, std::lround(s.t * o.fps));
+  if (gain != 1.0) img *= gain;
+  detail::add_sensor_noise(o, s.t, img);
+  cv::Mat out;
   img.convertTo(out, CV_8UC3);
   return out;
+}
+}  // namespace
+
+cv::Mat synth_frame(const SynthOptions& o, const SynthTruth& s, const cv::Mat& background) {
+  cv::Mat mx, my;
+  if (has_lens(o)) detail::lens_maps(o, mx, my);
+  return render_frame(o, s, background, mx, my);
 }
 
 std::filesystem::path truth_path_for(const std::filesystem::path& video) {
@@ -221,24 +296,38 @@ void write_synthetic_video(const SynthOptions& o, const std::filesystem::path& v
                            const std::function<void(int, int)>& progress) {
   const auto truth = synth_truth(o);
   const cv::Mat bg = synth_background(o);
-  cv::VideoWriter w = open_h264_writer(video, o.fps, cv::Size(o.width, o.height));
+  cv::Mat mx, my;
+  if (has_lens(o)) detail::lens_maps(o, mx, my);
   const int n = static_cast<int>(truth.size());
-  for (int i = 0; i < n; ++i) {
-    w.write(synth_frame(o, truth[static_cast<std::size_t>(i)], bg));
-    if (progress) progress(i + 1, n);
+  const cv::Size size(o.width, o.height);
+  if (o.bitrate > 0.0) {
+    detail::FfmpegH264Writer w(video, o.fps, size, o.bitrate);
+    for (int i = 0; i < n; ++i) {
+      w.write(render_frame(o, truth[static_cast<std::size_t>(i)], bg, mx, my));
+      if (progress) progress(i + 1, n);
+    }
+    w.close();
+  } else {
+    cv::VideoWriter w = open_h264_writer(video, o.fps, size);
+    for (int i = 0; i < n; ++i) {
+      w.write(render_frame(o, truth[static_cast<std::size_t>(i)], bg, mx, my));
+      if (progress) progress(i + 1, n);
+    }
+    w.release();
   }
-  w.release();
   if (truth_csv.has_parent_path()) std::filesystem::create_directories(truth_csv.parent_path());
   std::ofstream out(truth_csv);
   if (!out) throw std::runtime_error("cannot open '" + truth_csv.string() + "' for writing");
   out.precision(10);
   out << "frame,t [s],x_px [px],z_px [px],radius_px [px],surge [m],heave [m],pitch [rad],"
-         "marker_x_px [px],marker_z_px [px],visible,visible_fraction [-]\n";
+         "marker_x_px [px],marker_z_px [px],visible,visible_fraction [-],x_px_lens [px],"
+         "z_px_lens [px]\n";
   for (int i = 0; i < n; ++i) {
     const auto& s = truth[static_cast<std::size_t>(i)];
     out << i << ',' << s.t << ',' << s.x_px << ',' << s.z_px << ',' << s.radius_px << ',' << s.surge
         << ',' << s.heave << ',' << s.pitch << ',' << s.marker_x_px << ',' << s.marker_z_px << ','
-        << (s.visible ? 1 : 0) << ',' << s.visible_fraction << '\n';
+        << (s.visible ? 1 : 0) << ',' << s.visible_fraction << ',' << s.x_px_lens << ','
+        << s.z_px_lens << '\n';
   }
   if (!out) throw std::runtime_error("error writing '" + truth_csv.string() + "'");
 }

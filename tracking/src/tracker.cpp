@@ -119,11 +119,12 @@ bool FrameTracker::plausible_jump(cv::Point2d c) const {
 
 void FrameTracker::check(Detection& d, const cv::Mat& grey, long frame, bool fallback) {
   FrameEvidence e;
+  e.frame = frame;
   e.method = d.method;
   e.fallback = fallback;
   if (d.method == "template") {
     // The template's systematic offset from the outline, learnt on this clip.
-    d.c += judge_.template_bias();
+    d.c += judge_.template_bias(frame);
     e.score = d.quality;
   } else if (key_ && o_.method != Method::template_match) {
     // The independent template estimate, searched a few pixels around this frame's centre.
@@ -147,9 +148,13 @@ void FrameTracker::check(Detection& d, const cv::Mat& grey, long frame, bool fal
   d.u_px = v.uncertainty_px;
   d.why = v.why;
   if (v.healthy) judge_.learn(e);
-  // The motion model follows the frames it can trust: ok ones, and healthy ones that the
-  // template confirms (so that a manoeuvre the model did not foresee does not lock it out).
-  if (v.ok || (v.healthy && v.template_agrees)) model_.add(frame, d.c);
+  // The motion model follows every healthy frame that it does not grossly contradict (more
+  // than three times its agreement bound): a model fed only with the frames it agrees with
+  // would starve after one surprise and then reject everything.
+  if (v.healthy &&
+      (!e.predict || cv::norm(d.c - *e.predict) <
+                         3.0 * o_.consistency.k * std::max(1.0, judge_.sigma_prediction())))
+    model_.add(frame, d.c);
 }
 
 void FrameTracker::accept(const Detection& d) {

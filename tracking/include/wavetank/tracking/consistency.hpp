@@ -58,8 +58,8 @@ class MotionModel {
   std::deque<std::pair<long, cv::Point2d>> hist_;
 };
 
-/// A rolling robust variance of 2-D differences: the mean over x and z of (1.4826 MAD)^2 over
-/// the last `window` values [px^2].
+/// A rolling variance of 2-D differences: the mean over x and z of the mean square about the
+/// median over the last `window` values [px^2].
 class RollingScatter {
  public:
   explicit RollingScatter(int window = 60) : window_(window) {}
@@ -88,6 +88,7 @@ class RollingMedian {
 
 /// What one frame offers the judge: the primary estimate and whatever else is available [px].
 struct FrameEvidence {
+  long frame = 0;                      ///< frame index [-]
   std::string method;                  ///< "outline", "colour" or "template" (the primary)
   cv::Point2d centre;                  ///< primary estimate [px]
   double fit_sigma = 0.0;              ///< the primary's own standard error [px]
@@ -123,16 +124,22 @@ class ConsistencyJudge {
   double sigma_outline() const;
   double sigma_template() const;
   double sigma_prediction() const;
-  /// The template's learnt offset from the outline (median of outline - template) [px]: the
-  /// key's corners hold static background, which pulls it a little.
-  cv::Point2d template_bias() const;
+  /// The template's offset from the outline at `frame` [px]: the key's corners hold static
+  /// background, and a turning buoy (a marker on it) or changing light pull it smoothly, so it
+  /// is followed by the motion model's cubic extrapolation of outline - template over the last
+  /// healthy frames (their running median before there are five): only a sudden change, such
+  /// as something in front of the buoy, is a disagreement.
+  cv::Point2d template_bias(long frame) const;
 
  private:
   ConsistencyParams p_;
-  RollingScatter ot_, op_, tp_;
+  RollingScatter ot_, op_, tp_, recent_ot_;
+  MotionModel offset_;  ///< the template's offset from the outline, followed in time
   RollingMedian coverage_, residual_, loss_;
-  /// The three-cornered hat's split of the pairwise variances; each floored at `floor`^2.
+  /// The three-cornered hat's split of the pairwise variances, each floored.
   void split(double& so2, double& st2, double& sp2) const;
+  /// Whether the key template matched as well as it typically does (score < 0: not matched).
+  bool template_healthy(double score) const;
 };
 
 }  // namespace wavetank::tracking

@@ -54,7 +54,34 @@ struct SynthOptions {
   /// column, 0.6..1.6 R high, ballistic.
   std::vector<std::pair<double, double>> splashes;
   double occluder_blur = 2.0;  ///< defocus of the hand, Gaussian sigma [px]
-  std::uint64_t seed = 1;      ///< noise and background texture seed
+  // The harder clip: each effect off by default, each on its own field (and flag).
+  /// Motion blur: each frame the mean of this many renders spread over the exposure, centred on
+  /// the frame's time (1: none) [-]. The truth stays the state at the frame's time (the mean
+  /// over an exposure e differs from it by a e^2 / 24, 0.02 px for this wave at e = 1/60 s).
+  int subframes = 1;
+  double shutter = 0.5;     ///< exposure as a share of the frame interval [-] (with subframes)
+  double shot_noise = 0.0;  ///< photon noise: variance per grey level [grey levels]; the
+                            ///< noise variance is noise^2 + shot_noise * I
+  double flicker = 0.0;     ///< auto-exposure flicker: relative gain amplitude [-]
+  /// Radial lens distortion (OpenCV's k1, k2) about the frame centre, focal length = the frame
+  /// width [px]; the truth's x_px_lens, z_px_lens are where it puts the centre [-].
+  double lens_k1 = 0.0, lens_k2 = 0.0;
+  /// H.264 bit rate [bit/s] through the ffmpeg command (libx264, High profile, 1 s GOP, 2
+  /// B-frames: a phone's settings; 8e6 for 720p30, 17e6 for 1080p30); 0: OpenCV's own writer.
+  double bitrate = 0.0;
+  /// "wall" (a plain textured back wall) or "lab": an out-of-focus laboratory behind the flume
+  /// and its steel supports in front (in focus).
+  std::string background = "wall";
+  double background_blur = 6.0;  ///< defocus of the lab background, Gaussian sigma [px]
+  double meniscus_band = 0.0;    ///< height of the bright meniscus band at the glass [px]; 0: none
+  /// Refraction: the submerged part seen through water and glass, magnified about the frame
+  /// centre by (D + delta) / (D + delta / n) (camera_distance D, wall_to_buoy delta).
+  bool refraction = false;
+  double camera_distance = 0.8;  ///< camera to the glass [m]
+  double wall_to_buoy = 0.11;    ///< glass to the buoy's plane [m]
+  double water_index = 1.333;    ///< refractive index of the water [-]
+  double caustics = 0.0;         ///< moving caustics under the water: peak [grey levels]
+  std::uint64_t seed = 1;        ///< noise and background texture seed
 };
 
 /// The true state of the buoy in one frame.
@@ -70,15 +97,18 @@ struct SynthTruth {
   double marker_z_px = 0.0;       ///< marker centre row [px]
   bool visible = true;            ///< false while fully hidden (bar) or out of view
   double visible_fraction = 1.0;  ///< share of the disc not behind an occluder [-]
+  double x_px_lens = 0.0;         ///< where the lens puts the centre: column [px]
+  double z_px_lens = 0.0;         ///< row [px] (= x_px, z_px without lens distortion)
 };
 
 /// The true trajectory of the clip described by `o` (no rendering).
 std::vector<SynthTruth> synth_truth(const SynthOptions& o);
 
-/// Renders frame `i` of the clip (8-bit BGR, before compression).
+/// Renders the frame of `truth` (8-bit BGR, before compression). With lens distortion the remap
+/// tables are computed at each call; write_synthetic_video computes them once.
 cv::Mat synth_frame(const SynthOptions& o, const SynthTruth& truth, const cv::Mat& background);
 
-/// The static background of a clip (textured back wall), deterministic in o.seed.
+/// The static background of a clip (textured back wall, or the lab), deterministic in o.seed.
 cv::Mat synth_background(const SynthOptions& o);
 
 /// Writes the clip as H.264 .mp4 to `video` and its truth CSV to `truth_csv`; `progress`
