@@ -1,6 +1,8 @@
 #include "wavetank/tracking/circle_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace wavetank::tracking {
@@ -179,6 +181,37 @@ std::optional<CircleFit> fit_circle_ransac(const std::vector<cv::Point2d>& pts, 
   }
   if (inliers) *inliers = in;
   return fit;
+}
+
+double jackknife_centre_sigma(const std::vector<cv::Point2d>& pts, const Circle& fit, int groups) {
+  if (groups < 2 || pts.size() < static_cast<std::size_t>(3 * groups))
+    return std::numeric_limits<double>::quiet_NaN();
+  // Sectors of equal point counts in angle order about the centre (the arc may be partial).
+  std::vector<std::pair<double, std::size_t>> ang;
+  ang.reserve(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    ang.emplace_back(std::atan2(pts[i].y - fit.cy, pts[i].x - fit.cx), i);
+  std::sort(ang.begin(), ang.end());
+  std::vector<cv::Point2d> cs;
+  for (int g = 0; g < groups; ++g) {
+    const std::size_t b = pts.size() * static_cast<std::size_t>(g) /
+                          static_cast<std::size_t>(groups),
+                      e = pts.size() * static_cast<std::size_t>(g + 1) /
+                          static_cast<std::size_t>(groups);
+    std::vector<cv::Point2d> rest;
+    rest.reserve(pts.size());
+    for (std::size_t k = 0; k < ang.size(); ++k)
+      if (k < b || k >= e) rest.push_back(pts[ang[k].second]);
+    const auto f = fit_circle_geometric(rest, fit);
+    if (!f) return std::numeric_limits<double>::quiet_NaN();
+    cs.emplace_back(f->circle.cx, f->circle.cy);
+  }
+  cv::Point2d m(0, 0);
+  for (const auto& c : cs) m += c;
+  m *= 1.0 / groups;
+  double ss = 0.0;
+  for (const auto& c : cs) ss += (c - m).dot(c - m);
+  return std::sqrt((groups - 1.0) / groups * ss / 2.0);
 }
 
 }  // namespace wavetank::tracking

@@ -15,14 +15,15 @@ constexpr int kMinLearnt = 10;
 /// Defaults before learning [px]: an outline fit, a template on a plain sphere (about 0.3 px,
 /// docs/tracking.md), a one-frame extrapolation of wave motion at 30 fps.
 constexpr double kOutline0 = 0.10, kTemplate0 = 0.30, kPredict0 = 0.50;
-/// No learnt scatter is taken below these [px]: H.264 and the pixel grid limit any estimate,
-/// and a clip that starts still would otherwise teach a template and a motion model a scatter
-/// they do not keep once the buoy moves (the key's static corners, the extrapolation; the
-/// cubic's own error on a 30 fps wave record is about 0.3 px, MotionModel::predict).
 /// Frames of the running median of the template's offset from the outline, used until the
 /// offset's own cubic extrapolation (ConsistencyJudge::template_bias) has enough points.
 constexpr int kBiasFrames = 9;
-constexpr double kFloorOutline = 0.03, kFloorTemplate = 0.15, kFloorModel = 0.30;
+/// No learnt scatter is taken below these [px]: H.264 and the pixel grid limit any estimate,
+/// and a clip that starts still would otherwise teach a template and a motion model a scatter
+/// they do not keep once the buoy moves (the key template on a plain sphere is good to about
+/// 0.3 px, docs/tracking.md; the cubic's own error on a 30 fps wave record is about 0.3 px,
+/// MotionModel::predict).
+constexpr double kFloorOutline = 0.03, kFloorTemplate = 0.30, kFloorModel = 0.30;
 
 double median_of(std::vector<double> v) {
   if (v.empty()) return kNaN;

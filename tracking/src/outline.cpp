@@ -177,6 +177,8 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
     res.why = "too few inliers (" + std::to_string(fit->used) + ")";
     return res;
   }
+  for (std::size_t i = 0; i < pts.size() && i < in.size(); ++i)
+    if (in[i]) res.inliers.push_back(pts[i]);
   res.ok = true;
   return res;
 }

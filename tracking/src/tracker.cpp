@@ -209,6 +209,10 @@ Detection FrameTracker::outline(const cv::Mat& grey, long /*frame*/) {
   d.r = c.r;
   d.residual = res->fit.rms;
   d.sigma = std::max(res->fit.sigma_cx, res->fit.sigma_cy);
+  // The covariance assumes independent edge errors; clutter pulls whole stretches of the
+  // outline, which the sector jackknife sees.
+  const double jk = jackknife_centre_sigma(res->inliers, c);
+  if (std::isfinite(jk)) d.sigma = std::max(d.sigma, jk);
   d.quality = res->inlier_fraction;
   d.coverage = res->rays_above > 0 ? static_cast<double>(res->fit.used) / res->rays_above : 0.0;
   r_hist_.push_back(c.r);

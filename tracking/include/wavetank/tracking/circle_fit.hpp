@@ -45,4 +45,12 @@ std::optional<CircleFit> fit_circle_ransac(const std::vector<cv::Point2d>& pts, 
                                            int iterations = 100, std::uint64_t seed = 1,
                                            std::vector<bool>* inliers = nullptr);
 
+/// A standard error of the fitted centre that sees correlated errors (a background edge, a
+/// shadow or an occluder pulling a stretch of the outline): the delete-a-group jackknife
+/// (Efron 1982, SIAM CBMS-NSF 38, ch. 2) over `groups` angular sectors of the points about
+/// `fit`'s centre: s^2 = (G - 1) / G sum_g |c_(g) - c_mean|^2 / 2, per coordinate, with c_(g)
+/// the geometric fit without sector g [px]. NaN with fewer than 3 points a sector.
+double jackknife_centre_sigma(const std::vector<cv::Point2d>& pts, const Circle& fit,
+                              int groups = 6);
+
 }  // namespace wavetank::tracking

@@ -42,6 +42,7 @@ struct OutlineResult {
   double inlier_fraction = 0.0;           ///< RANSAC inliers / edge points [-]
   std::optional<double> waterline_left;   ///< waterline row left of the buoy [px]
   std::optional<double> waterline_right;  ///< waterline row right of the buoy [px]
+  std::vector<cv::Point2d> inliers;       ///< the RANSAC inlier edge points [px]
   std::string why;                        ///< reason when !ok
 };
 
