@@ -1,5 +1,6 @@
 // The trajectory CSV: one header line of names and units, one row a frame; lost frames keep
-// their row (status "lost") with nan positions.
+// their row (status "lost") with nan positions, suspect ones their detector's numbers, filled
+// ones the interpolation's (docs/tracking.md, "Status and uncertainty").
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
