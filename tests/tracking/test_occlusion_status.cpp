@@ -128,5 +128,36 @@ TEST(TrackingStatus, FillInterpolatesTheFlaggedFramesAndMarksThem) {
   EXPECT_LT(worst, 5.0);
 }
 
+TEST(TrackingStatus, AClutteredBackgroundIsFlaggedAndTheRestWindowStillServes) {
+  // A saturated laboratory behind the buoy pulls its outline by 1-2 px in every frame
+  // (bench/RESULTS.md): the frames must not be trusted, and a rest window holding only
+  // suspect frames gives the rest position from them, with a warning, rather than an error.
+  SynthOptions o;
+  o.width = 640;
+  o.height = 360;
+  o.duration = 1.2;
+  o.still = 1.0;
+  o.background = "lab";
+  const auto clip = make_clip(o, "lab");
+  const auto truth = synth_truth(o);
+  TrackOptions t;
+  t.method = Method::outline;
+  t.diameter = 2.0 * o.radius;
+  t.rest_window = {0.0, 0.9};
+  const TrackResult r = track_video(clip, t);
+  ASSERT_EQ(r.samples.size(), truth.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const Sample& s = r.samples[i];
+    if (trusted(s)) {
+      EXPECT_LE(std::hypot(s.x_px - truth[i].x_px, s.z_px - truth[i].z_px), 1.0) << "frame " << i;
+    }
+  }
+  if (r.tracked - r.suspect == 0) {
+    bool said = false;
+    for (const auto& w : r.warnings) said = said || w.find("TrackOptions::rest_window") == 0;
+    EXPECT_TRUE(said);
+  }
+}
+
 }  // namespace
 }  // namespace wavetank::tracking

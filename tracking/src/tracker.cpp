@@ -609,22 +609,36 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
     if (o.rest_position) {
       res.rest = *o.rest_position;
     } else if (o.rest_window) {
-      double sx = 0, sz = 0;
+      // The trusted frames of the window; if it has none, its suspect ones, said.
+      auto mean_over = [&](bool suspect_too, int& n) {
+        double sx = 0, sz = 0;
+        n = 0;
+        for (const auto& s : res.samples)
+          if (in_rest(s.t) && (s.status == "ok" || s.status == "reacquired" ||
+                               (suspect_too && s.status == "suspect"))) {
+            sx += s.x;
+            sz += s.z;
+            ++n;
+          }
+        return n > 0 ? cv::Point2d(sx / n, sz / n) : cv::Point2d(0, 0);
+      };
       int n = 0;
-      for (const auto& s : res.samples)
-        if (in_rest(s.t) && (s.status == "ok" || s.status == "reacquired")) {
-          sx += s.x;
-          sz += s.z;
-          ++n;
-        }
+      res.rest = mean_over(false, n);
+      if (n == 0) {
+        res.rest = mean_over(true, n);
+        if (n > 0)
+          res.warnings.push_back(
+              "TrackOptions::rest_window " + num(o.rest_window->first) + "," +
+              num(o.rest_window->second) + " [s]: no trusted frame in this window; the rest " +
+              "position is the mean of its " + std::to_string(n) + " suspect frames");
+      }
       if (n == 0)
         throw std::runtime_error("TrackOptions::rest_window " + num(o.rest_window->first) + "," +
                                  num(o.rest_window->second) +
                                  " [s]: no tracked frame in this time window");
-      res.rest = {sx / n, sz / n};
     } else {
       for (const auto& s : res.samples)
-        if (s.status == "ok" || s.status == "reacquired") {
+        if (s.status != "lost") {
           res.rest = {s.x, s.z};
           break;
         }
