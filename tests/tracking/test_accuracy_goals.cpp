@@ -89,7 +89,8 @@ TEST(TrackingGoals, BlurNoiseAndFlickerFifteenHundredthsOfAMillimetre) {
 TEST(TrackingGoals, AHandOverTheBuoyQuarterMillimetreOverNinetyPercentTrusted) {
   if (!have_ffmpeg()) GTEST_SKIP() << "no ffmpeg command";
   SynthOptions o = blurred_clip();
-  o.hands = {{1.8, 2.2}};
+  o.duration = 4.0;  // the hand over the buoy for about 0.25 s of it (the 6 s clip: 17 frames)
+  o.hands = {{2.0, 2.4}};
   const Score s = score(o, "goal_occluded");
   EXPECT_LE(s.rms, 0.25e-3);
   EXPECT_GE(s.trusted, 0.9);

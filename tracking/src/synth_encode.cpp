@@ -22,7 +22,8 @@ FfmpegH264Writer::FfmpegH264Writer(const std::filesystem::path& path, double fps
       "x" + std::to_string(size.height) + " -r " + std::to_string(fps) +
       " -i - -c:v libx264 -profile:v high -preset veryfast -b:v " + std::to_string(b) +
       " -maxrate " + std::to_string(b * 3 / 2) + " -bufsize " + std::to_string(2 * b) + " -g " +
-      std::to_string(std::max(1L, std::lround(fps))) + " -bf 2 -pix_fmt yuv420p '" + p + "'";
+      std::to_string(std::max(1L, std::lround(fps))) + " -bf 2 -threads 1 -pix_fmt yuv420p '" + p +
+      "'";
   pipe_ = ::popen(cmd.c_str(), "w");
   if (!pipe_) throw std::runtime_error("video '" + p + "': cannot start the ffmpeg command");
 }

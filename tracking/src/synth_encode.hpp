@@ -2,7 +2,8 @@
 // bit rate of its FFmpeg backend (it picks about 120 kbit/s for a 720p clip), so frames are
 // piped as raw BGR to the ffmpeg command (Debian's ffmpeg, libx264; scripts/install-deps.sh)
 // with a phone camera's settings: High profile, constant-ish bit rate (maxrate 1.5x, buffer
-// 2x), a 1 s GOP, 2 B-frames, yuv420p.
+// 2x), a 1 s GOP, 2 B-frames, yuv420p; one encoder thread, because libx264's rate control
+// with several threads does not give the same file twice (a clip must be reproducible).
 #pragma once
 
 #include <cstdio>
