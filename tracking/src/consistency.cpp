@@ -194,18 +194,31 @@ FrameVerdict ConsistencyJudge::judge(const FrameEvidence& e) const {
          " (something in front of the buoy?)");
   v.healthy = v.why.empty();
   // Agreement with the independent estimates.
-  if (e.templ && e.method != "template" && templ_ok) {
-    const double d = cv::norm(e.centre - (*e.templ + template_bias(e.frame)));
-    worst = std::max(worst, d);
-    v.template_agrees = d <= p_.k * std::sqrt(u * u + st2);
-    if (!v.template_agrees) fail("disagrees with the template by " + fmt2(d) + " px");
-  }
+  const double age = static_cast<double>(std::max(1L, e.prediction_age));
+  const double sp2_age = sp2 * age * age * age * age;  // the extrapolation's, over `age` frames
+  bool model_agrees = true;
   if (e.predict) {
-    const double age = static_cast<double>(std::max(1L, e.prediction_age));
     const double d = cv::norm(e.centre - *e.predict);
     worst = std::max(worst, d);
-    if (d > p_.k * std::sqrt(u * u + sp2 * age * age * age * age))
-      fail("disagrees with the motion model by " + fmt2(d) + " px");
+    model_agrees = d <= p_.k * std::sqrt(u * u + sp2_age);
+  }
+  if (e.templ && e.method != "template" && templ_ok) {
+    const cv::Point2d t = *e.templ + template_bias(e.frame);
+    const double d = cv::norm(e.centre - t);
+    v.template_agrees = d <= p_.k * std::sqrt(u * u + st2);
+    // Two against one: a template that disagrees with both the outline and the motion model,
+    // which agree with each other, is the odd one out (a glitch of the correlation peak), not
+    // a reason to distrust the outline.
+    const bool template_odd =
+        e.predict && model_agrees && cv::norm(t - *e.predict) > p_.k * std::sqrt(st2 + sp2_age);
+    if (!v.template_agrees && !template_odd) {
+      worst = std::max(worst, d);
+      fail("disagrees with the template by " + fmt2(d) + " px");
+    }
+  }
+  if (e.predict) {
+    if (!model_agrees)
+      fail("disagrees with the motion model by " + fmt2(cv::norm(e.centre - *e.predict)) + " px");
   } else if (e.fallback) {
     fail("a fallback detector with no motion model to check it");
   }
