@@ -3,7 +3,7 @@
 if(WAVETANK_HAVE_TRACKING)
   wavetank_test(test_tracking_unit unit
     test_circle_fit.cpp test_timebase.cpp test_calibration.cpp test_detectors.cpp
-    test_track_options.cpp test_synth_truth.cpp test_synth_effects.cpp
+    test_track_options.cpp test_synth_truth.cpp test_synth_effects.cpp test_gap_fill.cpp
     LIBS wavetank::tracking)
   wavetank_test(test_tracking_video validation
     test_video_accuracy.cpp test_video_robustness.cpp test_lens.cpp

@@ -56,6 +56,27 @@ TEST(TrackOptions, MessagesNameTheFieldAndItsValue) {
   msg = rejection(o);
   expect_field_not_flag(msg, "method", "template");
   EXPECT_NE(msg.find("TrackOptions::roi"), std::string::npos) << msg;
+
+  o = TrackOptions{};
+  o.fill = Fill::cubic;
+  o.fill_max_gap = -0.2;
+  expect_field_not_flag(rejection(o), "fill_max_gap", "-0.2");
+
+  o = TrackOptions{};
+  o.consistency.k = 0.0;
+  expect_field_not_flag(rejection(o), "consistency.k", "0");
+
+  o = TrackOptions{};
+  o.consistency.model_frames = 3;
+  expect_field_not_flag(rejection(o), "consistency.model_frames", "3");
+}
+
+TEST(TrackOptions, FillNamesParse) {
+  EXPECT_EQ(parse_fill("none"), Fill::none);
+  EXPECT_EQ(parse_fill("linear"), Fill::linear);
+  EXPECT_EQ(parse_fill("cubic"), Fill::cubic);
+  EXPECT_EQ(fill_name(Fill::cubic), "cubic");
+  EXPECT_THROW(parse_fill("spline"), std::invalid_argument);
 }
 
 }  // namespace
