@@ -101,6 +101,7 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
     }
     const int n = std::min(ns, static_cast<int>((s1 - s0) / h) + 1);
     if (n < 5) continue;
+    ++res.rays_above;
     // Profile averaged over three parallel lines 1 px apart (tangential), against noise.
     for (int i = 0; i < n; ++i) {
       const double s = s0 + i * h;
@@ -176,6 +177,8 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
     res.why = "too few inliers (" + std::to_string(fit->used) + ")";
     return res;
   }
+  for (std::size_t i = 0; i < pts.size() && i < in.size(); ++i)
+    if (in[i]) res.inliers.push_back(pts[i]);
   res.ok = true;
   return res;
 }
