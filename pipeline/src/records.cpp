@@ -140,7 +140,7 @@ BodyMotion read_trajectory(const std::filesystem::path& file) {
   const long cst = col("status", false);
   BodyMotion m;
   m.source = file.string();
-  std::size_t lost = 0;
+  std::size_t lost = 0, suspect = 0, filled = 0;
   while (std::getline(in, line)) {
     ++n;
     if (line.empty() || line == "\r") continue;
@@ -149,9 +149,19 @@ BodyMotion read_trajectory(const std::filesystem::path& file) {
       throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": " +
                                std::to_string(f.size()) + " fields where the header has " +
                                std::to_string(head.size()));
-    if (cst >= 0 && f[static_cast<std::size_t>(cst)] == "lost") {
-      ++lost;
-      continue;
+    // Only measurements count (docs/tracking.md): `ok`, `reacquired` and the `filled` rows a
+    // user asked for (counted in a note); `lost` and `suspect` frames are left out.
+    if (cst >= 0) {
+      const std::string& st = f[static_cast<std::size_t>(cst)];
+      if (st == "lost") {
+        ++lost;
+        continue;
+      }
+      if (st == "suspect") {
+        ++suspect;
+        continue;
+      }
+      if (st == "filled") ++filled;
     }
     double v[3];
     const long cols[3] = {ct, cs, ch};
@@ -175,6 +185,10 @@ BodyMotion read_trajectory(const std::filesystem::path& file) {
   }
   if (m.surge.t.size() < 2) throw std::runtime_error(file.string() + ": fewer than 2 tracked rows");
   if (lost > 0) m.notes.push_back(std::to_string(lost) + " lost frames left out");
+  if (suspect > 0)
+    m.notes.push_back(std::to_string(suspect) + " suspect frames left out (a check failed)");
+  if (filled > 0)
+    m.notes.push_back(std::to_string(filled) + " frames filled by interpolation (track --fill)");
   return m;
 }
 

@@ -120,15 +120,20 @@ TEST(PipelineRecords, BodiesCsvByMkAndMooringAndTrajectory) {
   EXPECT_EQ(mt.names[0], "line0 fairlead");
   EXPECT_NEAR(mt.peak[0].x[1], 0.9, 1e-12);
 
-  // The tracker's CSV: text columns, lost frames (NaN) left out and counted.
+  // The tracker's CSV: text columns; lost frames (NaN) and suspect ones (a failed check) left
+  // out and counted, filled ones kept and counted (docs/tracking.md's statuses).
   const auto traj = tmp("traj.csv");
   std::ofstream(traj) << "t [s],x [m],surge [m],heave [m],status,method\n"
                          "0,0,0,0,ok,outline\n0.033,0,nan,nan,lost,outline\n"
-                         "0.067,0,0.001,0.002,reacquired,outline\n";
+                         "0.067,0,0.001,0.002,reacquired,outline\n"
+                         "0.1,0,0.5,0.5,suspect,template\n0.133,0,0.002,0.003,filled,linear\n";
   const auto tr = pl::read_trajectory(traj);
-  ASSERT_EQ(tr.heave.x.size(), 2u);
+  ASSERT_EQ(tr.heave.x.size(), 3u);
   EXPECT_NEAR(tr.heave.x[1], 0.002, 1e-12);
-  ASSERT_EQ(tr.notes.size(), 1u);
+  EXPECT_NEAR(tr.heave.x[2], 0.003, 1e-12);
+  ASSERT_EQ(tr.notes.size(), 3u);
+  EXPECT_NE(tr.notes[1].find("1 suspect"), std::string::npos) << tr.notes[1];
+  EXPECT_NE(tr.notes[2].find("1 frames filled"), std::string::npos) << tr.notes[2];
   std::ofstream(traj) << "t [s],surge [m],heave [m]\n0,0,0\n0.1,0,abc\n";
   try {
     pl::read_trajectory(traj);
