@@ -3,6 +3,10 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "wavetank/solver/case/read_case.hpp"
 
@@ -42,6 +46,23 @@ struct CaseText {
   }
   Case read() const { return read_case_text(str(), "test.xml"); }
 };
+
+/// Reads each case (text, what its error must say) with `read` and expects an error naming
+/// test.xml and saying it (the bad-input tables of the reader's tests).
+template <class Read>
+void expect_refusals(const std::vector<std::pair<std::string, std::string>>& cases, Read read) {
+  for (const auto& [text, says] : cases) {
+    SCOPED_TRACE(text);
+    try {
+      (void)read(text);
+      ADD_FAILURE() << "accepted";
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("test.xml:"), std::string::npos) << what;
+      EXPECT_NE(what.find(says), std::string::npos) << what;
+    }
+  }
+}
 
 inline std::size_t count_kind(const Case& c, ParticleKind k) {
   std::size_t n = 0;

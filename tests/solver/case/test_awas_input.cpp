@@ -91,45 +91,36 @@ TEST(AwasInput, SpectrumPistonTakesIt) {
 }
 
 TEST(AwasInput, BadInputIsRefusedNamingTheElement) {
-  struct Bad {
-    std::string paddle, says;
-  } cases[] = {
-      {piston(R"(<awas_zsurf><swl value="0.5" /><gaugex value="0.05" valuedp="5" /></awas_zsurf>)"),
-       "exactly one of value, valueh, valuedp"},
-      {piston(R"(<awas_zsurf><swl value="0.5" /><startawas value="1" /></awas_zsurf>)"),
-       "after the paddle's ramp, at t >= 2.4"},
-      {piston(R"(<awas_zsurf><swl value="0.5" /><elevation value="3" /></awas_zsurf>)"),
-       "must be 1 or 2"},
-      {piston(R"(<awas_zsurf><swl value="0.5" /><correction coefstroke="0.5" coefperiod="1" />
+  expect_refusals(
+      {
+          {piston(
+               R"(<awas_zsurf><swl value="0.5" /><gaugex value="0.05" valuedp="5" /></awas_zsurf>)"),
+           "exactly one of value, valueh, valuedp"},
+          {piston(R"(<awas_zsurf><swl value="0.5" /><startawas value="1" /></awas_zsurf>)"),
+           "after the paddle's ramp, at t >= 2.4"},
+          {piston(R"(<awas_zsurf><swl value="0.5" /><elevation value="3" /></awas_zsurf>)"),
+           "must be 1 or 2"},
+          {piston(R"(<awas_zsurf><swl value="0.5" /><correction coefstroke="0.5" coefperiod="1" />
           </awas_zsurf>)"),
-       "coefstroke"},
-      {piston(R"(<awas_zsurf><swl value="0.5" /><correction powerfunc="0.5" /></awas_zsurf>)"),
-       "powerfunc"},
-      {piston(R"(<awas_zsurf><gaugex value="0.05" /></awas_zsurf>)"), "<swl>"},
-      {piston(R"(<awas_zsurf><swl value="0.5" /><gaugezmin value="0.4" /><gaugezmax value="0.2" />
+           "coefstroke"},
+          {piston(R"(<awas_zsurf><swl value="0.5" /><correction powerfunc="0.5" /></awas_zsurf>)"),
+           "powerfunc"},
+          {piston(R"(<awas_zsurf><gaugex value="0.05" /></awas_zsurf>)"), "<swl>"},
+          {piston(
+               R"(<awas_zsurf><swl value="0.5" /><gaugezmin value="0.4" /><gaugezmax value="0.2" />
           </awas_zsurf>)"),
-       "above gaugezmin"},
-      {piston(R"(<awas_zsurf><swl value="0.5" /><gain value="2" /></awas_zsurf>)"),
-       "not supported in <awas_zsurf>"},
-      {piston(R"(<awas_zsurf><swl value="0.5" /></awas_zsurf>)",
-              R"(<pistondir x="0" y="1" z="0" />)"),
-       "along +x"},
-      {R"(<flap><mkbound value="10" /><depth value="0.5" /><flapaxis0 x="0" y="0" z="0" />
+           "above gaugezmin"},
+          {piston(R"(<awas_zsurf><swl value="0.5" /><gain value="2" /></awas_zsurf>)"),
+           "not supported in <awas_zsurf>"},
+          {piston(R"(<awas_zsurf><swl value="0.5" /></awas_zsurf>)",
+                  R"(<pistondir x="0" y="1" z="0" />)"),
+           "along +x"},
+          {R"(<flap><mkbound value="10" /><depth value="0.5" /><flapaxis0 x="0" y="0" z="0" />
           <flapaxis1 x="0" y="1" z="0" /><waveheight value="0.05" /><waveperiod value="1.2" />
           <awas_zsurf><swl value="0.5" /></awas_zsurf></flap>)",
-       "AWAS is for pistons only"},
-  };
-  for (const Bad& b : cases) {
-    SCOPED_TRACE(b.paddle);
-    try {
-      (void)tank(b.paddle).read();
-      ADD_FAILURE() << "accepted";
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("test.xml:"), std::string::npos) << what;
-      EXPECT_NE(what.find(b.says), std::string::npos) << what;
-    }
-  }
+           "AWAS is for pistons only"},
+      },
+      [](const std::string& p) { return tank(p).read(); });
 }
 
 }  // namespace

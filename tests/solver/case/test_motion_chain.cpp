@@ -116,37 +116,26 @@ TEST(MotionChain, RotationFromAFile) {
 }
 
 TEST(MotionChain, BadChainsAreRefusedNamingTheElement) {
-  struct Bad {
-    std::string obj, says;
-  } cases[] = {
-      {R"(<begin mov="1" start="0" /><mvrect id="1" duration="1" next="2"><vel x="1" y="0" z="0" /></mvrect>
+  expect_refusals(
+      {
+          {R"(<begin mov="1" start="0" /><mvrect id="1" duration="1" next="2"><vel x="1" y="0" z="0" /></mvrect>
           <mvrot id="2" duration="1" anglesunits="degrees"><vel ang="90" />
           <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>)",
-       "mixing translations and turns"},
-      {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="degrees" next="2"><vel ang="90" />
+           "mixing translations and turns"},
+          {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="degrees" next="2"><vel ang="90" />
           <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>
           <mvrot id="2" duration="1" anglesunits="degrees"><vel ang="90" />
           <axisp1 x="1" y="0" z="0" /><axisp2 x="1" y="1" z="0" /></mvrot>)",
-       "different axes"},
-      {R"(<begin mov="1" start="0" /><mvnull id="1" /><mvnull id="1" />)",
-       "a second movement with id 1"},
-      {R"(<begin mov="1" start="1" finish="0.5" /><mvnull id="1" />)", "must be after start"},
-      {R"(<begin mov="3" start="0" /><mvnull id="1" />)", "no movement with id 3"},
-      {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="grads"><vel ang="90" />
+           "different axes"},
+          {R"(<begin mov="1" start="0" /><mvnull id="1" /><mvnull id="1" />)",
+           "a second movement with id 1"},
+          {R"(<begin mov="1" start="1" finish="0.5" /><mvnull id="1" />)", "must be after start"},
+          {R"(<begin mov="3" start="0" /><mvnull id="1" />)", "no movement with id 3"},
+          {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="grads"><vel ang="90" />
           <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>)",
-       "expected degrees or radians"},
-  };
-  for (const Bad& b : cases) {
-    SCOPED_TRACE(b.obj);
-    try {
-      (void)with_motion(b.obj);
-      ADD_FAILURE() << "accepted";
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("test.xml:"), std::string::npos) << what;
-      EXPECT_NE(what.find(b.says), std::string::npos) << what;
-    }
-  }
+           "expected degrees or radians"},
+      },
+      [](const std::string& o) { return with_motion(o); });
 }
 
 // A movement the chain never reaches is read past with a warning naming it.

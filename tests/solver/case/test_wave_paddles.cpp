@@ -145,7 +145,9 @@ TEST(WavePaddles, FlapTurnsRigidlyAndCrossesTheStillWaterAtTheStroke) {
     EXPECT_NEAR(0.5 * (sa.vz[i] + sb.vz[j]), fz, 1e-6);
     // mDBC normal: perpendicular to the turned face, as at rest.
     const double fxd = sxz / szz, n2 = std::hypot(sa.nx[i], sa.nz[i]);
-    if (n2 > 0) EXPECT_NEAR((sa.nx[i] * fxd + sa.nz[i]) / (n2 * std::hypot(fxd, 1.0)), 0.0, 1e-9);
+    if (n2 > 0) {
+      EXPECT_NEAR((sa.nx[i] * fxd + sa.nz[i]) / (n2 * std::hypot(fxd, 1.0)), 0.0, 1e-9);
+    }
   }
 }
 
@@ -201,43 +203,32 @@ TEST(TurningMotions, MvrotAndMvrotsinuTurnAboutTheirAxis) {
 }
 
 TEST(WavePaddles, BadInputIsRefusedNamingTheElement) {
-  struct Bad {
-    std::string paddle, says;
-  } cases[] = {
-      {R"(<piston_spectrum><mkbound value="10" /><depth value="0.5" /><spectrum value="bretschneider" />
+  expect_refusals(
+      {
+          {R"(<piston_spectrum><mkbound value="10" /><depth value="0.5" /><spectrum value="bretschneider" />
           <waveheight value="0.05" /><waveperiod value="1.2" /></piston_spectrum>)",
-       "expected jonswap or pierson-moskowitz"},
-      {R"(<piston_spectrum><mkbound value="10" /><depth value="0.5" /><spectrum value="jonswap" />
+           "expected jonswap or pierson-moskowitz"},
+          {R"(<piston_spectrum><mkbound value="10" /><depth value="0.5" /><spectrum value="jonswap" />
           <waveheight value="0.05" /><waveperiod value="1.2" />
           <serieini value="3" autofit="true" /></piston_spectrum>)",
-       "autofit"},
-      {R"(<flap><mkbound value="10" /><depth value="0.5" /><flapaxis0 x="0" y="0" z="0" />
+           "autofit"},
+          {R"(<flap><mkbound value="10" /><depth value="0.5" /><flapaxis0 x="0" y="0" z="0" />
           <flapaxis1 x="0" y="0" z="0" /><waveheight value="0.05" /><waveperiod value="1.2" /></flap>)",
-       "flapaxis1 equals flapaxis0"},
-      {R"(<flap><mkbound value="10" /><depth value="0.5" /><variabledraft value="-0.6" />
+           "flapaxis1 equals flapaxis0"},
+          {R"(<flap><mkbound value="10" /><depth value="0.5" /><variabledraft value="-0.6" />
           <flapaxis0 x="0" y="0" z="0" /><flapaxis1 x="0" y="1" z="0" />
           <waveheight value="0.05" /><waveperiod value="1.2" /></flap>)",
-       "above the still water"},
-      {R"(<piston_solitary><mkbound value="10" /><theory value="4" /><depth value="0.5" />
+           "above the still water"},
+          {R"(<piston_solitary><mkbound value="10" /><theory value="4" /><depth value="0.5" />
           <waveheight value="0.1" /></piston_solitary>)",
-       "<theory>"},
-      {R"(<flap><mkbound value="10" /><depth value="0.5" /><waveorder value="3" />
+           "<theory>"},
+          {R"(<flap><mkbound value="10" /><depth value="0.5" /><waveorder value="3" />
           <flapaxis0 x="0" y="0" z="0" /><flapaxis1 x="0" y="1" z="0" />
           <waveheight value="0.05" /><waveperiod value="1.2" /></flap>)",
-       "waveorder must be 1 or 2"},
-      {R"(<piston_wavemaker><mkbound value="10" /></piston_wavemaker>)", "not supported"},
-  };
-  for (const Bad& b : cases) {
-    SCOPED_TRACE(b.paddle);
-    try {
-      (void)tank(b.paddle).read();
-      ADD_FAILURE() << "accepted";
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("test.xml:"), std::string::npos) << what;
-      EXPECT_NE(what.find(b.says), std::string::npos) << what;
-    }
-  }
+           "waveorder must be 1 or 2"},
+          {R"(<piston_wavemaker><mkbound value="10" /></piston_wavemaker>)", "not supported"},
+      },
+      [](const std::string& p) { return tank(p).read(); });
 }
 
 }  // namespace
