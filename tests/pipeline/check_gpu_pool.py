@@ -15,33 +15,19 @@ import shutil
 import subprocess
 import sys
 
+sys.dont_write_bytecode = True  # nothing written into the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import flume_sweep  # noqa: E402
+
 WAVETANK, SRC, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 
 CAMPAIGN = """title = "GPU pool test"
-[flume]
-depth = 0.13
-gauge_x = 1.035
-probe_z = -0.05
-[profile.quick]
+""" + flume_sweep.FLUME + """[profile.quick]
 dp = "0.02"
 tmax = 0.5
 [sweep]
 wave = ["A", "C"]
-[[wave]]
-name = "A"
-period = 0.7
-height = 0.0422
-window = [0.1, 0.5]
-  [wave.sph]
-  case = "cases/flume2d_waveA.xml"
-[[wave]]
-name = "C"
-period = 0.9
-height = 0.0267
-window = [0.1, 0.5]
-  [wave.sph]
-  case = "cases/flume2d_waveC.xml"
-"""
+""" + flume_sweep.waves(0.5)
 
 
 def fail(msg):
@@ -63,14 +49,9 @@ def main():
         print("skipped: %d CUDA device(s), the test needs two" % n)
         sys.exit(77)
     shutil.rmtree(WORK, ignore_errors=True)
-    os.makedirs(os.path.join(WORK, "cases"))
-    for w in "AC":
-        with open(os.path.join(SRC, "data/flume2d/flume2d_wave%s_dp0.01.xml" % w)) as f:
-            text = f.read()
-        if text.count('dp="0.01"') != 1:
-            fail("flume2d_wave%s_dp0.01.xml: expected one dp=\"0.01\"" % w)
-        with open(os.path.join(WORK, "cases/flume2d_wave%s.xml" % w), "w") as f:
-            f.write(text.replace('dp="0.01"', 'dp="0.02"'))
+    err = flume_sweep.write_cases(SRC, WORK, "0.02")
+    if err:
+        fail(err)
     campaign = os.path.join(WORK, "campaign.toml")
     with open(campaign, "w") as f:
         f.write(CAMPAIGN)

@@ -24,6 +24,10 @@ import tempfile
 import sys
 import time
 
+sys.dont_write_bytecode = True  # nothing written into the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import flume_sweep  # noqa: E402
+
 WAVETANK, SRC, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 HERE = os.path.dirname(os.path.abspath(__file__))
 CLUSTER = os.path.join(HERE, "slurm_cluster.sh")
@@ -31,11 +35,7 @@ TOTAL_SECONDS = 420  # the whole test, bounded
 START = time.monotonic()
 
 CAMPAIGN = """title = "Slurm sweep test"
-[flume]
-depth = 0.13
-gauge_x = 1.035
-probe_z = -0.05
-[profile.quick]
+""" + flume_sweep.FLUME + """[profile.quick]
 dp = "0.02"
 tmax = 1.0
 [sweep]
@@ -44,21 +44,7 @@ dp = [0.02, 0.015]
 [slurm]
 checkpoint_minutes = 0.05
 time = "00:10:00"
-[[wave]]
-name = "A"
-period = 0.7
-height = 0.0422
-window = [0.3, 1.0]
-  [wave.sph]
-  case = "cases/flume2d_waveA.xml"
-[[wave]]
-name = "C"
-period = 0.9
-height = 0.0267
-window = [0.3, 1.0]
-  [wave.sph]
-  case = "cases/flume2d_waveC.xml"
-"""
+""" + flume_sweep.waves(1.0)
 POINTS = ["A_dp0.02", "A_dp0.015", "C_dp0.02", "C_dp0.015"]
 KILLED = "C_dp0.015"  # requeued (scontrol requeue: the SIGTERM of a pre-emption)
 SIGNALLED = "A_dp0.015"  # the time limit's USR1 (--signal=B:USR1@S): stops, requeues itself
@@ -133,13 +119,9 @@ def main():
 
 
 def check(cluster):
-    for w in "AC":
-        with open(os.path.join(SRC, "data/flume2d/flume2d_wave%s_dp0.01.xml" % w)) as f:
-            text = f.read()
-        if text.count('dp="0.01"') != 1:
-            fail("flume2d_wave%s_dp0.01.xml: expected one dp=\"0.01\"" % w)
-        with open(os.path.join(WORK, "cases/flume2d_wave%s.xml" % w), "w") as f:
-            f.write(text.replace('dp="0.01"', 'dp="{dp}"'))
+    err = flume_sweep.write_cases(SRC, WORK, "{dp}")
+    if err:
+        fail(err)
     campaign = os.path.join(WORK, "campaign.toml")
     with open(campaign, "w") as f:
         f.write(CAMPAIGN)
