@@ -2,8 +2,8 @@
 # cudaGetDeviceCount reports no device (or the build has no CUDA backend).
 wavetank_test(test_solver_gpu gpu test_backend_bodies.cpp test_cpu_vs_gpu.cpp
               test_gpu_checkpoint.cpp test_cross_backend_checkpoint.cpp test_gpu_bodies.cpp test_gpu_faults.cpp
-              test_gpu_moorings.cpp test_gpu_periodic.cpp test_backend_awas.cpp
-              LIBS wavetank::solver wavetank::analysis)
+              test_gpu_moorings.cpp test_gpu_periodic.cpp test_backend_awas.cpp test_backend_waves.cpp
+              LIBS wavetank::solver wavetank::analysis wavetank::wavetheory)
 
 # The host node of the GPU's mooring lines is plain C++ (cuda/moorings_host.hpp): checked on
 # the host against the CPU's FloatingBodies coupling (bitwise), on every machine.
