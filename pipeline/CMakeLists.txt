@@ -16,6 +16,7 @@ wavetank_module(pipeline
   src/stage_sph.cpp
   src/stage_experiment.cpp
   src/sections_waves.cpp
+  src/sections_irregular.cpp
   src/sections_buoy.cpp
   src/provenance.cpp
   src/pipeline.cpp

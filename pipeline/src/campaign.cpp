@@ -156,6 +156,22 @@ class TableReader {
   std::filesystem::path base_;
 };
 
+}  // namespace
+
+std::string to_string(WaveKind k) {
+  switch (k) {
+    case WaveKind::irregular:
+      return "irregular";
+    case WaveKind::solitary:
+      return "solitary";
+    case WaveKind::regular:
+      break;
+  }
+  return "regular";
+}
+
+namespace {
+
 SphSource read_sph(const TableReader& r) {
   r.only({"case", "outputs", "elevation", "velocity", "tmax"});
   SphSource s;
@@ -209,11 +225,79 @@ BuoyRun read_buoy_run(const TableReader& r) {
   return b;
 }
 
+/// An irregular or solitary [[wave]]: its own keys; what only a regular wave has is refused.
+Wave read_other_wave(const TableReader& r, Wave w) {
+  for (const char* k : {"period", "stroke", "free_buoy", "moored_buoy"})
+    if (r.has(k))
+      r.fail(r.table().get(k), k,
+             "a " + to_string(w.kind) + " wave has no " + k +
+                 " (the period, stroke and buoy comparisons are those of a regular wave)");
+  if (w.kind == WaveKind::irregular) {
+    if (r.has("height") || r.has("theory"))
+      r.fail(r.table().get(r.has("height") ? "height" : "theory"),
+             r.has("height") ? "height" : "theory",
+             "an irregular wave is given by spectrum, hm0, tp (and gamma)");
+    SeaState sea;
+    if (auto v = r.opt_string("spectrum", "jonswap or pierson-moskowitz")) sea.spectrum = *v;
+    if (sea.spectrum != "jonswap" && sea.spectrum != "pierson-moskowitz")
+      r.fail(r.table().get("spectrum"), "spectrum",
+             "expected \"jonswap\" or \"pierson-moskowitz\"");
+    sea.hm0 = r.number("hm0", 1e-5, 10.0, "the target significant height Hm0 [m]");
+    sea.tp = r.number("tp", 0.1, 100.0, "the target peak period Tp [s]");
+    if (r.has("gamma")) {
+      if (sea.spectrum != "jonswap")
+        r.fail(r.table().get("gamma"), "gamma",
+               "gamma is the JONSWAP peak enhancement: set spectrum = \"jonswap\"");
+      sea.gamma = r.number("gamma", 1.0, 20.0, "the JONSWAP peak enhancement gamma [-]");
+    }
+    if (r.has("band")) {
+      const auto b = *r.opt_window("band");
+      if (b.first <= 0.0 || b.second <= b.first)
+        r.fail(r.table().get("band"), "band",
+               "expected [f_min, f_max] in units of fp with 0 < f_min < f_max");
+      sea.band = b;
+    }
+    w.period = sea.tp;
+    w.sea = sea;
+  } else {
+    for (const char* k : {"spectrum", "hm0", "tp", "gamma", "band"})
+      if (r.has(k)) r.fail(r.table().get(k), k, "a solitary wave is given by height (and theory)");
+    w.height = r.number("height", 1e-5, 10.0, "the solitary wave's height H [m]");
+    if (auto v = r.opt_string("theory", "rayleigh, boussinesq or kdv")) w.solitary_theory = *v;
+    if (w.solitary_theory != "rayleigh" && w.solitary_theory != "boussinesq" &&
+        w.solitary_theory != "kdv")
+      r.fail(r.table().get("theory"), "theory", "expected \"rayleigh\", \"boussinesq\" or \"kdv\"");
+  }
+  w.window = r.opt_window("window");
+  if (r.has("sph")) w.sph = read_sph(r.sub("sph", true));
+  if (r.has("experiment")) w.experiment = read_experiment(r.sub("experiment", true));
+  if (w.experiment && (!w.experiment->video.empty() || !w.experiment->trajectory.empty() ||
+                       !w.experiment->reflection_columns.empty()))
+    r.fail(r.table().get("experiment"), "experiment",
+           "a " + to_string(w.kind) +
+               " wave's experiment is its gauge record (dat, gauge_column, dat_offset); video, "
+               "trajectory and reflection_columns are for regular waves");
+  return w;
+}
+
 Wave read_wave(const TableReader& r) {
-  r.only({"name", "period", "stroke", "height", "window", "sph", "experiment", "free_buoy",
-          "moored_buoy"});
+  r.only({"name", "kind", "period", "stroke", "height", "window", "sph", "experiment", "free_buoy",
+          "moored_buoy", "spectrum", "hm0", "tp", "gamma", "band", "theory"});
   Wave w;
   w.name = r.string("name", "a short name, e.g. \"C\"");
+  const std::string kind =
+      r.opt_string("kind", "regular, irregular or solitary").value_or("regular");
+  if (kind == "irregular" || kind == "solitary") {
+    w.kind = kind == "irregular" ? WaveKind::irregular : WaveKind::solitary;
+    return read_other_wave(r, std::move(w));
+  }
+  if (kind != "regular")
+    r.fail(r.table().get("kind"), "kind", "expected \"regular\", \"irregular\" or \"solitary\"");
+  for (const char* k : {"spectrum", "hm0", "tp", "gamma", "band", "theory"})
+    if (r.has(k))
+      r.fail(r.table().get(k), k,
+             std::string("a regular wave has no ") + k +
+                 " (set kind = \"irregular\" or \"solitary\")");
   w.period = r.number("period", 0.1, 100.0, "the wave period T [s]");
   w.stroke = r.opt_number("stroke", 1e-5, 10.0, "the paddle stroke S0 [m]");
   w.height = r.opt_number("height", 1e-5, 10.0, "the wave height H [m]");

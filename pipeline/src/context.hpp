@@ -18,14 +18,33 @@
 #include "wavetank/pipeline/records.hpp"
 #include "wavetank/pipeline/tasks.hpp"
 #include "wavetank/wavetheory/madsen.hpp"
+#include "wavetank/wavetheory/paddle_law.hpp"
 #include "wavetank/wavetheory/regime.hpp"
 #include "wavetank/wavetheory/stokes2.hpp"
 #include "wavetank/wavetheory/stream_function.hpp"
 
 namespace wavetank::pipeline {
 
-/// Theory of one wave (stage "theory").
+/// The solitary wave of a `kind = "solitary"` wave: the profile, and where its crest leaves the
+/// paddle (Goring's paddle law, wavetheory/paddle_law.hpp).
+struct SolitaryPrediction {
+  wavetheory::SolitaryWave wave{};
+  double crest_time = 0.0;      ///< the crest leaves the paddle [s from the paddle's start]
+  double crest_position = 0.0;  ///< the paddle's position then [m]
+  /// eta [m] at x [m], t [s]: the profile travelling at its celerity from the paddle.
+  double eta(double x, double t) const {
+    return wave.eta(x - crest_position - wave.celerity * (t - crest_time));
+  }
+  /// When the crest reaches x [m] [s].
+  double arrival(double x) const { return crest_time + (x - crest_position) / wave.celerity; }
+};
+
+/// Theory of one wave (stage "theory"). A regular wave fills the Madsen/Stokes fields; an
+/// irregular one `spectrum`; a solitary one `solitary`.
 struct WaveTheory {
+  WaveKind kind = WaveKind::regular;
+  std::optional<wavetheory::Spectrum> spectrum;  ///< irregular: the target
+  std::optional<SolitaryPrediction> solitary;
   double height = 0.0;  ///< H [m] (from the stroke by Biesel, or given)
   double stroke = 0.0;  ///< S0 [m]
   wavetheory::MadsenPiston paddle{};
@@ -133,6 +152,13 @@ void section_reflection(Context& ctx, WaveState& w);
 void section_decay(Context& ctx);
 void section_free_buoy(Context& ctx, WaveState& w);
 void section_moored_buoy(Context& ctx, WaveState& w);
+/// The waves of kind irregular and solitary (theory table) (sections_irregular.cpp).
+void section_other_wave_table(Context& ctx);
+/// An irregular wave: the gauge spectra against the target, Hm0, Tp, Tm01, Tm02 and the
+/// zero-crossing statistics of every record.
+void section_sea_state(Context& ctx, WaveState& w);
+/// A solitary wave: the crest's height and arrival at every gauge, the celerity, the profile.
+void section_solitary(Context& ctx, WaveState& w);
 
 // Helpers shared by the sections.
 /// Theory free surface at x [m] on the times t [s]: the Stokes 2nd-order surface with the

@@ -80,7 +80,21 @@ nlohmann::json summary_units() {
           {"samples_ratio_to_published", "-"},
           {"seconds", "s"},
           {"wall_seconds", "s"},
-          {"t_end", "s"}};
+          {"t_end", "s"},
+          {"hm0", "m"},
+          {"hm0_band", "m"},
+          {"tp", "s"},
+          {"df", "Hz"},
+          {"tm01", "s"},
+          {"tm02", "s"},
+          {"h13", "m"},
+          {"hmax", "m"},
+          {"tz", "s"},
+          {"waves_counted", "-"},
+          {"celerity", "m/s"},
+          {"crest_time", "s"},
+          {"theory_crest_time", "s"},
+          {"x", "m"}};
 }
 
 struct Planned {
@@ -299,6 +313,20 @@ PipelineResult run_pipeline(Campaign campaign, const PipelineOptions& options) {
   for (auto& w : ctx.waves) {
     const Wave& wv = *w.wave;
     const bool has_exp = wv.experiment && !wv.experiment->dat.empty();
+    if (wv.kind != WaveKind::regular) {
+      if (wv.sph || has_exp)
+        plan.push_back(
+            {(wv.kind == WaveKind::irregular ? "sea state " : "solitary wave ") + wv.name, true,
+             [&](auto&) {
+               need_theory(w);
+               if (w.wave->kind == WaveKind::irregular)
+                 section_sea_state(ctx, w);
+               else
+                 section_solitary(ctx, w);
+               return std::string();
+             }});
+      continue;
+    }
     if (wv.sph || has_exp)
       plan.push_back({"free surface " + wv.name, true, [&](auto&) {
                         need_theory(w);

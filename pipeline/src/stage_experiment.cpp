@@ -56,6 +56,21 @@ void stage_experiment(Context& ctx, WaveState& w) {
   ctx.hash_input("wavemaker .dat, wave " + w.wave->name, e.dat);
   const auto ts =
       analysis::read_wavemaker_dat(e.dat.string(), analysis::parse_dat_mapping(e.dat_columns));
+  if (w.wave->kind != WaveKind::regular) {
+    // An irregular sea's statistics and spectrum need no common clock; a solitary wave's record
+    // is compared crest to crest. The .dat stays on its own clock, moved by dat_offset if given.
+    const double off = e.dat_offset.value_or(0.0);
+    w.exp.eta = shift({ts.time, ts.channel(e.gauge_column).values}, off);
+    OffsetEstimate m;
+    m.source = "wave " + w.wave->name + " wavemaker .dat";
+    m.against = "nothing (" + to_string(w.wave->kind) + " wave: clock-free comparison)";
+    m.method = e.dat_offset ? "manual" : "none";
+    m.offset = off;
+    m.uncertainty = std::nan("");
+    ctx.offsets.push_back(m);
+    w.exp.dat_offset = m;
+    return;
+  }
   const analysis::Signal paddle{ts.time, ts.channel(e.paddle_column).values};
   const WaveTheory& th = *w.theory;
   const double T = th.paddle.period;

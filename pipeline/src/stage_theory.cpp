@@ -7,6 +7,7 @@
 #include "context.hpp"
 #include "wavetank/wavetheory/biesel.hpp"
 #include "wavetank/wavetheory/dispersion.hpp"
+#include "wavetank/wavetheory/spectrum.hpp"
 
 namespace wavetank::pipeline {
 
@@ -88,9 +89,41 @@ analysis::Signal clip(const analysis::Signal& s, double t0, double t1) {
   return o;
 }
 
+namespace {
+
+/// An irregular wave's target spectrum, or a solitary wave's profile and paddle timing.
+WaveTheory other_theory(const Wave& wave, double d) {
+  WaveTheory th;
+  th.kind = wave.kind;
+  if (wave.kind == WaveKind::irregular) {
+    const SeaState& sea = *wave.sea;
+    th.spectrum = sea.spectrum == "jonswap" ? wavetheory::make_jonswap(sea.hm0, sea.tp, sea.gamma)
+                                            : wavetheory::make_pierson_moskowitz(sea.hm0, sea.tp);
+    th.stokes.wave = wavetheory::linear_wave(sea.tp, d);  // the peak's wave
+    th.height = sea.hm0;
+    return th;
+  }
+  // The paddle law of the SPH case's <piston_solitary> (Goring 1978): where and when the crest
+  // leaves the paddle, so that the theory's arrival times are on the SPH clock.
+  wavetheory::SolitaryPaddleOptions so;
+  so.paddle.depth = d;
+  so.theory = wavetheory::parse_solitary_theory(wave.solitary_theory);
+  so.pulses = {{*wave.height, 0.0}};
+  const auto law = wavetheory::make_solitary_paddle(so);
+  th.solitary = SolitaryPrediction{law->waves().at(0), law->crest_time(0), law->crest_position(0)};
+  th.height = *wave.height;
+  return th;
+}
+
+}  // namespace
+
 void stage_theory(Context& ctx, WaveState& w) {
   const Wave& wave = *w.wave;
   const double d = ctx.campaign->flume.depth;
+  if (wave.kind != WaveKind::regular) {
+    w.theory = other_theory(wave, d);
+    return;
+  }
   WaveTheory th;
   // The paddle moves as in the SPH case (Madsen 1971, one period of linear ramp; the flume2d
   // cases' <piston> has waveorder 2, ramp 1): the same function drives the SPH piston.
@@ -175,6 +208,7 @@ void section_wave_table(Context& ctx) {
               "S0 <= S0_max"};
   auto& js = ctx.summary["waves"];
   for (const auto& w : ctx.waves) {
+    if (w.wave->kind != WaveKind::regular) continue;  // section_other_wave_table
     if (!w.theory) {
       t.rows.push_back({w.wave->name, num(w.wave->period), "theory failed"});
       continue;
@@ -200,6 +234,10 @@ void section_wave_table(Context& ctx) {
                                                        {"crest", th.stream->crest},
                                                        {"trough", th.stream->trough}};
   }
+  if (t.rows.empty()) {  // only irregular and solitary waves
+    section_other_wave_table(ctx);
+    return;
+  }
   ctx.report.add_section("Wave table (theory)", "From the campaign's paddle settings in d = " +
                                                     num(ctx.campaign->flume.depth) +
                                                     " m of water.");
@@ -219,6 +257,7 @@ void section_wave_table(Context& ctx) {
                      w.theory->stream_error + "): Stokes 2nd order only");
   }
   if (!warn.empty()) ctx.report.add_list(warn);
+  section_other_wave_table(ctx);
 }
 
 }  // namespace wavetank::pipeline

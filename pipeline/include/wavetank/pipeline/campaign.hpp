@@ -97,15 +97,35 @@ struct BuoyRun {
   std::string sph_about;  ///< what the SPH run is (resolution, backend, caveats), for the report
 };
 
+/// What a wave of the campaign is: a regular wave (Madsen's piston, the study's), an
+/// irregular sea state from a spectrum, or a solitary wave.
+enum class WaveKind { regular, irregular, solitary };
+/// "regular", "irregular", "solitary".
+std::string to_string(WaveKind k);
+
+/// The target sea state of an irregular wave (the spectrum its paddle was driven by).
+struct SeaState {
+  std::string spectrum = "jonswap";  ///< "jonswap" or "pierson-moskowitz"
+  double hm0 = 0.0;                  ///< significant height Hm0 [m]
+  double tp = 0.0;                   ///< peak period Tp [s]
+  double gamma = 3.3;                ///< JONSWAP peak enhancement [-]
+  /// The band the paddle made [f_min, f_max] in units of fp [-] (DualSPHysics's default 0.5-4):
+  /// the target's Hm0 and the records' are taken over it.
+  std::pair<double, double> band{0.5, 4.0};
+};
+
 struct Wave {
   std::string name;
+  WaveKind kind = WaveKind::regular;
+  std::optional<SeaState> sea;                 ///< irregular: the target sea state
+  std::string solitary_theory = "boussinesq";  ///< solitary: rayleigh, boussinesq or kdv
   /// A sweep point (sweep.hpp): the [[wave]] it was made from, and its parameters; empty
   /// otherwise.
   std::string sweep_of;
   std::vector<std::pair<std::string, std::string>> sweep_values;
-  double period = 0.0;                              ///< T [s]
+  double period = 0.0;                              ///< T [s] (irregular: Tp; solitary: 0)
   std::optional<double> stroke;                     ///< S0 [m] (height from Biesel)
-  std::optional<double> height;                     ///< H [m] (stroke from Biesel)
+  std::optional<double> height;                     ///< H [m] (stroke from Biesel; solitary: H)
   std::optional<std::pair<double, double>> window;  ///< comparison window, SPH clock [s]
   std::optional<SphSource> sph;
   std::string sph_skipped;  ///< why the SPH case is not run (set by resolve_profile)
