@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "campaign_text.hpp"
 #include "wavetank/pipeline/campaign.hpp"
 #include "wavetank/pipeline/stamp.hpp"
 
@@ -24,14 +25,7 @@ period = 0.9
 stroke = 0.03
 )";
 
-std::string error_of(const std::string& text) {
-  try {
-    pl::read_campaign_text(text, "c.toml", fs::temp_directory_path());
-  } catch (const pl::CampaignError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return pl::test::campaign_error(text); }
 
 }  // namespace
 

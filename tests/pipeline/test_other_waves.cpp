@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign_text.hpp"
 #include "wavetank/analysis/report.hpp"
 #include "wavetank/pipeline/campaign.hpp"
 #include "wavetank/pipeline/pipeline.hpp"
@@ -107,14 +108,7 @@ fs::path fresh() {
   return d;
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    pl::read_campaign_text(text, "c.toml", fs::temp_directory_path());
-  } catch (const pl::CampaignError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return pl::test::campaign_error(text); }
 
 }  // namespace
 

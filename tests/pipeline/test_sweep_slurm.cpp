@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "../../pipeline/src/context.hpp"
+#include "campaign_text.hpp"
 #include "wavetank/pipeline/campaign.hpp"
 #include "wavetank/pipeline/slurm.hpp"
 #include "wavetank/pipeline/stamp.hpp"
@@ -66,14 +67,7 @@ period = 1.1
 height = 0.02
 )";
 
-std::string error_of(const std::string& text) {
-  try {
-    pl::read_campaign_text(text, "c.toml", fs::temp_directory_path());
-  } catch (const pl::CampaignError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return pl::test::campaign_error(text); }
 
 std::string run_bash(const std::string& script) {
   FILE* p = popen(("bash -c " + pl::shell_quote(script) + " 2>&1").c_str(), "r");

@@ -173,6 +173,20 @@ double incident_height(const Gauges& g, double t0, double t1) {
   return an::zelt_skjelbreia(arr, o).incident_height;
 }
 
+/// Wave C's height (twice the first harmonic over 2.7 s ... t_end) at x = 0.5 and 1.035 m, and
+/// the array's incident height, against Biesel's: within gauge_tol and incident_tol.
+void expect_wave_c_heights(const Gauges& g, const std::string& paddle, double t_end,
+                           double gauge_tol, double incident_tol) {
+  for (double x : {0.5, 1.035}) {
+    const double h = 2.0 * std::abs(harmonic(g, x, 1, 2.7, t_end));
+    measured(paddle + " H/H_Biesel at x = " + std::to_string(x), h / kHeightC);
+    EXPECT_NEAR(h / kHeightC, 1.0, gauge_tol) << paddle << ": H at x = " << x << ": " << h << " m";
+  }
+  const double hi = incident_height(g, 2.7, t_end);
+  measured(paddle + " incident H / H_Biesel (Zelt, 0.5-1.035 m)", hi / kHeightC);
+  EXPECT_NEAR(hi / kHeightC, 1.0, incident_tol) << paddle << ": incident H " << hi << " m";
+}
+
 /// The time [s] and height [m] of a series' largest value, refined by a parabola through the
 /// three samples around it.
 std::pair<double, double> peak(const std::vector<double>& t, const std::vector<double>& v) {
@@ -196,14 +210,7 @@ std::pair<double, double> peak(const std::vector<double>& t, const std::vector<d
 TEST_P(WavePaddleTest, PistonMakesBieselsHeightAndLittleFreeSecondHarmonic) {
   const Setting s = setting(GetParam());
   const Gauges g = run_flume(GetParam(), "piston", s.regular_tmax);
-  for (double x : {0.5, 1.035}) {
-    const double h = 2.0 * std::abs(harmonic(g, x, 1, 2.7, s.regular_tmax));
-    measured("piston H/H_Biesel at x = " + std::to_string(x), h / kHeightC);
-    EXPECT_NEAR(h / kHeightC, 1.0, s.gauge_tol) << "H at x = " << x << ": " << h << " m";
-  }
-  const double hi = incident_height(g, 2.7, s.regular_tmax);
-  measured("piston incident H / H_Biesel (Zelt, 0.5-1.035 m)", hi / kHeightC);
-  EXPECT_NEAR(hi / kHeightC, 1.0, s.incident_tol) << "incident H " << hi << " m";
+  expect_wave_c_heights(g, "piston", s.regular_tmax, s.gauge_tol, s.incident_tol);
   const wt::LinearWave w1 = wt::linear_wave(kPeriodC, kDepth);
   const double k_free = wt::wavenumber(kPeriodC / 2.0, kDepth);
   const double bound_theory = wt::make_stokes2(kHeightC, kPeriodC, kDepth).second_amp;
@@ -238,16 +245,8 @@ constexpr double kFlapTol = 0.05;
 TEST_P(WavePaddleTest, FlapMakesBieselsHeight) {
   const Setting s = setting(GetParam());
   const Gauges g = run_flume(GetParam(), "flap", s.regular_tmax);
-  for (double x : {0.5, 1.035}) {
-    const double h = 2.0 * std::abs(harmonic(g, x, 1, 2.7, s.regular_tmax));
-    measured("flap H/H_Biesel at x = " + std::to_string(x), h / kHeightC);
-    EXPECT_NEAR(h / kHeightC, 1.0, std::max(s.gauge_tol, kFlapTol))
-        << "flap: H at x = " << x << ": " << h << " m";
-  }
-  const double hi = incident_height(g, 2.7, s.regular_tmax);
-  measured("flap incident H / H_Biesel (Zelt, 0.5-1.035 m)", hi / kHeightC);
-  EXPECT_NEAR(hi / kHeightC, 1.0, std::max(s.incident_tol, kFlapTol))
-      << "flap: incident H " << hi << " m";
+  expect_wave_c_heights(g, "flap", s.regular_tmax, std::max(s.gauge_tol, kFlapTol),
+                        std::max(s.incident_tol, kFlapTol));
 }
 
 // A 2 cm Boussinesq solitary wave: the crest height at x = 0.3 ... 1.035 m (2.3 to 8 depths,
