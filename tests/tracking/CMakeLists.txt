@@ -7,6 +7,6 @@ if(WAVETANK_HAVE_TRACKING)
     LIBS wavetank::tracking)
   wavetank_test(test_tracking_video validation
     test_video_accuracy.cpp test_video_robustness.cpp test_lens.cpp
-    test_occlusion_status.cpp test_accuracy_goals.cpp
+    test_occlusion_status.cpp test_accuracy_goals.cpp test_phone_clips.cpp
     LIBS wavetank::tracking)
 endif()

@@ -45,6 +45,32 @@ TEST(TimeBase, VariableFrameRateIsDetected) {
   EXPECT_NEAR(tb.t[4], 0.040 + 0.030 + 0.030 + 0.040, 1e-12);
 }
 
+TEST(TimeBase, ZeroTailOfAVariableRateClipFollowsItsLastRate) {
+  // 60 fps for a second, then 30 fps; the last two stamps are the backend's zeros.
+  std::vector<double> ms, want;
+  for (int i = 0; i < 60; ++i) want.push_back(i / 60.0);
+  for (int i = 0; i < 12; ++i) want.push_back(1.0 + i / 30.0);
+  for (std::size_t i = 0; i + 2 < want.size(); ++i) ms.push_back(want[i] * 1e3);
+  ms.insert(ms.end(), {0.0, 0.0});
+  const TimeBase tb = make_time_base(ms, 46.0);
+  ASSERT_EQ(tb.t.size(), want.size());
+  EXPECT_EQ(tb.repaired, 2u);
+  EXPECT_TRUE(tb.variable_rate);
+  // The clip's median interval is 1/60 s; the tail runs at 1/30 s.
+  EXPECT_NEAR(tb.median_dt, 1.0 / 60.0, 1e-9);
+  for (std::size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(tb.t[i], want[i], 1e-9) << i;
+}
+
+TEST(FrameClock, CountsNominalIntervalsFromTheStamps) {
+  FrameClock c(30.0);
+  EXPECT_NEAR(c.next(0.0), 0.0, 1e-12);
+  EXPECT_NEAR(c.next(1000.0 / 30.0), 1.0, 1e-12);
+  EXPECT_NEAR(c.next(3000.0 / 30.0), 3.0, 1e-12);  // one frame dropped: two intervals
+  EXPECT_NEAR(c.next(3500.0 / 30.0), 3.5, 1e-12);  // a faster stretch
+  EXPECT_NEAR(c.next(0.0), 4.0, 1e-12);            // a B-frame tail zero: the last step again
+  EXPECT_NEAR(c.next(0.0), 4.5, 1e-12);
+}
+
 TEST(TimeBase, CaptureFpsRescales) {
   std::vector<double> ms;
   for (int i = 0; i < 10; ++i) ms.push_back(i * 1000.0 / 30.0);

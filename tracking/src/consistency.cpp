@@ -25,6 +25,10 @@ constexpr int kBiasFrames = 9;
 /// MotionModel::predict).
 constexpr double kFloorOutline = 0.03, kFloorTemplate = 0.30, kFloorModel = 0.30;
 
+/// A learnt difference further than this many of its standard deviations (2-D) from the median,
+/// and more than kGrossPx, is left out of the scatter [-], [px].
+constexpr double kGrossSigmas = 5.0, kGrossPx = 1.0;
+
 double median_of(std::vector<double> v) {
   if (v.empty()) return kNaN;
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
@@ -39,23 +43,23 @@ std::string fmt2(double v) {
 }
 }  // namespace
 
-void MotionModel::add(long frame, cv::Point2d c) {
-  // A quadratic across a gap longer than it can bridge would predict nonsense: start again.
-  if (!hist_.empty() && frame - hist_.back().first > 5) hist_.clear();
-  hist_.emplace_back(frame, c);
+void MotionModel::add(double tick, cv::Point2d c) {
+  // A cubic across a gap longer than it can bridge would predict nonsense: start again.
+  if (!hist_.empty() && tick - hist_.back().first > 5.0) hist_.clear();
+  hist_.emplace_back(tick, c);
   while (static_cast<int>(hist_.size()) > frames_) hist_.pop_front();
 }
 
-std::optional<cv::Point2d> MotionModel::predict(long frame) const {
-  if (hist_.size() < 5 || frame - hist_.back().first > 5) return std::nullopt;
-  // Least squares a + b s + c s^2 + d s^3 with s = frame - the newest frame (well conditioned).
+std::optional<cv::Point2d> MotionModel::predict(double tick) const {
+  if (hist_.size() < 5 || tick - hist_.back().first > 5.0) return std::nullopt;
+  // Least squares a + b s + c s^2 + d s^3 with s = tick - the newest tick (well conditioned).
   // A cubic over six frames extrapolates a wave of 27 frames a period and 32 px amplitude to
   // 0.3 px, with a noise gain of 3.6 (a quadratic: 1.6 px, its lag).
-  const long t0 = hist_.back().first;
+  const double t0 = hist_.back().first;
   cv::Matx44d A = cv::Matx44d::zeros();
   cv::Vec4d bx(0, 0, 0, 0), bz(0, 0, 0, 0);
   for (const auto& [f, c] : hist_) {
-    const double s = static_cast<double>(f - t0);
+    const double s = f - t0;
     const double p[4] = {1.0, s, s * s, s * s * s};
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) A(i, j) += p[i] * p[j];
@@ -66,7 +70,7 @@ std::optional<cv::Point2d> MotionModel::predict(long frame) const {
   cv::Vec4d cx, cz;
   if (!cv::solve(A, bx, cx, cv::DECOMP_LU) || !cv::solve(A, bz, cz, cv::DECOMP_LU))
     return std::nullopt;
-  const double s = static_cast<double>(frame - t0);
+  const double s = tick - t0;
   auto at = [s](const cv::Vec4d& c) { return c[0] + s * (c[1] + s * (c[2] + s * c[3])); };
   return cv::Point2d(at(cx), at(cz));
 }
@@ -144,8 +148,8 @@ void ConsistencyJudge::split(double& so2, double& st2, double& sp2) const {
   }
 }
 
-cv::Point2d ConsistencyJudge::template_bias(long frame) const {
-  if (const auto b = offset_.predict(frame)) return *b;
+cv::Point2d ConsistencyJudge::template_bias(double tick) const {
+  if (const auto b = offset_.predict(tick)) return *b;
   return recent_ot_.count() >= 3 ? recent_ot_.median() : cv::Point2d(0.0, 0.0);
 }
 
@@ -194,7 +198,7 @@ FrameVerdict ConsistencyJudge::judge(const FrameEvidence& e) const {
          " (something in front of the buoy?)");
   v.healthy = v.why.empty();
   // Agreement with the independent estimates.
-  const double age = static_cast<double>(std::max(1L, e.prediction_age));
+  const double age = std::max(1.0, e.prediction_age);
   const double sp2_age = sp2 * age * age * age * age;  // the extrapolation's, over `age` frames
   bool model_agrees = true;
   if (e.predict) {
@@ -203,7 +207,7 @@ FrameVerdict ConsistencyJudge::judge(const FrameEvidence& e) const {
     model_agrees = d <= p_.k * std::sqrt(u * u + sp2_age);
   }
   if (e.templ && e.method != "template" && templ_ok) {
-    const cv::Point2d t = *e.templ + template_bias(e.frame);
+    const cv::Point2d t = *e.templ + template_bias(e.tick);
     const double d = cv::norm(e.centre - t);
     v.template_agrees = d <= p_.k * std::sqrt(u * u + st2);
     // Two against one: a template that disagrees with both the outline and the motion model,
@@ -237,14 +241,26 @@ bool ConsistencyJudge::template_healthy(double score) const {
 void ConsistencyJudge::learn(const FrameEvidence& e) {
   const bool templ_ok = template_healthy(e.score);
   if (e.method != "template") {
-    const cv::Point2d bias = template_bias(e.frame);
-    if (e.templ && templ_ok) ot_.add(e.centre - (*e.templ + bias));
-    if (e.predict && e.prediction_age == 1) op_.add(e.centre - *e.predict);
-    if (e.templ && templ_ok && e.predict && e.prediction_age == 1)
-      tp_.add(*e.templ + bias - *e.predict);
+    const cv::Point2d bias = template_bias(e.tick);
+    // The model's scatter is learnt over one interval (or less: a faster stretch of a
+    // variable-rate clip); longer extrapolations are scaled in judge().
+    const bool one_step = e.prediction_age <= 1.25;
+    // A gross difference (a correlation peak on the wrong place just after a gap) is no
+    // sample of the estimates' scatter: the mean square would keep it for 60 frames and
+    // inflate the outline's share beyond what an ok frame may have.
+    auto add = [](RollingScatter& s, cv::Point2d d) {
+      if (s.count() >= kMinLearnt &&
+          cv::norm(d - s.median()) >
+              std::max(kGrossPx, kGrossSigmas * std::sqrt(2.0 * s.variance())))
+        return;
+      s.add(d);
+    };
+    if (e.templ && templ_ok) add(ot_, e.centre - (*e.templ + bias));
+    if (e.predict && one_step) add(op_, e.centre - *e.predict);
+    if (e.templ && templ_ok && e.predict && one_step) add(tp_, *e.templ + bias - *e.predict);
     if (e.templ && templ_ok) {
       recent_ot_.add(e.centre - *e.templ);
-      offset_.add(e.frame, e.centre - *e.templ);
+      offset_.add(e.tick, e.centre - *e.templ);
     }
   }
   if (e.coverage >= 0.0) coverage_.add(e.coverage);

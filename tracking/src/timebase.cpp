@@ -58,21 +58,29 @@ TimeBase make_time_base(const std::vector<double>& stamps_ms, double nominal_fps
         "video time base: no usable timestamps and no nominal frame rate in the container");
   }
 
-  // Fill: valid stamps as given, repaired ones by extrapolation from the last known time.
+  // Fill: valid stamps as given, repaired ones by extrapolation from the last known time with
+  // the local interval (the median of the last five valid ones): in a variable-rate clip the
+  // tail runs at its own rate, not the clip's median.
   tb.t.resize(n);
   double t0 = 0.0;
   bool have_t0 = false;
   double last_t = 0.0;
+  std::vector<double> recent;  // the last valid consecutive intervals [s]
   for (std::size_t i = 0; i < n; ++i) {
     if (valid[i]) {
       if (!have_t0) {
         t0 = stamps_ms[i] * 1e-3 - static_cast<double>(i) * dt;
         have_t0 = true;
       }
-      last_t = stamps_ms[i] * 1e-3 - t0;
+      const double t = stamps_ms[i] * 1e-3 - t0;
+      if (i > 0 && valid[i - 1]) {
+        recent.push_back(t - last_t);
+        if (recent.size() > 5) recent.erase(recent.begin());
+      }
+      last_t = t;
       tb.t[i] = last_t;
     } else {
-      last_t = (i == 0 ? 0.0 : last_t + dt);
+      last_t = (i == 0 ? 0.0 : last_t + (recent.empty() ? dt : median(recent)));
       tb.t[i] = last_t;
       ++tb.repaired;
     }
@@ -83,7 +91,7 @@ TimeBase make_time_base(const std::vector<double>& stamps_ms, double nominal_fps
   if (tb.repaired > 0) {
     tb.warnings.push_back("video time base: " + std::to_string(tb.repaired) +
                           " frame(s) had no increasing container timestamp (B-frame tail); "
-                          "their times were extrapolated from the median interval");
+                          "their times were extrapolated from the local interval");
   }
 
   if (!dts.empty()) {
@@ -112,6 +120,32 @@ TimeBase make_time_base(const std::vector<double>& stamps_ms, double nominal_fps
     tb.dt_max *= k;
   }
   return tb;
+}
+
+FrameClock::FrameClock(double nominal_fps)
+    : unit_ms_(nominal_fps > 0.0 ? 1000.0 / nominal_fps : 1000.0 / 30.0) {}
+
+double FrameClock::next(double stamp_ms) {
+  const bool valid = std::isfinite(stamp_ms) && (!have_ || stamp_ms > last_ms_) &&
+                     !(count_ > 0 && stamp_ms == 0.0);
+  double tick = 0.0;
+  if (valid && have_) {
+    tick = last_tick_ + (stamp_ms - last_ms_) / unit_ms_;
+    step_ = tick - last_tick_;
+  } else if (valid) {
+    tick = static_cast<double>(count_);  // frames before the first stamp counted as regular
+  } else {
+    tick = count_ == 0 ? 0.0 : last_tick_ + step_;
+  }
+  if (valid) {
+    last_ms_ = stamp_ms;
+    have_ = true;
+  } else if (have_) {
+    last_ms_ += step_ * unit_ms_;
+  }
+  last_tick_ = tick;
+  ++count_;
+  return tick;
 }
 
 }  // namespace wavetank::tracking

@@ -73,7 +73,8 @@ class FrameTracker {
   FrameTracker(const TrackOptions& o, cv::Size size)
       : o_(o), size_(size), judge_(o.consistency), model_(o.consistency.model_frames) {}
 
-  Detection step(const cv::Mat& bgr, const cv::Mat& grey, long frame);
+  /// `tick`: the frame's time in nominal intervals (FrameClock), from its container timestamp.
+  Detection step(const cv::Mat& bgr, const cv::Mat& grey, long frame, double tick);
   bool locked() const { return locked_; }
   const ConsistencyJudge& judge() const { return judge_; }
 
@@ -85,13 +86,16 @@ class FrameTracker {
   bool plausible_jump(cv::Point2d c) const;
   void accept(const Detection& d);
   void check(Detection& d, const cv::Mat& grey, long frame, bool fallback);
+  /// Where the constant-velocity prediction puts the buoy in this frame [px].
+  cv::Point2d ahead() const { return last_ + vel_ * (locked_ ? tick_ - last_tick_ : 1.0); }
 
   const TrackOptions& o_;
   cv::Size size_;
   bool locked_ = false;
   bool ever_ = false;
   int lost_ = 0;
-  cv::Point2d last_, vel_{0, 0};
+  cv::Point2d last_, vel_{0, 0};         ///< last accepted centre [px], velocity [px / interval]
+  double tick_ = 0.0, last_tick_ = 0.0;  ///< this frame's and the last accepted one's time [-]
   double r_ref_ = kNaN, contrast_ref_ = kNaN, area_ref_ = kNaN;
   std::vector<double> r_hist_;
   std::unique_ptr<TemplateMatcher> key_;
@@ -107,24 +111,25 @@ cv::Rect FrameTracker::search_window(double half) const {
   }
   if (lost_ > o_.max_lost_local) return cv::Rect(0, 0, size_.width, size_.height);
   const double grow = half * (1.0 + 0.5 * lost_);
-  return around(last_ + vel_, grow, grow) & cv::Rect(0, 0, size_.width, size_.height);
+  return around(ahead(), grow, grow) & cv::Rect(0, 0, size_.width, size_.height);
 }
 
 bool FrameTracker::plausible_jump(cv::Point2d c) const {
   if (!locked_) return true;
-  const double lim =
-      std::max(10.0, 3.0 * cv::norm(vel_) + (std::isfinite(r_ref_) ? 0.3 * r_ref_ : 20.0));
-  return cv::norm(c - (last_ + vel_)) < lim;
+  const double lim = std::max(
+      10.0, 3.0 * cv::norm(ahead() - last_) + (std::isfinite(r_ref_) ? 0.3 * r_ref_ : 20.0));
+  return cv::norm(c - ahead()) < lim;
 }
 
 void FrameTracker::check(Detection& d, const cv::Mat& grey, long frame, bool fallback) {
   FrameEvidence e;
   e.frame = frame;
+  e.tick = tick_;
   e.method = d.method;
   e.fallback = fallback;
   if (d.method == "template") {
     // The template's systematic offset from the outline, learnt on this clip.
-    d.c += judge_.template_bias(frame);
+    d.c += judge_.template_bias(tick_);
     e.score = d.quality;
   } else if (key_ && o_.method != Method::template_match) {
     // The independent template estimate, searched a few pixels around this frame's centre.
@@ -141,8 +146,8 @@ void FrameTracker::check(Detection& d, const cv::Mat& grey, long frame, bool fal
   e.fit_sigma = std::isfinite(d.sigma) ? d.sigma : 0.0;
   e.coverage = d.coverage;
   e.residual = d.method == "outline" && std::isfinite(d.residual) ? d.residual : -1.0;
-  e.predict = model_.predict(frame);
-  e.prediction_age = model_.age(frame);
+  e.predict = model_.predict(tick_);
+  e.prediction_age = model_.age(tick_);
   const FrameVerdict v = judge_.judge(e);
   d.trusted = v.ok;
   d.u_px = v.uncertainty_px;
@@ -154,16 +159,18 @@ void FrameTracker::check(Detection& d, const cv::Mat& grey, long frame, bool fal
   if (v.healthy &&
       (!e.predict || cv::norm(d.c - *e.predict) <
                          3.0 * o_.consistency.k * std::max(1.0, judge_.sigma_prediction())))
-    model_.add(frame, d.c);
+    model_.add(tick_, d.c);
 }
 
 void FrameTracker::accept(const Detection& d) {
-  if (locked_) {
-    vel_ = 0.5 * vel_ + 0.5 * (d.c - last_);
+  const double dt = tick_ - last_tick_;
+  if (locked_ && dt > 0.0) {
+    vel_ = 0.5 * vel_ + 0.5 * (d.c - last_) / dt;
   } else {
     vel_ = {0, 0};
   }
   last_ = d.c;
+  last_tick_ = tick_;
   locked_ = true;
   ever_ = true;
   lost_ = 0;
@@ -176,8 +183,9 @@ Detection FrameTracker::outline(const cv::Mat& grey, long /*frame*/) {
   if (locked_ && std::isfinite(r_ref_)) {
     OutlineParams p = o_.outline;
     p.search = std::max(p.search > 0 ? p.search : std::max(5.0, 0.15 * r_ref_),
-                        0.5 * cv::norm(vel_) + 4.0);
-    auto r = detect_outline(grey, Circle{last_.x + vel_.x, last_.y + vel_.y, r_ref_}, p);
+                        0.5 * cv::norm(ahead() - last_) + 4.0);
+    const cv::Point2d g = ahead();
+    auto r = detect_outline(grey, Circle{g.x, g.y, r_ref_}, p);
     if (r.ok) res = r;
   }
   if (!res) {
@@ -236,7 +244,7 @@ Detection FrameTracker::colour(const cv::Mat& bgr, long /*frame*/) {
   const double half = std::isfinite(area_ref_) ? std::max(30.0, 3.0 * std::sqrt(area_ref_)) : 100.0;
   const cv::Rect win = search_window(half);
   const auto res = detect_colour(bgr, win, *colour_,
-                                 locked_ ? std::optional<cv::Point2d>(last_ + vel_) : std::nullopt);
+                                 locked_ ? std::optional<cv::Point2d>(ahead()) : std::nullopt);
   if (!res.ok) return d;
   d.quality = std::isfinite(area_ref_) ? std::min(res.area / area_ref_, area_ref_ / res.area) : 1.0;
   if (std::isfinite(area_ref_) && d.quality < 0.6) return d;
@@ -286,7 +294,8 @@ Detection FrameTracker::templ(const cv::Mat& grey, long /*frame*/) {
   return d;
 }
 
-Detection FrameTracker::step(const cv::Mat& bgr, const cv::Mat& grey, long frame) {
+Detection FrameTracker::step(const cv::Mat& bgr, const cv::Mat& grey, long frame, double tick) {
+  tick_ = tick;
   Detection d;
   switch (o_.method) {
     case Method::outline:
@@ -440,6 +449,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
     overlay = open_h264_writer(o.overlay, res.video.fps > 0 ? res.video.fps : 30.0, size);
 
   FrameTracker ft(o, size);
+  FrameClock clock(res.video.fps);
   std::vector<double> stamps;
   std::vector<Detection> dets;
   std::deque<cv::Point2d> trail;
@@ -449,7 +459,7 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
   bool was_lost = false;
   while ((o.max_frames <= 0 || frame < o.max_frames) && reader.read(bgr, stamp)) {
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-    Detection d = ft.step(bgr, grey, frame);
+    Detection d = ft.step(bgr, grey, frame, clock.next(stamp));
     stamps.push_back(stamp);
     if (d.ok && was_lost) ++res.reacquisitions;
     if (d.ok)

@@ -1,6 +1,8 @@
 #include "wavetank/tracking/video.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace wavetank::tracking {
 
@@ -12,8 +14,28 @@ VideoReader::VideoReader(const std::filesystem::path& path) : path_(path) {
     throw std::runtime_error("video '" + path.string() +
                              "': the FFmpeg backend of OpenCV cannot open it");
   }
+  // The display rotation is applied here, not by OpenCV: OpenCV 4.6 (Debian 12) turns 90 and
+  // 270 degree clips the wrong way (av_display_rotation_get is counter-clockwise, OpenCV
+  // rotates clockwise by it), 180 degrees from what ffmpeg and every player show.
+  const bool manual = cap_.set(cv::CAP_PROP_ORIENTATION_AUTO, 0.0);
+  const double meta = cap_.get(cv::CAP_PROP_ORIENTATION_META);
+  const int angle = std::isfinite(meta) ? static_cast<int>(std::lround(meta)) % 360 : 0;
+  info_.rotation = angle < 0 ? angle + 360 : angle;
+  if (info_.rotation % 90 != 0) {
+    throw std::runtime_error("video '" + path.string() + "': display rotation of " +
+                             std::to_string(info_.rotation) +
+                             " degrees in the container; only multiples of 90 are supported");
+  }
+  if (info_.rotation != 0 && !manual) {
+    throw std::runtime_error("video '" + path.string() +
+                             "': the container asks for a display "
+                             "rotation of " +
+                             std::to_string(info_.rotation) +
+                             " degrees and this OpenCV cannot turn its own rotation off");
+  }
   info_.width = static_cast<int>(cap_.get(cv::CAP_PROP_FRAME_WIDTH));
   info_.height = static_cast<int>(cap_.get(cv::CAP_PROP_FRAME_HEIGHT));
+  if (info_.rotation == 90 || info_.rotation == 270) std::swap(info_.width, info_.height);
   info_.fps = cap_.get(cv::CAP_PROP_FPS);
   info_.frame_count = static_cast<long>(cap_.get(cv::CAP_PROP_FRAME_COUNT));
   const auto fourcc = static_cast<unsigned>(cap_.get(cv::CAP_PROP_FOURCC));
@@ -27,7 +49,16 @@ VideoReader::VideoReader(const std::filesystem::path& path) : path_(path) {
 }
 
 bool VideoReader::read(cv::Mat& bgr, double& stamp_ms) {
-  if (!cap_.read(bgr) || bgr.empty()) return false;
+  if (info_.rotation == 0) {
+    if (!cap_.read(bgr) || bgr.empty()) return false;
+  } else {
+    if (!cap_.read(coded_) || coded_.empty()) return false;
+    // Counter-clockwise by the display matrix's angle, as the player shows the clip.
+    cv::rotate(coded_, bgr,
+               info_.rotation == 90    ? cv::ROTATE_90_COUNTERCLOCKWISE
+               : info_.rotation == 180 ? cv::ROTATE_180
+                                       : cv::ROTATE_90_CLOCKWISE);
+  }
   stamp_ms = cap_.get(cv::CAP_PROP_POS_MSEC);
   return true;
 }

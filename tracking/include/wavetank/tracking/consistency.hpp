@@ -39,23 +39,25 @@ struct ConsistencyParams {
   int window = 60;
 };
 
-/// A motion model: the least-squares cubic through the last `frames` trusted centres (frame
-/// index as time), extrapolated to the next frame.
+/// A motion model: the least-squares cubic through the last `frames` trusted centres against
+/// their times, extrapolated to the next frame. Times are in nominal frame intervals
+/// (FrameClock): the container's timestamps, so that a variable frame rate or a dropped frame
+/// is extrapolated over the real time.
 class MotionModel {
  public:
   explicit MotionModel(int frames = 6) : frames_(frames) {}
-  void add(long frame, cv::Point2d c);
+  void add(double tick, cv::Point2d c);
   /// Forgets the history (after a loss longer than the model can bridge).
   void clear() { hist_.clear(); }
-  /// The predicted centre at `frame`, or nullopt with fewer than 5 points or when the newest
-  /// is more than 5 frames old.
-  std::optional<cv::Point2d> predict(long frame) const;
-  /// Frames from the newest trusted point to `frame` [-].
-  long age(long frame) const { return hist_.empty() ? 0 : frame - hist_.back().first; }
+  /// The predicted centre at time `tick` [frame intervals], or nullopt with fewer than 5 points
+  /// or when the newest is more than 5 intervals old.
+  std::optional<cv::Point2d> predict(double tick) const;
+  /// Frame intervals from the newest trusted point to `tick` [-].
+  double age(double tick) const { return hist_.empty() ? 0.0 : tick - hist_.back().first; }
 
  private:
   int frames_;
-  std::deque<std::pair<long, cv::Point2d>> hist_;
+  std::deque<std::pair<double, cv::Point2d>> hist_;
 };
 
 /// A rolling variance of 2-D differences: the mean over x and z of the mean square about the
@@ -89,6 +91,7 @@ class RollingMedian {
 /// What one frame offers the judge: the primary estimate and whatever else is available [px].
 struct FrameEvidence {
   long frame = 0;                      ///< frame index [-]
+  double tick = 0.0;                   ///< frame time in nominal intervals (FrameClock) [-]
   std::string method;                  ///< "outline", "colour" or "template" (the primary)
   cv::Point2d centre;                  ///< primary estimate [px]
   double fit_sigma = 0.0;              ///< the primary's own standard error [px]
@@ -97,7 +100,7 @@ struct FrameEvidence {
   double score = -1.0;                 ///< the key template's NCC peak [-]; <0: not matched
   std::optional<cv::Point2d> templ;    ///< independent template estimate [px]
   std::optional<cv::Point2d> predict;  ///< motion model's prediction [px]
-  long prediction_age = 1;             ///< frames the prediction extrapolates over [-]
+  double prediction_age = 1.0;         ///< intervals the prediction extrapolates over [-]
   bool fallback = false;               ///< the primary detector failed; this is a fallback
 };
 
@@ -124,12 +127,12 @@ class ConsistencyJudge {
   double sigma_outline() const;
   double sigma_template() const;
   double sigma_prediction() const;
-  /// The template's offset from the outline at `frame` [px]: the key's corners hold static
-  /// background, and a turning buoy (a marker on it) or changing light pull it smoothly, so it
-  /// is followed by the motion model's cubic extrapolation of outline - template over the last
-  /// healthy frames (their running median before there are five): only a sudden change, such
-  /// as something in front of the buoy, is a disagreement.
-  cv::Point2d template_bias(long frame) const;
+  /// The template's offset from the outline at time `tick` [frame intervals] [px]: the key's
+  /// corners hold static background, and a turning buoy (a marker on it) or changing light pull it
+  /// smoothly, so it is followed by the motion model's cubic extrapolation of outline - template
+  /// over the last healthy frames (their running median before there are five): only a sudden
+  /// change, such as something in front of the buoy, is a disagreement.
+  cv::Point2d template_bias(double tick) const;
 
  private:
   ConsistencyParams p_;

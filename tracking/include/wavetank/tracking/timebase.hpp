@@ -35,4 +35,24 @@ struct TimeBase {
 TimeBase make_time_base(const std::vector<double>& stamps_ms, double nominal_fps,
                         std::optional<double> capture_fps = std::nullopt);
 
+/// The running clock of the tracker while a clip is read: each frame's time from its container
+/// timestamp, in units of the nominal frame interval (a frame after a dropped one is 2 later,
+/// a frame of a 60 fps stretch in a 30 fps clip 0.5), so that the motion model extrapolates
+/// over the real time between frames. A missing or non-increasing stamp (make_time_base)
+/// advances the clock by the last interval.
+class FrameClock {
+ public:
+  /// `nominal_fps` [1/s]: the container's rate (0 when unknown: 30 is taken as the unit).
+  explicit FrameClock(double nominal_fps);
+  /// The time of the next frame, whose container timestamp is `stamp_ms` [ms], in nominal
+  /// frame intervals from the first frame [-].
+  double next(double stamp_ms);
+
+ private:
+  double unit_ms_;
+  double last_ms_ = 0.0, last_tick_ = 0.0, step_ = 1.0;
+  bool have_ = false;
+  long count_ = 0;
+};
+
 }  // namespace wavetank::tracking

@@ -17,6 +17,10 @@ struct VideoInfo {
   double fps = 0.0;      ///< nominal frame rate [1/s] (0 when unknown)
   long frame_count = 0;  ///< frames the container announces (may be approximate)
   std::string codec;     ///< FourCC as text
+  /// Display rotation from the container's display matrix (a phone held upright writes 90 or
+  /// 270), counter-clockwise [deg]: 0, 90, 180 or 270. The frames are delivered turned by it,
+  /// as a player shows them; width and height are those of the turned frame.
+  int rotation = 0;
 };
 
 /// Sequential reader of one video file (FFmpeg backend).
@@ -27,13 +31,15 @@ class VideoReader {
 
   const VideoInfo& info() const { return info_; }
 
-  /// Decodes the next frame into `bgr` (8-bit, 3 channels) and its container timestamp into
-  /// `stamp_ms` [ms] (CAP_PROP_POS_MSEC; may be 0 for the last frames of B-frame files, see
-  /// make_time_base). Returns false at the end of the clip.
+  /// Decodes the next frame into `bgr` (8-bit, 3 channels, turned by info().rotation) and its
+  /// container timestamp into `stamp_ms` [ms] (CAP_PROP_POS_MSEC: the frame's presentation
+  /// time, so a variable frame rate comes through; may be 0 for the last frames of B-frame
+  /// files, see make_time_base). Returns false at the end of the clip.
   bool read(cv::Mat& bgr, double& stamp_ms);
 
  private:
   cv::VideoCapture cap_;
+  cv::Mat coded_;  ///< the frame as decoded, before the display rotation
   VideoInfo info_;
   std::filesystem::path path_;
 };
