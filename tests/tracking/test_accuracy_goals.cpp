@@ -97,5 +97,19 @@ TEST(TrackingGoals, AHandOverTheBuoyQuarterMillimetreOverNinetyPercentTrusted) {
   EXPECT_LE(s.worst, 1.0);
 }
 
+// A clean clip before a cluttered laboratory (saturated shelves and posters, defocused, and the
+// flume's supports): where the background behind the limb is as bright as the limb there is no
+// edge, and elsewhere its polarity turns. Most frames must be trusted, at the clean clip's
+// accuracy, and none of them more than 1 px off (bench/RESULTS.md has the 720p figures).
+TEST(TrackingGoals, ACleanClipBeforeAClutteredLabIsMostlyTrusted) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "no ffmpeg command";
+  SynthOptions o = phone_clip();
+  o.background = "lab";
+  const Score s = score(o, "goal_lab");
+  EXPECT_LE(s.rms, 0.05e-3);
+  EXPECT_GE(s.trusted, 0.7);
+  EXPECT_LE(s.worst, 1.0);
+}
+
 }  // namespace
 }  // namespace wavetank::tracking

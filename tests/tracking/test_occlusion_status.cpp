@@ -129,9 +129,9 @@ TEST(TrackingStatus, FillInterpolatesTheFlaggedFramesAndMarksThem) {
 }
 
 TEST(TrackingStatus, AClutteredBackgroundIsFlaggedAndTheRestWindowStillServes) {
-  // A saturated laboratory behind the buoy pulls its outline by 1-2 px in every frame
-  // (bench/RESULTS.md): the frames must not be trusted, and a rest window holding only
-  // suspect frames gives the rest position from them, with a warning, rather than an error.
+  // A saturated laboratory behind the buoy, with the default noise: where it pulls the outline
+  // (bench/RESULTS.md) the frames must not be trusted, and a rest window holding only suspect
+  // frames gives the rest position from them, with a warning, rather than an error.
   SynthOptions o;
   o.width = 640;
   o.height = 360;

@@ -82,7 +82,7 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
   std::vector<double> prof(static_cast<std::size_t>(ns));
   struct Edge {
     cv::Point2d pt;
-    double grad;
+    double step;  ///< profile difference across the edge, `plateau` px either side [grey]
   };
   std::vector<Edge> edges;
   edges.reserve(static_cast<std::size_t>(p.rays));
@@ -128,6 +128,10 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
     const double den = gm - 2.0 * g0 + gp;
     const double off = den < 0.0 ? std::clamp(0.5 * (gm - gp) / den, -0.5, 0.5) : 0.0;
     double s = s0 + (best + off) * h;
+    const int dp = static_cast<int>(std::lround(p.plateau / h));
+    const double step = std::abs(prof[static_cast<std::size_t>(std::min(n - 1, best + dp))] -
+                                 prof[static_cast<std::size_t>(std::max(0, best - dp))]) /
+                        3.0;
     if (p.edge == OutlineParams::Edge::midlevel) {
       // Level halfway between the plateaus `d` px either side of the gradient peak; the edge is
       // where the profile crosses it (linear interpolation between samples).
@@ -148,22 +152,32 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
     }
     const cv::Point2d e(guess.cx + s * ux, guess.cy + s * uy);
     if (have_wl && e.y > waterline_at(e.x) - p.waterline_margin) continue;
-    edges.push_back({e, bestg});
+    edges.push_back({e, step});
   }
   res.edge_points = static_cast<int>(edges.size());
   if (res.edge_points < p.min_points) {
     res.why = "too few edge points above the waterline (" + std::to_string(res.edge_points) + ")";
     return res;
   }
-  // Polarity: keep the edges whose step has the majority sign (buoy brighter or darker than
-  // what surrounds it); the others are clutter or the reflection.
-  int pos = 0;
-  for (const auto& e : edges) pos += e.grad > 0.0 ? 1 : 0;
-  const bool want_pos = 2 * pos >= res.edge_points;
+  // No polarity rule: before a cluttered background the limb is brighter than what is behind it
+  // in some directions and darker in others, and a majority rule threw the true edges of the
+  // minority away and kept the shading ramp next to them. What has no clear step is left out
+  // (min_contrast); clutter off the circle is RANSAC's.
+  std::vector<double> steps;
+  steps.reserve(edges.size());
+  for (const auto& e : edges) steps.push_back(e.step);
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  const double min_step = p.min_contrast * steps[steps.size() / 2];
   std::vector<cv::Point2d> pts;
   pts.reserve(edges.size());
-  for (const auto& e : edges)
-    if ((e.grad > 0.0) == want_pos) pts.push_back(e.pt);
+  for (const auto& e : edges) {
+    if (e.step < min_step) {
+      ++res.low_contrast;
+      continue;
+    }
+    pts.push_back(e.pt);
+  }
 
   std::vector<bool> in;
   const auto fit = fit_circle_ransac(pts, p.ransac_threshold, 60, 12345, &in);
@@ -172,7 +186,9 @@ OutlineResult detect_outline(const cv::Mat& grey, const Circle& guess, const Out
     return res;
   }
   res.fit = *fit;
-  res.inlier_fraction = static_cast<double>(fit->used) / res.edge_points;
+  // Of the points with a clear step (a ray whose step is too weak shows no edge at all).
+  res.inlier_fraction =
+      static_cast<double>(fit->used) / std::max(1, res.edge_points - res.low_contrast);
   if (fit->used < p.min_points) {
     res.why = "too few inliers (" + std::to_string(fit->used) + ")";
     return res;

@@ -31,6 +31,12 @@ struct OutlineParams {
   enum class Edge { gradient, midlevel };
   Edge edge = Edge::gradient;
   double plateau = 3.0;  ///< [px], see `edge`
+  /// An edge point is kept only when its step (the difference of the profile `plateau` px
+  /// either side of it) is at least this share of the median step of the frame's edges [-].
+  /// Where the background behind the limb is as bright as the limb, there is no step, and
+  /// the gradient maximum is the sphere's own shading ramp just inside it (a Lambertian
+  /// sphere's brightness falls steeply towards the limb): 1 to 2.5 px inside the outline.
+  double min_contrast = 0.25;
 };
 
 /// One detection.
@@ -39,7 +45,8 @@ struct OutlineResult {
   CircleFit fit;                          ///< the circle and its standard errors
   int edge_points = 0;                    ///< edge points found above the waterline [-]
   int rays_above = 0;                     ///< rays searched above the waterline [-]
-  double inlier_fraction = 0.0;           ///< RANSAC inliers / edge points [-]
+  int low_contrast = 0;                   ///< edge points left out for a weak step [-]
+  double inlier_fraction = 0.0;           ///< RANSAC inliers / edge points of a clear step [-]
   std::optional<double> waterline_left;   ///< waterline row left of the buoy [px]
   std::optional<double> waterline_right;  ///< waterline row right of the buoy [px]
   std::vector<cv::Point2d> inliers;       ///< the RANSAC inlier edge points [px]
