@@ -112,6 +112,7 @@ const nlohmann::json& track_units() {
                                    {"sigma_model_px", "px"},
                                    {"reacquisitions", "1"},
                                    {"width", "px"},
+                                   {"rotation", "deg"},
                                    {"height", "px"},
                                    {"nominal_fps", "1/s"},
                                    {"fps", "1/s"},
@@ -149,6 +150,7 @@ nlohmann::json summary(const Job& j, const tk::TrackResult& r) {
       {"reacquisitions", r.reacquisitions},
       {"width", r.video.width},
       {"height", r.video.height},
+      {"rotation", r.video.rotation},
       {"nominal_fps", r.video.fps},
       {"median_dt", r.time.median_dt},
       {"variable_frame_rate", r.time.variable_rate},
@@ -218,10 +220,14 @@ void print_summary(const nlohmann::json& d) {
           ? fmt::format("{:.3f} fps{}", d["clip_fps"].get<double>(),
                         d["variable_frame_rate"].get<bool>() ? " (variable)" : "")
           : std::string("n/a");
+  const int rotation = d["rotation"].get<int>();
+  const std::string turned =
+      rotation != 0 ? fmt::format(" (shown turned {} deg, as its display matrix says)", rotation)
+                    : std::string();
   fmt::print(
-      "{}: {} frames at {}, {} ok, {} suspect, {} lost, {} re-acquired, {} filled; scale {}; "
+      "{}: {} frames{} at {}, {} ok, {} suspect, {} lost, {} re-acquired, {} filled; scale {}; "
       "surge positive away from the paddle ({}); processed at {:.1f} frames/s\n",
-      d["video"].get<std::string>(), d["frames"].get<long>(), rate, d["ok"].get<long>(),
+      d["video"].get<std::string>(), d["frames"].get<long>(), turned, rate, d["ok"].get<long>(),
       d["suspect"].get<long>(), d["lost"].get<long>(), d["reacquisitions"].get<long>(),
       d["filled"].get<long>(), scale, d["paddle"].get<std::string>(),
       d["processing_fps"].get<double>());

@@ -481,6 +481,10 @@ TrackResult track_video(const std::filesystem::path& video, const TrackOptions& 
   if (dets.empty()) throw std::runtime_error("video '" + video.string() + "': no frames decoded");
   res.time = make_time_base(stamps, res.video.fps, o.capture_fps);
   res.warnings = res.time.warnings;
+  if (res.video.rotation != 0)
+    res.warnings.push_back("video: the container's display matrix turns the frames " +
+                           std::to_string(res.video.rotation) +
+                           " degrees counter-clockwise; they are tracked as a player shows them");
   res.frames = frame;
 
   // Samples in pixels with status: a found frame is ok only when the checks passed; the first
