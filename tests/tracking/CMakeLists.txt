@@ -9,4 +9,5 @@ if(WAVETANK_HAVE_TRACKING)
     test_video_accuracy.cpp test_video_robustness.cpp test_lens.cpp
     test_occlusion_status.cpp test_accuracy_goals.cpp test_phone_clips.cpp
     LIBS wavetank::tracking)
+  wavetank_test(test_tracking_long long test_large_frames.cpp LIBS wavetank::tracking)
 endif()

@@ -139,7 +139,7 @@ TEST(PhoneClips, VariableFrameRateUsesTheContainerTimes) {
     EXPECT_NEAR(col[i], truth_t, 1e-3) << "frame " << i << " (source frame " << index[i] << ")";
   }
   std::cout << "vfr: worst time error " << worst_dt * 1e3 << " ms over " << index.size()
-            << " frames (" << r.time.repaired << " repaired)\n";
+            << " frames (" << r.time.repaired << " repaired), nominal " << r.video.fps << " fps\n";
   const Score s = score(r, truth, index, "vfr");
   EXPECT_LE(s.rms, 0.05e-3);
   EXPECT_GE(s.trusted, 0.9);
