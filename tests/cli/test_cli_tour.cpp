@@ -100,7 +100,8 @@ TEST(CliTour, EveryShortLineRunsFromAFreshFolder) {
     for (const auto& [pattern, why] : kNotRun)
       skip = skip || line.find(pattern) != std::string::npos;
 #ifndef WAVETANK_HAVE_TRACKING
-    skip = skip || line.find("$wt track") == 0 || line.find("$wt synth-video") == 0;
+    skip = skip || line.find("$wt track") == 0 || line.find("$wt synth-video") == 0 ||
+           line.find("traj.csv") != std::string::npos;  // the analyses of track's output
 #endif
     if (skip) continue;
     std::string err;
