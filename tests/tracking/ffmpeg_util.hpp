@@ -41,7 +41,7 @@ inline int ffprobe_rotation(const std::filesystem::path& clip) {
   return out.empty() ? 0 : std::atoi(out.c_str());
 }
 
-/// Frame `index` as the ffmpeg command shows it (its autorotation applied), in grey levels;
+/// The first frame as the ffmpeg command shows it (its autorotation applied), in grey levels;
 /// empty when ffmpeg fails.
 inline cv::Mat ffmpeg_grey_frame(const std::filesystem::path& clip, int width, int height) {
   const auto raw = clip.parent_path() / (clip.stem().string() + ".frame0.gray");

@@ -28,8 +28,7 @@ VideoReader::VideoReader(const std::filesystem::path& path) : path_(path) {
   }
   if (info_.rotation != 0 && !manual) {
     throw std::runtime_error("video '" + path.string() +
-                             "': the container asks for a display "
-                             "rotation of " +
+                             "': the container asks for a rotation of " +
                              std::to_string(info_.rotation) +
                              " degrees and this OpenCV cannot turn its own rotation off");
   }
