@@ -1,7 +1,8 @@
 // <floatings> in <casedef> (DualSPHysics doc/xml_format/GenCase_CaseTemplate.xml): one rigid
 // body per mkbound, and the <moorings> block of <execution><special> attached to them.
-//   <floating mkbound="15" [rhopbody="R"] [property="..."]>
+//   <floating mkbound="15" [rhopbody="R" | relativeweight="W"] [property="..."]>
 //     <massbody value="M"/> | <rhopbody value="R"/>    mass, or density times particle volume
+//                                                       (relativeweight: density W rho0)
 //     <masspart value="m | distributed_bodymass"/>     mass of each particle in the SPH sums
 //     <center x y z/>                                   else the particles' mean (GenCase)
 //     <inertia x y z/> | <inertiafull><values v11../>   else from the particles
@@ -45,6 +46,8 @@ void read_floatings(ReaderContext& ctx, pugi::xml_node floatings) {
       src.fail(f, "property",
                "materials are used by DEM or Chrono contact, which is not supported");
     spec.rhopbody = src.opt_number(f, "rhopbody", ctx.vars);
+    // GenCase (JSpaceFloating): exactly one of massbody, relativeweight, rhopbody.
+    spec.relativeweight = src.opt_number(f, "relativeweight", ctx.vars);
     for (pugi::xml_node e : f.children()) {
       if (is_comment(e)) continue;
       const std::string k = e.name();
@@ -93,8 +96,14 @@ void read_floatings(ReaderContext& ctx, pugi::xml_node floatings) {
                  "inertiafull, translationDOF, rotationDOF, linearvelini, angularvelini)");
       }
     }
-    if (spec.massbody && spec.rhopbody) src.fail(f, "give either massbody or rhopbody, not both");
-    if (!spec.massbody && !spec.rhopbody) src.fail(f, "needs <massbody> or rhopbody");
+    if (int(spec.massbody.has_value()) + int(spec.rhopbody.has_value()) +
+            int(spec.relativeweight.has_value()) >
+        1)
+      src.fail(f, "give one of massbody, rhopbody or relativeweight, not several");
+    if (!spec.massbody && !spec.rhopbody && !spec.relativeweight)
+      src.fail(f, "needs <massbody>, rhopbody or relativeweight");
+    if (spec.relativeweight && !(*spec.relativeweight > 0))
+      src.fail(f, "relativeweight", "relativeweight must be > 0 (the body's density over rho0)");
     if (spec.massbody && !(*spec.massbody > 0)) src.fail(f, "massbody must be > 0 kg");
     if (spec.rhopbody && !(*spec.rhopbody > 0)) src.fail(f, "rhopbody must be > 0 kg/m^3");
     if (spec.masspart && !(*spec.masspart > 0)) src.fail(f, "masspart must be > 0 kg");
@@ -135,7 +144,9 @@ void resolve_floatings(ReaderContext& ctx) {
                    fmt::format("no particles were drawn with mkbound {}", d.mkbound));
     d.first = first;
     d.count = count;
-    d.mass = spec.massbody ? *spec.massbody : *spec.rhopbody * vol * double(count);
+    const double rhop =
+        spec.relativeweight ? *spec.relativeweight * c.constants.rho0 : spec.rhopbody.value_or(0.0);
+    d.mass = spec.massbody ? *spec.massbody : rhop * vol * double(count);
     d.particle_mass = spec.masspart_distributed ? d.mass / double(count)
                       : spec.masspart           ? *spec.masspart
                                                 : c.constants.massbound;

@@ -19,7 +19,9 @@ namespace wavetank::solver::detail {
 struct FloatingSpec {
   FloatingDef def;  ///< mkbound, DOF, initial velocities, centre/inertia when given
   std::optional<double> massbody, rhopbody, masspart;  ///< [kg], [kg/m^3], [kg]
-  bool masspart_distributed = false;                   ///< masspart = massbody / N
+  /// relativeweight: the body's density over the fluid's rho0 [-] (rhopbody = it x rho0).
+  std::optional<double> relativeweight;
+  bool masspart_distributed = false;  ///< masspart = massbody / N
   bool centre_given = false, inertia_given = false;
   pugi::xml_node node;
 };

@@ -4,6 +4,7 @@
 #include "parameter_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -50,6 +51,13 @@ void rigid_algorithm(ParameterInput& in) {
         "or other bodies is not modelled");
 }
 
+/// VerletSteps counts steps: a fraction would be silently rounded, so it is refused.
+void whole_verlet_steps(ParameterInput& in) {
+  if (in.value != std::floor(in.value) || in.value > 1e9)
+    in.bad("must be a whole number of steps (>= 1, at most 1e9), got " +
+           fmt::format("{}", in.value));
+}
+
 /// XPeriodicIncY ...: the key's presence makes the axis periodic (JSph::LoadCaseConfig); its
 /// value is the shift of the other coordinate across the period.
 template <std::size_t Axis, std::size_t Other>
@@ -66,9 +74,8 @@ constexpr ParameterChoice kMdbcCorrector[] = {{0, "mDBC before the predictor onl
 constexpr ParameterChoice kSlipMode[] = {{1, "wall velocity", int(SlipMode::vel0)},
                                          {2, "no-slip", int(SlipMode::no_slip)},
                                          {3, "free-slip", int(SlipMode::free_slip)}};
-constexpr ParameterChoice kStep[] = {
-    {1, "Verlet", int(StepAlgorithm::verlet), "Verlet is not implemented (use 2, symplectic)"},
-    {2, "symplectic", int(StepAlgorithm::symplectic)}};
+constexpr ParameterChoice kStep[] = {{1, "Verlet", int(StepAlgorithm::verlet)},
+                                     {2, "symplectic", int(StepAlgorithm::symplectic)}};
 constexpr ParameterChoice kKernel[] = {{1, "cubic spline", int(KernelType::cubic_spline)},
                                        {2, "Wendland", int(KernelType::wendland)}};
 constexpr ParameterChoice kViscoTreatment[] = {
@@ -88,9 +95,8 @@ constexpr ParameterChoice kRigid[] = {{0, "free", 0},
                                       {1, "SPH", 1},
                                       {2, "DEM", 2, "DEM (2) is not supported (use 0 or 1)"},
                                       {3, "Chrono", 3, "Chrono (3) is not supported (use 0 or 1)"}};
-constexpr ParameterChoice kDtAll[] = {
-    {0, "fluid particles", 0},
-    {1, "all particles", 1, "dt from all particles (1) is not supported (use 0)"}};
+constexpr ParameterChoice kDtAll[] = {{0, "fluid and floating particles", 0},
+                                      {1, "all particles", 1}};
 constexpr ParameterChoice kOffOnly[] = {{0, "off", 0}, {1, "on", 1, "not supported"}};
 
 using T = ParameterType;
@@ -125,10 +131,17 @@ constexpr ParameterSpec kTable[] = {
     {.key = "StepAlgorithm",
      .type = T::code,
      .default_text = "2",
-     .doc = "time integration (DualSPHysics's default is 1, Verlet, not implemented here)",
+     .doc = "time integration (DualSPHysics's default is 1, Verlet)",
      .choices = kStep,
      .store_code = store<&Parameters::step>,
      .load_code = load<&Parameters::step>},
+    {.key = "VerletSteps",
+     .type = T::real,
+     .default_text = "40",
+     .doc = "Verlet: every this many steps one is an Euler step (StepAlgorithm 1 only)",
+     .lo = 1,
+     .real_member = &Parameters::verlet_steps,
+     .custom = whole_verlet_steps},
     {.key = "Kernel",
      .type = T::code,
      .default_text = "2",
@@ -232,8 +245,10 @@ constexpr ParameterSpec kTable[] = {
     {.key = "DtAllParticles",
      .type = T::code,
      .default_text = "0",
-     .doc = "dt from the fluid particles or from all of them",
-     .choices = kDtAll},
+     .doc = "the time step's largest speed from the fluid and floating particles, or from all",
+     .choices = kDtAll,
+     .store_code = store<&Parameters::dt_all_particles>,
+     .load_code = load<&Parameters::dt_all_particles>},
     {.key = "TimeMax",
      .type = T::real,
      .default_text = "1",
@@ -259,6 +274,13 @@ constexpr ParameterSpec kTable[] = {
      .lo = 0,
      .hi = 1,
      .real_member = &Parameters::parts_out_max},
+    {.key = "MinFluidStop",
+     .type = T::real,
+     .default_text = "0",
+     .doc = "the run ends once fewer than this fraction of the initial fluid is left (0: never)",
+     .lo = 0,
+     .hi = 1,
+     .real_member = &Parameters::min_fluid_stop},
     {.key = "RhopOutMin",
      .type = T::real,
      .default_text = "700",
@@ -334,7 +356,6 @@ constexpr ParameterSpec kTable[] = {
      .refusal = "deprecated; use <simulationdomain>"},
     {.key = "SavePosDouble", .type = T::ignored, .doc = "output precision"},
     {.key = "PosDouble", .type = T::ignored, .doc = "output precision"},
-    {.key = "VerletSteps", .type = T::ignored, .doc = "Verlet's option (not implemented)"},
     {.key = "ShiftCoef", .type = T::ignored, .doc = "shifting's option (Shifting is 0)"},
     {.key = "ShiftTFS", .type = T::ignored, .doc = "shifting's option (Shifting is 0)"},
     {.key = "FtIgnoreRadius", .type = T::ignored, .doc = "a floating option of DualSPHysics"},

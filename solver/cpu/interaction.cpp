@@ -322,6 +322,12 @@ PassExtrema run_pass(const PassData& d, const CellList& cells, ParticleState& s,
     nl.fit(cand);
     std::uint32_t* lj = nl.j.data();
     float* lsy = nl.sy.data();
+    if (bi && pc.dt_all_particles) {
+      // DtAllParticles 1: the walls' speeds count for the time step too (the floating
+      // particles' count in any case, below).
+      const std::size_t u = std::size_t(i);
+      vel_max2 = std::max(vel_max2, s.vx[u] * s.vx[u] + s.vy[u] * s.vy[u] + s.vz[u] * s.vz[u]);
+    }
     if (bi) {
       // Boundary particle: continuity from fluid neighbours (DBC only); a floating-body
       // particle also gathers the fluid's force on it (its body sums them, bodies/floating).

@@ -30,6 +30,9 @@ CheckpointState CudaSimulation::export_state() const {
   c.rho = s.rho;
   for (const physics::SymTensor& e : s.sps_strain)
     c.sps_strain.insert(c.sps_strain.end(), {e.xx, e.xy, e.xz, e.yy, e.yz, e.zz});
+  for (std::size_t i = 0; i < s.vxm1.size(); ++i)  // float on the device: exact in double
+    c.verlet_prev.insert(c.verlet_prev.end(), {s.vxm1[i], s.vym1[i], s.vzm1[i], s.rhom1[i]});
+  c.verlet_count = k.verlet_count;
   const std::size_t nb = m.bodies.size();
   c.bodies.push_back(double(nb));
   if (nb > 0) {
@@ -122,6 +125,14 @@ void CudaSimulation::import_state(const CheckpointState& c) {
     }
     up(m.w.sps_strain, strain);
   }
+  if (m.w.verlet_m1) {  // by id; the excluded particles' are never read
+    std::vector<float4> m1(np, make_float4(0.f, 0.f, 0.f, 0.f));
+    for (std::size_t k = 0; k < c.id.size(); ++k) {
+      const double* q = c.verlet_prev.data() + 4 * k;
+      m1[c.id[k]] = make_float4(float(q[0]), float(q[1]), float(q[2]), float(q[3]));
+    }
+    up(m.w.verlet_m1, m1);
+  }
   if (nb > 0) {
     std::vector<BodyDev> dev = m.down(m.bd.body, nb);
     std::vector<double> moor{double(nb)};
@@ -176,6 +187,7 @@ void CudaSimulation::import_state(const CheckpointState& c) {
   k.nan_flag = 0;
   k.dt_collapse = 0;
   k.table_overrun = 0;
+  k.verlet_count = c.verlet_count;
   WT_CUDA(cudaMemcpy(m.d_ctl, m.h_ctl, sizeof(Control), cudaMemcpyHostToDevice));
   WT_CUDA(cudaDeviceSynchronize());
   // The exclusions before the checkpoint are in its excluded.csv rows, not to be recorded

@@ -103,6 +103,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   const StepConstants sc = derive_step_constants(c);
   p.dt_min = sc.dt_min;
   p.dt_fixed = pr.dt_fixed;
+  p.verlet_steps = pr.step == StepAlgorithm::verlet ? std::uint64_t(pr.verlet_steps) : 0;
   p.excl = sc.excl;
   p.pair = sc.pair;
   // Damping zones: the profiles the CPU builds (bodies/damping_zones.cpp).
@@ -198,6 +199,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   const bool sps = p.pair.laminar_sps;
   w.sps_strain = sps ? m.alloc<physics::SymTensor>(c.particles.size()) : nullptr;
   w.tau = sps ? m.alloc<physics::SymTensor>(nn) : nullptr;
+  w.verlet_m1 = p.verlet_steps > 0 ? m.alloc<float4>(c.particles.size()) : nullptr;
   m.sort.counting = options.counting_sort;
   while ((1ull << m.sort.key_bits) <= std::uint64_t(g.ncells)) ++m.sort.key_bits;
   w.count = m.alloc<std::uint32_t>(std::size_t(g.ncells) + 2);
@@ -273,6 +275,13 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
       for (std::size_t i = 0; i < nn; ++i) strain[s.id[i]] = s.sps_strain[i];
       put(w.sps_strain, strain);
     }
+    if (w.verlet_m1) {  // the CPU's initial q^{n-1} (its state), by id
+      std::vector<float4> m1(np, make_float4(0.f, 0.f, 0.f, 0.f));
+      for (std::size_t i = 0; i < nn; ++i)
+        m1[s.id[i]] =
+            make_float4(float(s.vxm1[i]), float(s.vym1[i]), float(s.vzm1[i]), float(s.rhom1[i]));
+      put(w.verlet_m1, m1);
+    }
   }
   // The exclusion records (Faults): each fluid particle is excluded once, so the initial
   // fluid count never overflows; larger cases hold 65,536 (4 MiB) per batch by default.
@@ -283,6 +292,7 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   m.faults.records = m.alloc<ExclusionRecord>(std::size_t(m.faults.capacity));
   m.faults.initial_fluid = m.initial_fluid;
   m.faults.parts_out_max = pr.parts_out_max;
+  m.faults.min_fluid = min_fluid_count(pr.min_fluid_stop, m.initial_fluid);
   m.recorded.assign(c.particles.size(), 0);
   if (m.has_motion) {
     const std::size_t doubles = 2 + c.motions.size() * kTableNodes * kTableStride;

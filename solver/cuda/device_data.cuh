@@ -72,6 +72,9 @@ struct Work {
   /// kernel derives from it before each pass (zero for non-fluid particles) [m^5/(kg s^2)].
   physics::SymTensor* sps_strain;
   physics::SymTensor* tau;
+  /// StepAlgorithm 1 (null otherwise): each particle's velocity [m/s] and density [kg/m^3]
+  /// of the step before the last, q^{n-1} (physics/verlet.hpp), by id (never reordered).
+  float4* verlet_m1;
 };
 
 /// Per-particle data indexed by id (never reordered).
@@ -119,6 +122,8 @@ struct Control {
   double dt_estimate;                ///< dt collapse: the estimate of the stop's step [s]
   unsigned int collapse_red[3];      ///< dt collapse: the reductions (red) of that pass
   int dt_collapse;                   ///< DtCollapse of the stop (0: none)
+  /// Verlet: steps since the last Euler step (physics::verlet_stage's count).
+  unsigned long long verlet_count;
 };
 
 /// One fluid particle excluded on the device, as the host writes it to excluded.csv
@@ -140,6 +145,8 @@ struct Faults {
   unsigned long long capacity;
   unsigned long long initial_fluid;
   double parts_out_max;  ///< PartsOutMax [-]
+  /// MinFluidStop's count (min_fluid_count): no step starts with fewer fluid particles left.
+  unsigned long long min_fluid;
 };
 
 /// Motion tables: per motion, nodes at t0 + k dt of (displacement xyz [m], velocity xyz
@@ -178,7 +185,9 @@ struct Params {
   double massfluid, massbound;  ///< [kg]
   double gx, gy, gz;            ///< [m/s^2]
   double dt_min, dt_fixed;      ///< [s]
-  ExclusionLimits excl;         ///< exclusion domain and density range
+  /// StepAlgorithm 1: VerletSteps (>= 1); 0 under the symplectic scheme.
+  unsigned long long verlet_steps;
+  ExclusionLimits excl;  ///< exclusion domain and density range
   physics::PairConstants pair;
   int n_damping;
   const physics::DampingProfile* damping;
@@ -276,6 +285,12 @@ void launch_predictor(const Params& p, const Grid& g, Fields f, Work w, Static s
 /// without one) and the damping zones (6.), and the moving boundaries at t + dt.
 void launch_corrector(const Params& p, const Grid& g, Fields f, Work w, Static st, MotionTables mt,
                       const Control* ctl, cudaStream_t s);
+/// 7. Verlet (StepAlgorithm 1, physics/verlet.hpp): the step's update from its one pass, then
+/// the periodic wrap and the damping zones (6.) of the fluid, and the moving boundaries at
+/// t + dt; q^{n-1} (Work::verlet_m1) takes the step's start values.
+void launch_verlet(const Params& p, const Grid& g, Fields f, Work w, Static st, MotionTables mt,
+                   const Control* ctl, cudaStream_t s);
+/// dt from the passes (one under Verlet, with its counter), t, the dt-collapse rules.
 void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s);
 /// Marks the fluid particles that leave the run (exclusion_check) and records them.
 void launch_exclude(const Params& p, Fields f, Control* ctl, const Bounds* b, const Faults& fl,

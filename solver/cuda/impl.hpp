@@ -141,6 +141,7 @@ struct CudaSimulation::Impl {
   }
 
   void enqueue_step(int par, cudaStream_t s) {
+    if (p.verlet_steps > 0) return enqueue_verlet_step(par, s);
     Fields from = f[par], to = f[1 - par];
     launch_begin_step(d_ctl, d_bounds, has_motion, faults, s);
     launch_move(p, from, st, mt, d_ctl, 0.0, s);  // 1. boundaries at t
@@ -170,6 +171,30 @@ struct CudaSimulation::Impl {
     launch_bodies(p, bd, to, w, d_ctl, 1, s);  // 5. bodies at t + dt
     mark("corrector, bodies, damping, move", s);
     launch_finish_step(p, d_ctl, s);                    // 7c. dt, t
+    launch_exclude(p, to, d_ctl, d_bounds, faults, s);  // exclusion, its records
+    mark("finish, exclusion", s);
+    launch_gauges(p, g, to, w, gs, d_ctl, false, true, s);  // gauges, peaks
+    mark("gauges", s);
+  }
+
+  /// A Verlet step (StepAlgorithm 1; Simulation::step_verlet's recipe): one pass, one update.
+  void enqueue_verlet_step(int par, cudaStream_t s) {
+    Fields from = f[par], to = f[1 - par];
+    launch_begin_step(d_ctl, d_bounds, has_motion, faults, s);
+    launch_move(p, from, st, mt, d_ctl, 0.0, s);  // 1. boundaries at t
+    mark("begin, move", s);
+    launch_sort(p, g, from, to, w, sort, s);  // 2. cells
+    mark("sort", s);
+    launch_pack(p, g, to, w, d_ctl, false, s);
+    mark("pack", s);
+    launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, false, s);  // 3. mDBC
+    mark("mdbc", s);
+    interact(to, 0, false, s);  // 4. the one pass
+    mark("interaction", s);
+    // 7., periodic y into the period, 6. damping, 1. boundaries at t + dt
+    launch_verlet(p, g, to, w, st, mt, d_ctl, s);
+    mark("verlet, damping, move", s);
+    launch_finish_step(p, d_ctl, s);                    // 7c. dt, t, the Verlet counter
     launch_exclude(p, to, d_ctl, d_bounds, faults, s);  // exclusion, its records
     mark("finish, exclusion", s);
     launch_gauges(p, g, to, w, gs, d_ctl, false, true, s);  // gauges, peaks
@@ -301,8 +326,10 @@ struct CudaSimulation::Impl {
     const double t_start = k.t - k.last_dt;  // the failed step's start [s]
     if (k.nan_flag == 3) throw SimulationError(nan_particle_message(k.nan_id, t_start, k.steps));
     if (k.nan_flag != 0)
-      throw SimulationError(
-          nan_pass_message(k.nan_flag == 1 ? "predictor" : "corrector", t_start, k.steps));
+      throw SimulationError(nan_pass_message(k.nan_flag == 2      ? "corrector"
+                                             : p.verlet_steps > 0 ? "interaction"
+                                                                  : "predictor",
+                                             t_start, k.steps));
     const double pom = c.parameters.parts_out_max;
     if (parts_out_exceeded(k.excl_pos + k.excl_rho + k.excl_nan, initial_fluid, pom))
       throw SimulationError(parts_out_max_message(
@@ -405,6 +432,9 @@ struct CudaSimulation::Impl {
       check_stop();
       const double t = h_ctl->t, dt = h_ctl->dt;
       if (t >= t_stop - 1e-12) break;
+      if (min_fluid_reached(h_ctl->excl_pos + h_ctl->excl_rho + h_ctl->excl_nan, initial_fluid,
+                            faults.min_fluid))
+        break;  // MinFluidStop: the run ends here (the driver says so)
       const std::uint64_t steps0 = h_ctl->steps;
       std::uint64_t batch =
           std::min<std::uint64_t>(n - done, std::uint64_t(std::max(1, o.batch_max)));
@@ -522,11 +552,14 @@ struct CudaSimulation::Impl {
     const auto nz = m.down(m.st.nz, m.c.particles.size());
     const auto strain = m.w.sps_strain ? m.down(m.w.sps_strain, m.c.particles.size())
                                        : std::vector<physics::SymTensor>{};
+    const auto m1 =
+        m.w.verlet_m1 ? m.down(m.w.verlet_m1, m.c.particles.size()) : std::vector<float4>{};
     std::size_t live = 0;
     for (std::size_t i = 0; i < n; ++i) live += kind[i] != kExcluded ? 1 : 0;
     ParticleState s;
     s.resize(live);
     s.sps_strain.resize(strain.empty() ? 0 : live);
+    for (auto* v : {&s.vxm1, &s.vym1, &s.vzm1, &s.rhom1}) v->resize(m1.empty() ? 0 : live);
     std::size_t j = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (kind[i] == kExcluded) continue;
@@ -553,6 +586,12 @@ struct CudaSimulation::Impl {
       s.az[j] = az[i];
       s.ar[j] = ar[i];
       if (!strain.empty()) s.sps_strain[j] = strain[k];
+      if (!m1.empty()) {
+        s.vxm1[j] = m1[k].x;
+        s.vym1[j] = m1[k].y;
+        s.vzm1[j] = m1[k].z;
+        s.rhom1[j] = m1[k].w;
+      }
       ++j;
     }
     return s;

@@ -7,7 +7,9 @@
 //  - predictor / corrector: physics/symplectic.hpp, each fused with the imposed motion at
 //    the stage's end and the corrector with the periodic wrap and the damping zones
 //    (physics/damping.hpp, DampingProfile::factors);
-//  - finish_step: dt from both passes (physics/time_step.hpp), DtMin and the dt-collapse
+//  - verlet: physics/verlet.hpp's update (StepAlgorithm 1), fused as the corrector;
+//  - finish_step: dt from both passes (the one pass under Verlet) (physics/time_step.hpp), DtMin
+//  and the dt-collapse
 //    rules (numerical_faults.hpp's dt_collapse_step, as the CPU), t += dt;
 //  - exclude: fluid particles out of the domain or the density range, or non-finite
 //    (numerical_faults.hpp's exclusion_check, as the CPU), are marked excluded (they sort
@@ -16,6 +18,7 @@
 #include "wavetank/solver/physics/imposed_motion.hpp"
 #include "wavetank/solver/physics/symplectic.hpp"
 #include "wavetank/solver/physics/time_step.hpp"
+#include "wavetank/solver/physics/verlet.hpp"
 
 namespace wavetank::solver::cuda {
 
@@ -27,10 +30,12 @@ __global__ void begin_step_kernel(Control* c, const Bounds* b, bool has_motion, 
   const bool fits = !has_motion || c->t + c->dt <= b->table_end;
   // A stop (NaN, dt collapse, PartsOutMax) ends the run at the step that caused it, as on the
   // CPU; a full record buffer ends the batch so that the host can empty it.
-  const bool stopped = c->nan_flag != 0 || c->dt_collapse != 0 ||
-                       parts_out_exceeded(c->excl_pos + c->excl_rho + c->excl_nan, fl.initial_fluid,
-                                          fl.parts_out_max) ||
-                       c->records - b->records_base > fl.capacity;
+  const bool stopped =
+      c->nan_flag != 0 || c->dt_collapse != 0 ||
+      parts_out_exceeded(c->excl_pos + c->excl_rho + c->excl_nan, fl.initial_fluid,
+                         fl.parts_out_max) ||
+      c->records - b->records_base > fl.capacity ||
+      min_fluid_reached(c->excl_pos + c->excl_rho + c->excl_nan, fl.initial_fluid, fl.min_fluid);
   const bool run = !stopped && c->steps < b->step_limit && c->t < b->t_stop - 1e-12;
   c->active = run && fits ? 1 : 0;
   if (run && !fits) c->table_overrun = 1;
@@ -128,6 +133,7 @@ struct IntegrateArgs {
   double oy, period_y;  ///< periodic y (period 0: none) [m]
   int zones;
   const physics::DampingProfile* prof;
+  unsigned long long verlet_steps;  ///< Verlet only
 };
 
 // Periodic y (DualSPHysics's YPeriodicInc*; CPU: Simulation::wrap_periodic): a fluid particle
@@ -228,8 +234,47 @@ __global__ void corrector_kernel(IntegrateArgs a) {
   }
 }
 
+// Verlet (cpu/verlet.cpp's twin): the fluid's x, v, rho from q^n, q^{n-1} and the rates of the
+// step's one pass; walls integrate their density; then what the corrector fuses after its
+// update. q^{n-1} is by id, so that the thread of a particle reads and writes its own entry.
+__global__ void verlet_kernel(IntegrateArgs a) {
+  if (!a.ctl->active) return;
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= a.n) return;
+  const std::uint8_t kind = a.f.kind[i];
+  if (kind == kExcluded) return;
+  const double dt = a.ctl->dt;
+  const physics::VerletStage vs = physics::verlet_stage(a.ctl->verlet_count, a.verlet_steps);
+  const std::uint32_t id = a.f.id[i];
+  const float4 m1 = a.w.verlet_m1[id];
+  const double x0 = a.f.x[i], y0 = a.f.y[i], z0 = a.f.z[i];
+  const float vx0 = a.f.vx[i], vy0 = a.f.vy[i], vz0 = a.f.vz[i], rho0 = a.f.rho[i];
+  a.w.x0[i] = x0;
+  a.w.y0[i] = y0;
+  a.w.z0[i] = z0;
+  a.w.verlet_m1[id] = make_float4(vx0, vy0, vz0, rho0);
+  const double rb = vs.euler ? double(rho0) : double(m1.w);
+  const double rho_new = physics::verlet_update(rb, double(a.w.ar[i]), vs.factor, dt);
+  if (kind == kFluid) {
+    const double ax = a.w.ax[i], ay = a.w.ay[i], az = a.w.az[i];
+    a.f.x[i] = physics::verlet_position(x0, double(vx0), ax, dt);
+    a.f.y[i] = physics::verlet_position(y0, double(vy0), ay, dt);
+    a.f.z[i] = physics::verlet_position(z0, double(vz0), az, dt);
+    a.f.vx[i] = float(physics::verlet_update(vs.euler ? vx0 : m1.x, ax, vs.factor, dt));
+    a.f.vy[i] = float(physics::verlet_update(vs.euler ? vy0 : m1.y, ay, vs.factor, dt));
+    a.f.vz[i] = float(physics::verlet_update(vs.euler ? vz0 : m1.z, az, vs.factor, dt));
+    a.f.rho[i] = float(rho_new);
+    if (a.period_y > 0.0) wrap_periodic(i, a.f, a.oy, a.period_y);
+    if (a.zones > 0) damp(i, a.f, a.zones, a.prof, dt);
+  } else {
+    if (!a.keep_wall_rho) a.f.rho[i] = float(physics::wall_density_floor(rho_new, a.rho0));
+    if (kind == kMoving && a.mt.data) move_particle(i, a.f, a.st, a.mt, a.ctl->t + dt);
+  }
+}
+
 struct FinishArgs {
   double h, c0, cfl, dt_min, dt_fixed;
+  unsigned long long verlet_steps;  ///< 0: symplectic (two passes)
   Control* ctl;
 };
 
@@ -241,10 +286,12 @@ __global__ void finish_step_kernel(FinishArgs a) {
   for (int p = 0; p < 2; ++p)
     for (int k = 0; k < 3; ++k)
       if (!finite_bits(c->red[p][k]) && c->nan_flag == 0) c->nan_flag = 1 + p;
-  // The smaller of both passes' estimates (the predictor's on a tie, as Simulation::step).
+  // The smaller of both passes' estimates (the predictor's on a tie, as Simulation::step);
+  // Verlet has one pass.
+  const int passes = a.verlet_steps > 0 ? 1 : 2;
   double dtn = 1e300;
   int by = 0;
-  for (int p = 0; p < 2; ++p) {
+  for (int p = 0; p < passes; ++p) {
     const double visc = double(__uint_as_float(c->red[p][0]));
     const double ace = sqrt(double(__uint_as_float(c->red[p][1])));
     const double vel = sqrt(double(__uint_as_float(c->red[p][2])));
@@ -266,7 +313,9 @@ __global__ void finish_step_kernel(FinishArgs a) {
   c->t += c->dt;
   c->last_dt = c->dt;
   c->dt = dtn;
-  c->max_speed = sqrt(double(__uint_as_float(c->red[1][2])));
+  c->max_speed = sqrt(double(__uint_as_float(c->red[passes - 1][2])));
+  if (a.verlet_steps > 0)
+    c->verlet_count = physics::verlet_stage(c->verlet_count, a.verlet_steps).next_count;
   ++c->steps;
 }
 
@@ -331,7 +380,7 @@ void launch_predictor(const Params& p, const Grid& g, Fields f, Work w, Static s
   if (p.n == 0) return;
   predictor_kernel<<<blocks(p.n, 256), 256, 0, s>>>(
       IntegrateArgs{p.n, p.rho0, p.slip != physics::MdbcSlip::vel0, f, w, ctl, st, mt, g.oy,
-                    g.period_y, p.n_damping, p.damping});
+                    g.period_y, p.n_damping, p.damping, p.verlet_steps});
   WT_CUDA_LAUNCH("predictor_kernel");
 }
 
@@ -340,12 +389,22 @@ void launch_corrector(const Params& p, const Grid& g, Fields f, Work w, Static s
   if (p.n == 0) return;
   corrector_kernel<<<blocks(p.n, 256), 256, 0, s>>>(
       IntegrateArgs{p.n, p.rho0, p.slip != physics::MdbcSlip::vel0, f, w, ctl, st, mt, g.oy,
-                    g.period_y, p.n_damping, p.damping});
+                    g.period_y, p.n_damping, p.damping, p.verlet_steps});
   WT_CUDA_LAUNCH("corrector_kernel");
 }
 
+void launch_verlet(const Params& p, const Grid& g, Fields f, Work w, Static st, MotionTables mt,
+                   const Control* ctl, cudaStream_t s) {
+  if (p.n == 0) return;
+  verlet_kernel<<<blocks(p.n, 256), 256, 0, s>>>(
+      IntegrateArgs{p.n, p.rho0, p.slip != physics::MdbcSlip::vel0, f, w, ctl, st, mt, g.oy,
+                    g.period_y, p.n_damping, p.damping, p.verlet_steps});
+  WT_CUDA_LAUNCH("verlet_kernel");
+}
+
 void launch_finish_step(const Params& p, Control* ctl, cudaStream_t s) {
-  finish_step_kernel<<<1, 1, 0, s>>>(FinishArgs{p.h, p.c0, p.cfl, p.dt_min, p.dt_fixed, ctl});
+  finish_step_kernel<<<1, 1, 0, s>>>(
+      FinishArgs{p.h, p.c0, p.cfl, p.dt_min, p.dt_fixed, p.verlet_steps, ctl});
   WT_CUDA_LAUNCH("finish_step_kernel");
 }
 

@@ -229,8 +229,9 @@ __global__ void interact_kernel(InteractArgs a) {
       a.w.ay[i] = fi && D == 3 ? s.acy : 0.f;
       a.w.az[i] = fi ? s.acz : 0.f;
       a.w.ar[i] = s.arc;
-      // DualSPHysics: the time step from the fluid's and the floating particles' speeds.
-      if (fi) vel2 = vi4.x * vi4.x + vi4.y * vi4.y + vi4.z * vi4.z;
+      // DualSPHysics: the time step from the fluid's and the floating particles' speeds, or
+      // from every particle's with DtAllParticles 1.
+      if (fi || p.pair.dt_all_particles) vel2 = vi4.x * vi4.x + vi4.y * vi4.y + vi4.z * vi4.z;
     } else {
       const float axi = s.acx + float(p.gx), ayi = D == 3 ? s.acy + float(p.gy) : 0.f,
                   azi = s.acz + float(p.gz);

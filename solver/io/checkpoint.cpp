@@ -109,6 +109,8 @@ void write_checkpoint(std::ostream& out, const Case& c, const CheckpointState& s
   for (const auto* v : {&s.body_nx, &s.body_ny, &s.body_nz}) w.put_vec(*v);
   w.put_vec(s.lines);
   w.put_vec(s.sps_strain);
+  w.put_vec(s.verlet_prev);
+  w.put(s.verlet_count);
   out.write(kMagic, sizeof kMagic);
   out.write(reinterpret_cast<const char*>(&kVersion), sizeof kVersion);
   const std::uint64_t n = w.buf.size(), sum = fnv1a(w.buf.data(), w.buf.size());
@@ -157,6 +159,10 @@ CheckpointState read_checkpoint(std::istream& in, const Case& c) {
   for (auto* v : {&s.body_nx, &s.body_ny, &s.body_nz}) r.get_vec(*v);
   r.get_vec(s.lines);
   if (r.pos < buf.size()) r.get_vec(s.sps_strain);  // absent in files of artificial-only builds
+  if (r.pos < buf.size()) {                         // absent in files of builds without Verlet
+    r.get_vec(s.verlet_prev);
+    s.verlet_count = r.get<std::uint64_t>();
+  }
   if (r.pos != buf.size()) throw std::runtime_error("checkpoint: trailing bytes in the payload");
   check_checkpoint(s, c);
   return s;
@@ -194,6 +200,23 @@ void check_checkpoint(const CheckpointState& s, const Case& c) {
         "checkpoint: the case asks for laminar + SPS viscosity (ViscoTreatment 2) but the "
         "checkpoint was written by a run with artificial viscosity (it holds no SPS strain "
         "rates): resume with the ViscoTreatment it was written with, or start again");
+  const bool verlet = c.parameters.step == StepAlgorithm::verlet;
+  if (!s.verlet_prev.empty() && s.verlet_prev.size() != 4 * n)
+    throw std::runtime_error("checkpoint: " + std::to_string(s.verlet_prev.size()) +
+                             " Verlet previous-step values for " + std::to_string(n) +
+                             " particles (expected four each)");
+  if (verlet != !s.verlet_prev.empty())
+    throw std::runtime_error(
+        std::string("checkpoint: the case asks for ") +
+        (verlet ? "Verlet (StepAlgorithm 1) but the checkpoint was written by a symplectic run"
+                : "the symplectic scheme (StepAlgorithm 2) but the checkpoint was written by a "
+                  "Verlet run") +
+        ": resume with the StepAlgorithm it was written with, or start again");
+  if (verlet && s.verlet_count >= std::uint64_t(c.parameters.verlet_steps))
+    throw std::runtime_error("checkpoint: Verlet step counter " + std::to_string(s.verlet_count) +
+                             " is not below VerletSteps (" +
+                             std::to_string(std::uint64_t(c.parameters.verlet_steps)) +
+                             "): written with another VerletSteps");
   std::uint64_t fluid = 0;
   for (std::uint32_t i : s.id) fluid += c.particles.kind[i] == ParticleKind::fluid ? 1 : 0;
   const Diagnostics& d = s.diagnostics;

@@ -21,11 +21,14 @@ void for_each_array(ParticleState& s, F&& f) {
   f(s.az);
   f(s.ar);
 }
-// sps_strain is empty unless the case asks for SPS: permuted and compacted only then.
+// sps_strain is empty unless the case asks for SPS, the Verlet arrays unless it asks for
+// Verlet: permuted and compacted only then.
 template <typename F>
 void for_each_array_in_use(ParticleState& s, F&& f) {
   for_each_array(s, f);
   if (!s.sps_strain.empty()) f(s.sps_strain);
+  if (!s.vxm1.empty())
+    for (auto* v : {&s.vxm1, &s.vym1, &s.vzm1, &s.rhom1}) f(*v);
 }
 }  // namespace
 
@@ -83,6 +86,13 @@ ParticleState make_state(const Case& c) {
     }
   }
   if (c.parameters.visco_treatment == ViscoTreatment::laminar_sps) s.sps_strain.resize(n);
+  if (c.parameters.step == StepAlgorithm::verlet) {
+    // DualSPHysics starts VelrhoM1 as a copy of the initial state (JSphCpuSingle::RunInitialize).
+    s.vxm1 = s.vx;
+    s.vym1 = s.vy;
+    s.vzm1 = s.vz;
+    s.rhom1 = s.rho;
+  }
   return s;
 }
 

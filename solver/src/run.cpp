@@ -302,10 +302,14 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     io::write_excluded_rows(out.excluded, rows);
     out.excluded.flush();
   };
+  // The time of the last row written (MinFluidStop adds one); a resumed run has its rows up to
+  // the checkpoint.
+  double last_row_t = o.resume ? b.time() : -1.0;
   // The row of an output time: the gauges' values and interval peaks, the bodies, the
   // lines' tensions; then new intervals, the snapshot, the next output time.
   auto write_row = [&] {
     const double t = b.time();
+    last_row_t = t;
     const std::vector<GaugeReading> r = b.readings();
     out.gauges << t;
     for (std::size_t g = 0; g < se.elevation.size(); ++g)
@@ -358,14 +362,31 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   std::uint64_t steps_at_prog = b.diagnostics().steps;
   double t_at_prog = b.time();
   const std::uint64_t batch = std::max<std::uint64_t>(1, b.batch_steps());
+  // MinFluidStop (numerical_faults.hpp): the fewest fluid particles the run goes on with.
+  const std::uint64_t min_fluid =
+      min_fluid_count(c.parameters.min_fluid_stop, b.diagnostics().initial_fluid);
+  std::string min_fluid_stop;  // the reason, once it stopped the run
   try {
     while (b.time() < t_end - 1e-12) {
       b.advance(batch, std::min({sch.next_out, t_end, awas.next_time()}));
       record_excluded();
       const double t = b.time();
-      if (t >= sch.next_out - 1e-12) write_row();
+      const bool row = t >= sch.next_out - 1e-12;
+      if (row) write_row();
       if (t >= awas.next_time() - 1e-12) control();
       const Diagnostics d = b.diagnostics();
+      if (min_fluid_reached(d.excluded(), d.initial_fluid, min_fluid)) {
+        // MinFluidStop: the run ends here, its outputs written at this time (DualSPHysics
+        // saves a part and sets TimeMax to the time reached).
+        if (!row && t > last_row_t) write_row();  // a resumed run that stops at once: none
+        min_fluid_stop = fmt::format(
+            "MinFluidStop {}: {} fluid particles left, fewer than {} ({} of the initial {}): the "
+            "run ended at t = {} s, step {}, before TimeMax; outputs written up to that time",
+            c.parameters.min_fluid_stop, d.initial_fluid - d.excluded(), min_fluid,
+            c.parameters.min_fluid_stop, d.initial_fluid, num(t), d.steps);
+        out.check(o.out, t, t_end, d.steps);
+        break;
+      }
       out.check(o.out, t, t_end, d.steps);
       if (const int sig = stop_requested()) {
         checkpoint();
@@ -421,7 +442,8 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
   const Diagnostics d = b.diagnostics();
   // The last rows reach the files only at this flush: a full disk shows here, not "completed".
   out.check(o.out, b.time(), t_end, d.steps);
-  io::write_run_status(o.out, "completed", b.time(), t_end, d.steps, "", device);
+  io::write_run_status(o.out, "completed", b.time(), t_end, d.steps, min_fluid_stop, device);
+  if (!min_fluid_stop.empty()) res.warnings.push_back(min_fluid_stop);
   res.t_end = b.time();
   res.steps = d.steps;
   res.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();

@@ -27,9 +27,7 @@ Simulation::Simulation(const Case& c, SimulationOptions options) : case_(c), opt
   if (!(k.b > 0.0)) throw std::invalid_argument("constants: Tait B must be > 0");
   if (!(k.massfluid > 0.0) || !(k.massbound > 0.0))
     throw std::invalid_argument("constants: massfluid and massbound must be > 0");
-  if (p.step != StepAlgorithm::symplectic)
-    throw std::invalid_argument(
-        "parameter StepAlgorithm: only 2 (Symplectic) is implemented, Verlet (1) is not");
+  check_step_algorithm(c);  // Verlet's limits, before the set-up
   for (std::size_t a : {std::size_t(0), std::size_t(2)})
     if (p.periodic[a])
       throw std::invalid_argument(std::string("parameter ") + "XYZ"[a] +
@@ -116,6 +114,10 @@ void Simulation::restore_step_start() {
 }
 
 double Simulation::step() {
+  return case_.parameters.step == StepAlgorithm::verlet ? step_verlet() : step_symplectic();
+}
+
+double Simulation::step_symplectic() {
   const double dt = dt_next_;
   const StepContext pre{t_, dt, Stage::predictor};
   move_boundaries(pre);                  // 1. imposed boundaries at t
@@ -139,7 +141,36 @@ double Simulation::step() {
   damping(cor);          // 6. damping zones
   move_boundaries({t_ + dt, dt, Stage::corrector});
   check_state_finite();  // NaN: back to the step's start, stop
-  // 7c. next dt: the smaller of both passes' estimates, never below DtMin (DualSPHysics
+  end_step(dt, ep, ec);
+  return dt;
+}
+
+// Verlet (StepAlgorithm 1, physics/verlet.hpp; DualSPHysics's ComputeStep_Ver): one
+// interaction pass at t, then x, v, rho at t + dt. The step's dt is the one estimated from the
+// previous step's pass (as the symplectic recipe's), where DualSPHysics takes it from this
+// step's pass: the two differ by one step's change of the forces.
+double Simulation::step_verlet() {
+  const double dt = dt_next_;
+  const StepContext ctx{t_, dt, Stage::predictor};
+  const physics::VerletStage vs =
+      physics::verlet_stage(verlet_count_, std::uint64_t(case_.parameters.verlet_steps));
+  move_boundaries(ctx);                 // 1. imposed boundaries at t
+  sort_into_cells();                    // 2. cell-linked list, arrays in cell order
+  boundary_state(ctx);                  // 3. mDBC ghost nodes (DBC: nothing)
+  const PassExtrema e = interact(ctx);  // 4. the step's one interaction pass
+  check_finite(e, "interaction");
+  verlet(ctx, vs);                                   // 7. x, v, rho at t + dt
+  wrap_periodic();                                   //    periodic y: back into the period
+  damping(ctx);                                      // 6. damping zones
+  move_boundaries({t_ + dt, dt, Stage::corrector});  // 1. imposed boundaries at t + dt
+  check_state_finite();  // NaN: back to the step's start (q^{n-1} untouched), stop
+  commit_verlet(vs);
+  end_step(dt, e, e);
+  return dt;
+}
+
+void Simulation::end_step(double dt, const PassExtrema& ep, const PassExtrema& ec) {
+  // 7c. next dt: the smaller of the passes' estimates, never below DtMin (DualSPHysics
   // clamps it and counts: check_dt_collapse).
   const double dt_p = dt_from(ep), dt_c = dt_from(ec);
   const double estimate = std::min(dt_p, dt_c);
@@ -158,7 +189,6 @@ double Simulation::step() {
   }
   if (d2 > cell_margin_ * cell_margin_) sort_into_cells();
   check_dt_collapse(estimate, dt_p <= dt_c ? ep : ec);  // may stop, the step complete
-  return dt;
 }
 
 void Simulation::wrap_periodic() {

@@ -17,7 +17,10 @@ std::string Simulation::device_name() const {
 
 std::uint64_t Simulation::advance(std::uint64_t n, double t_stop) {
   std::uint64_t done = 0;
-  while (done < n && t_ < t_stop - 1e-12) {
+  const std::uint64_t min_fluid =
+      min_fluid_count(case_.parameters.min_fluid_stop, diag_.initial_fluid);
+  while (done < n && t_ < t_stop - 1e-12 &&
+         !min_fluid_reached(diag_.excluded(), diag_.initial_fluid, min_fluid)) {
     step();
     ++done;
     measure_gauges();
@@ -112,6 +115,9 @@ CheckpointState Simulation::export_state() const {
   }
   for (const physics::SymTensor& e : s_.sps_strain)
     c.sps_strain.insert(c.sps_strain.end(), {e.xx, e.xy, e.xz, e.yy, e.yz, e.zz});
+  for (std::size_t i = 0; i < s_.vxm1.size(); ++i)
+    c.verlet_prev.insert(c.verlet_prev.end(), {s_.vxm1[i], s_.vym1[i], s_.vzm1[i], s_.rhom1[i]});
+  c.verlet_count = verlet_count_;
   return c;
 }
 
@@ -147,6 +153,16 @@ void Simulation::import_state(const CheckpointState& c) {
     const float* e = c.sps_strain.data() + 6 * k;
     s.sps_strain[k] = {e[0], e[1], e[2], e[3], e[4], e[5]};
   }
+  const bool verlet = !all.vxm1.empty();
+  for (auto* v : {&s.vxm1, &s.vym1, &s.vzm1, &s.rhom1}) v->assign(verlet ? c.id.size() : 0, 0.0);
+  for (std::size_t k = 0; k < s.vxm1.size(); ++k) {
+    const double* q = c.verlet_prev.data() + 4 * k;
+    s.vxm1[k] = q[0];
+    s.vym1[k] = q[1];
+    s.vzm1[k] = q[2];
+    s.rhom1[k] = q[3];
+  }
+  verlet_count_ = c.verlet_count;
   std::vector<std::int64_t> slot(case_.particles.size(), -1);
   for (std::size_t k = 0; k < c.id.size(); ++k) slot[c.id[k]] = std::int64_t(k);
   for (std::size_t k = 0; k < c.body_normal_id.size(); ++k) {

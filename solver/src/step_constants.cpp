@@ -4,10 +4,27 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace wavetank::solver {
 
+void check_step_algorithm(const Case& c) {
+  const auto& p = c.parameters;
+  if (p.step != StepAlgorithm::verlet) return;
+  if (!c.floatings.empty())
+    throw std::invalid_argument(
+        "parameter StepAlgorithm: 1 (Verlet) with floating bodies is not implemented (the "
+        "bodies' integration is the symplectic one's): use StepAlgorithm 2");
+  if (p.no_penetration)
+    throw std::invalid_argument(
+        "parameter NoPenetration: with StepAlgorithm 1 (Verlet) it is not implemented (it "
+        "corrects the symplectic corrector): use StepAlgorithm 2 or NoPenetration 0");
+  if (!(p.verlet_steps >= 1.0) || p.verlet_steps != std::floor(p.verlet_steps))
+    throw std::invalid_argument("parameter VerletSteps: must be a whole number >= 1");
+}
+
 StepConstants derive_step_constants(const Case& c) {
+  check_step_algorithm(c);
   const auto& k = c.constants;
   const auto& p = c.parameters;
   StepConstants s;
@@ -25,6 +42,7 @@ StepConstants derive_step_constants(const Case& c) {
   pc.ddt = physics::DiffusionMode(int(p.density_dt));  // same order as DensityDiffusion
   pc.mdbc = p.boundary == BoundaryMethod::mdbc;
   pc.laminar_sps = p.visco_treatment == ViscoTreatment::laminar_sps;
+  pc.dt_all_particles = p.dt_all_particles;
   if (pc.laminar_sps) {
     // Visco is the kinematic viscosity; Monaghan's term is off. The SPS filter width
     // Delta = dp / sqrt(D) (DualSPHysics's dp_sps), Cs = 0.12, C_I = 0.0066 (viscosity.hpp).

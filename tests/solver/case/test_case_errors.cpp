@@ -72,7 +72,13 @@ TEST(CaseErrors, UnsupportedParameters) {
       {R"(<parameter key="Shifting" value="1" />)", "Shifting: shifting is not implemented"},
       {R"(<parameter key="ViscoTreatment" value="3" />)", "ViscoTreatment: expected 1"},
       {R"(<parameter key="RigidAlgorithm" value="3" />)", "RigidAlgorithm: Chrono"},
-      {R"(<parameter key="StepAlgorithm" value="1" />)", "StepAlgorithm: Verlet"},
+      {R"(<parameter key="StepAlgorithm" value="3" />)", "StepAlgorithm: expected 1"},
+      {R"(<parameter key="VerletSteps" value="0" />)", "VerletSteps: must be >= 1"},
+      {R"(<parameter key="VerletSteps" value="2.5" />)", "VerletSteps: must be a whole number"},
+      {R"(<parameter key="VerletSteps" value="-40" />)", "VerletSteps: must be >= 1"},
+      {R"(<parameter key="DtAllParticles" value="2" />)", "DtAllParticles: expected 0"},
+      {R"(<parameter key="MinFluidStop" value="1.5" />)", "MinFluidStop: must be in [0, 1]"},
+      {R"(<parameter key="MinFluidStop" value="-0.1" />)", "MinFluidStop: must be in [0, 1]"},
       {R"(<parameter key="Kernel" value="3" />)", "Kernel: expected 1"},
       {R"(<parameter key="Boundary" value="3" />)", "Boundary: expected 1 (DBC)"},
       {R"(<parameter key="DtFixedFile" value="dt.dat" />)", "DtFixedFile"},
@@ -117,6 +123,10 @@ TEST(CaseErrors, SlipModeAndNoPenetration) {
       {"<parameter key=\"Boundary\" value=\"2\" />\n<parameter key=\"SlipMode\" value=\"3\" "
        "/>\n<parameter key=\"NoPenetration\" value=\"yes\" />",
        "key=\"NoPenetration\"", "expected true/false/1/0"},
+      {"<parameter key=\"Boundary\" value=\"2\" />\n<parameter key=\"SlipMode\" value=\"3\" "
+       "/>\n<parameter key=\"StepAlgorithm\" value=\"1\" />\n<parameter key=\"NoPenetration\" "
+       "value=\"1\" />",
+       "key=\"NoPenetration\"", "NoPenetration: with StepAlgorithm 1 (Verlet) it is not"},
   };
   for (const P& p : cases) {
     CaseText t = base();
@@ -137,9 +147,18 @@ TEST(CaseErrors, FloatingErrorsNameTheElement) {
   const Bad bad[] = {
       {"<floating mkbound=\"3\"><massbody value=\"1\" /></floating>", "<floating mkbound=\"3\"",
        "no particles were drawn with mkbound 3"},
-      {"<floating mkbound=\"1\" />", "<floating mkbound=\"1\"", "needs <massbody> or rhopbody"},
+      {"<floating mkbound=\"1\" />", "<floating mkbound=\"1\"",
+       "needs <massbody>, rhopbody or relativeweight"},
       {"<floating mkbound=\"1\" rhopbody=\"500\"><massbody value=\"1\" /></floating>",
-       "<floating mkbound", "either massbody or rhopbody"},
+       "<floating mkbound", "one of massbody, rhopbody or relativeweight"},
+      {"<floating mkbound=\"1\" relativeweight=\"0.5\"><massbody value=\"1\" /></floating>",
+       "<floating mkbound", "one of massbody, rhopbody or relativeweight"},
+      {"<floating mkbound=\"1\" relativeweight=\"0.5\" rhopbody=\"500\" />", "<floating mkbound",
+       "one of massbody, rhopbody or relativeweight"},
+      {"<floating mkbound=\"1\" relativeweight=\"0\" />", "<floating mkbound",
+       "relativeweight must be > 0"},
+      {"<floating mkbound=\"1\" relativeweight=\"heavy\" />", "<floating mkbound",
+       "relativeweight"},
       {"<floating mkbound=\"1\" property=\"pvc\"><massbody value=\"1\" /></floating>",
        "<floating mkbound", "DEM or Chrono"},
       {"<floating mkbound=\"1\"><massbody value=\"1\" /><linearforce /></floating>", "<linearforce",
@@ -168,6 +187,16 @@ TEST(CaseErrors, FloatingErrorsNameTheElement) {
       "<motion><objreal ref=\"1\"><begin mov=\"1\" start=\"0\" /><mvnull id=\"1\" />"
       "</objreal></motion>";
   expect_error(m.str(), {"mkbound 1 is both a floating and a moving boundary"});
+  // Verlet with a floating body (its integration is the symplectic one's).
+  CaseText v = base();
+  v.commands += R"(<setmkbound mk="1" /><drawbox><boxfill>solid</boxfill>
+      <point x="1" y="0" z="0" /><size x="0.2" y="0" z="0.2" /></drawbox>)";
+  v.casedef_extra =
+      "<floatings><floating mkbound=\"1\"><massbody value=\"1\" /></floating></floatings>";
+  v.parameters += "\n<parameter key=\"StepAlgorithm\" value=\"1\" />";
+  const std::string vs = v.str();
+  expect_error(vs, {line_of(vs, "key=\"StepAlgorithm\""),
+                    "StepAlgorithm: 1 (Verlet) with floating bodies is not implemented"});
   // Moorings attached to a body that is not a floating.
   CaseText u = base();
   u.special =
@@ -321,6 +350,24 @@ TEST(CaseElements, AShapeFarOutsideTheBoxIsClippedAway) {
   std::size_t bound = 0;
   for (ParticleKind k : c.particles.kind) bound += k != ParticleKind::fluid ? 1 : 0;
   EXPECT_EQ(bound, 0u);  // nothing of the far box inside the definition
+}
+
+// <floating relativeweight="W">: GenCase's third way to give a body's mass (JSpaceFloating:
+// one of massbody, relativeweight, rhopbody), its density W times the fluid's rho0. The box
+// 0.2 x 0.2 m at dp 0.1 m, drawn full, is 3 x 3 nodes: 9 particles of 0.01 m^2, so W = 0.5
+// with rho0 = 1000 kg/m^3 weighs 0.5 * 1000 * 9 * 0.01 = 45 kg/m, as rhopbody 500 does.
+TEST(CaseElements, FloatingRelativeWeightIsItsDensityOverRho0) {
+  for (const char* attr : {"relativeweight=\"0.5\"", "rhopbody=\"500\""}) {
+    SCOPED_TRACE(attr);
+    CaseText t = base();
+    t.commands += R"(<setmkbound mk="1" /><drawbox><boxfill>solid</boxfill>
+      <point x="1" y="0" z="0" /><size x="0.2" y="0" z="0.2" /></drawbox>)";
+    t.casedef_extra = std::string("<floatings><floating mkbound=\"1\" ") + attr + " /></floatings>";
+    const Case c = t.read();
+    ASSERT_EQ(c.floatings.size(), 1u);
+    EXPECT_EQ(c.floatings[0].count, 9u);
+    EXPECT_NEAR(c.floatings[0].mass, 45.0, 1e-9);
+  }
 }
 
 }  // namespace

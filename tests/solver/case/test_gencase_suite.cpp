@@ -80,15 +80,15 @@ TEST(GenCaseSuite, EveryCaseHasGenCasesCounts) {
   }
 }
 
-// Cases with solver features the reader refuses (Verlet, laminar+SPS, a flap's mvrotsinu):
-// read_case() says so, count_case_geometry() draws their geometry with GenCase's counts.
+// count_case_geometry(), which draws the geometry of a case whatever its solver features (what
+// `wavetank case` reports of a case the reader refuses), gives GenCase's counts; the two
+// cases were refused for Verlet (StepAlgorithm 1) and the reader takes them now (counts.csv).
 TEST(GenCaseSuite, GeometryOnlyCasesHaveGenCasesCounts) {
   const auto cases = read_counts("geometry_counts.csv");
   ASSERT_GE(cases.size(), 2u);
   for (const Expected& e : cases) {
     SCOPED_TRACE(e.name);
     const std::string file = suite_dir() + "/" + e.name + ".xml";
-    EXPECT_THROW(read_case(file), std::invalid_argument);
     const GeometryCounts c = count_case_geometry(file);
     expect_count("fixed", c.fixed, e.fixed, e.tolerance);
     expect_count("moving", c.moving, e.moving, e.tolerance);

@@ -124,7 +124,9 @@ TEST(ParameterTable, DescribesRangesAndChoices) {
   EXPECT_EQ(describe_allowed(*detail::find_parameter("Boundary")), "1 (DBC) or 2 (mDBC)");
   EXPECT_EQ(describe_allowed(*detail::find_parameter("SlipMode")),
             "1 (wall velocity), 2 (no-slip) or 3 (free-slip)");
-  EXPECT_EQ(describe_allowed(*detail::find_parameter("StepAlgorithm")), "2 (symplectic)");
+  EXPECT_EQ(describe_allowed(*detail::find_parameter("StepAlgorithm")),
+            "1 (Verlet) or 2 (symplectic)");
+  EXPECT_EQ(describe_allowed(*detail::find_parameter("VerletSteps")), ">= 1");
 }
 
 // Every key (and alias) given at its default reads, and stores the default.

@@ -1,7 +1,7 @@
 // Checkpoint and resume: a run stopped at t1 and resumed to t2 ends in the same state as an
 // uninterrupted run to t2 (within 1e-12), and writes the same gauge series (DBC, and mDBC with
-// SlipMode 3 and NoPenetration, or with laminar + SPS viscosity); a corrupted checkpoint is
-// refused.
+// SlipMode 3 and NoPenetration, or with laminar + SPS viscosity, or Verlet's time stepping);
+// a corrupted checkpoint, or one of the other StepAlgorithm, is refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "../split_run.hpp"
 #include "wavetank/solver/case_builder.hpp"
@@ -109,6 +110,43 @@ TEST(Resume, ArtificialViscosityCheckpointIsRefusedByALaminarSpsCase) {
     ADD_FAILURE() << "the checkpoint was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("ViscoTreatment"), std::string::npos) << e.what();
+  }
+}
+
+// Verlet (StepAlgorithm 1): each step's velocity and density come from those of the step
+// before the last, and every VerletSteps-th step is an Euler one; the checkpoint carries
+// both, so the resumed run is the uninterrupted one (VerletSteps 7: the split falls inside a
+// cycle, and a resume that restarted the cycle or took q^{n-1} = q^n would differ by dt |a|).
+TEST(Resume, ContinuesWithVerlet) {
+  Case c = sloshing_tank();
+  c.parameters.step = StepAlgorithm::verlet;
+  c.parameters.verlet_steps = 7;
+  expect_resume_matches(c, "verlet");
+  Case m = sloshing_tank(BoundaryMethod::mdbc);
+  m.parameters.step = StepAlgorithm::verlet;
+  m.parameters.verlet_steps = 7;
+  expect_resume_matches(m, "verlet_mdbc");
+}
+
+// A symplectic run's checkpoint holds no previous step: a Verlet case refuses it, naming the
+// parameter, and the reverse.
+TEST(Resume, CheckpointOfTheOtherStepAlgorithmIsRefused) {
+  const Case sym = sloshing_tank();
+  Case ver = sym;
+  ver.parameters.step = StepAlgorithm::verlet;
+  using Pair = std::pair<const Case*, const Case*>;
+  for (const auto& [from, to] : {Pair{&sym, &ver}, Pair{&ver, &sym}}) {
+    Simulation s(*from);
+    s.step();
+    std::stringstream buf;
+    s.save(buf);
+    Simulation t(*to);
+    try {
+      t.load(buf);
+      ADD_FAILURE() << "the checkpoint was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("StepAlgorithm"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -102,6 +102,25 @@ TEST(CrossBackendCheckpoint, GpuStateResumesOnTheCpu) {
   }
 }
 
+// Verlet (StepAlgorithm 1, VerletSteps 7): q^{n-1} and the step counter cross with the state,
+// both ways (a counter or q^{n-1} lost would change the velocities by dt |a| at once).
+TEST(CrossBackendCheckpoint, VerletStateResumesOnTheOtherBackend) {
+  WT_REQUIRE_CUDA();
+  Case c = small_flume(BoundaryMethod::dbc);
+  c.parameters.step = StepAlgorithm::verlet;
+  c.parameters.verlet_steps = 7;
+  {
+    Simulation cpu(c, SimulationOptions{2});
+    CudaSimulation gpu(c);
+    expect_carried_over(cpu, gpu, c);
+  }
+  {
+    CudaSimulation gpu(c);
+    Simulation cpu(c, SimulationOptions{2});
+    expect_carried_over(gpu, cpu, c);
+  }
+}
+
 // A run folder written on the GPU to t1 resumes on the CPU to t2: the CSV rows continue
 // without a gap or a repeat, run_status.json says completed, and the gauge at t2 agrees with
 // an uninterrupted CPU run's to a small fraction of dp.

@@ -48,6 +48,35 @@ TEST(GpuCheckpoint, RestoredRunContinuesBitwise) {
   EXPECT_GT(a.time(), 0.0);
 }
 
+// Verlet (StepAlgorithm 1; VerletSteps 7, so that the checkpoint falls inside a cycle): the
+// previous step's velocities and densities (by id) and the step counter come back with the
+// state, so the restored run is again the uninterrupted one, bitwise.
+TEST(GpuCheckpoint, RestoredVerletRunContinuesBitwise) {
+  WT_REQUIRE_CUDA();
+  Case c = small_flume();
+  c.parameters.step = StepAlgorithm::verlet;
+  c.parameters.verlet_steps = 7;
+  CudaSimulation a(c);
+  a.advance(30);
+  std::stringstream ck;
+  a.save(ck);
+  a.advance(40);
+  CudaSimulation b(c);
+  b.load(ck);
+  b.advance(40);
+  EXPECT_EQ(a.diagnostics().steps, b.diagnostics().steps);
+  EXPECT_NEAR(a.time(), b.time(), 0.0);
+  const ParticleState sa = a.state(), sb = b.state();
+  ASSERT_EQ(sa.size(), sb.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    if (sa.id[i] != sb.id[i] || sa.x[i] != sb.x[i] || sa.z[i] != sb.z[i] || sa.vx[i] != sb.vx[i] ||
+        sa.vz[i] != sb.vz[i] || sa.rho[i] != sb.rho[i] || sa.vxm1[i] != sb.vxm1[i] ||
+        sa.rhom1[i] != sb.rhom1[i])
+      ++differ;
+  EXPECT_EQ(differ, 0u);
+}
+
 TEST(GpuCheckpoint, DamagedOrForeignFilesAreRefused) {
   WT_REQUIRE_CUDA();
   const Case c = small_flume();

@@ -99,6 +99,19 @@ WAVETANK_HD inline bool parts_out_exceeded(std::uint64_t excluded, std::uint64_t
   return double(excluded) > parts_out_max * double(initial_fluid);
 }
 
+/// MinFluidStop (DualSPHysics's NpfMinimum): the fewest fluid particles a run continues with,
+/// unsigned(MinFluidStop x the initial fluid count) (JSph::ConfigDomain); 0: never stops.
+WAVETANK_HD inline std::uint64_t min_fluid_count(double min_fluid_stop,
+                                                 std::uint64_t initial_fluid) {
+  return std::uint64_t(min_fluid_stop * double(initial_fluid));
+}
+/// MinFluidStop reached: fewer fluid particles left than `minimum` (min_fluid_count). The run
+/// ends there, as DualSPHysics's does (JSphCpuSingle::Run: TimeMax = the time reached).
+WAVETANK_HD inline bool min_fluid_reached(std::uint64_t excluded, std::uint64_t initial_fluid,
+                                          std::uint64_t minimum) {
+  return initial_fluid - excluded < minimum;
+}
+
 /// The PartsOutMax stop: the counts of `d` (steps, excluded by reason, initial fluid), the
 /// time t [s], the limit, and the last particle excluded (null: none to name).
 std::string parts_out_max_message(const Diagnostics& d, double t, double parts_out_max,

@@ -33,6 +33,9 @@ struct ParticleState {
   /// the next pass takes its SPS stress (physics/viscosity.hpp, LaminarSps) [1/s]; zero for
   /// non-fluid particles. Empty under artificial viscosity. Checkpointed with the state.
   std::vector<physics::SymTensor> sps_strain;
+  /// StepAlgorithm 1 (Verlet, physics/verlet.hpp): velocity [m/s] and density [kg/m^3] of the
+  /// step before the last, q^{n-1}. Empty under the symplectic scheme. Checkpointed.
+  std::vector<double> vxm1, vym1, vzm1, rhom1;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);

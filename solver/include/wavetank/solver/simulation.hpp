@@ -19,6 +19,7 @@
 #include "wavetank/solver/numerical_faults.hpp"
 #include "wavetank/solver/particle_state.hpp"
 #include "wavetank/solver/physics/mdbc.hpp"
+#include "wavetank/solver/physics/verlet.hpp"
 #include "wavetank/solver/simulation_types.hpp"
 #include "wavetank/solver/step_constants.hpp"
 
@@ -53,11 +54,12 @@ struct WallSlip {
 class Simulation final : public Backend {
  public:
   /// Throws std::invalid_argument naming the parameter when the case asks for something
-  /// not implemented (Verlet) or is inconsistent (h, c0 or dp not positive), and what the
-  /// floating bodies or their mooring lines refuse (FloatingBodies).
+  /// not implemented (Verlet with floating bodies or NoPenetration) or is inconsistent (h, c0 or dp
+  /// not positive), and what the floating bodies or their mooring lines refuse (FloatingBodies).
   explicit Simulation(const Case& c, SimulationOptions options = {});
 
-  /// One symplectic step of size next_dt(); returns the dt used [s]. Throws SimulationError.
+  /// One step of size next_dt(), symplectic or Verlet (StepAlgorithm); returns the dt used
+  /// [s]. Throws SimulationError.
   double step() override;
   /// Backend::advance: step() and the gauges after each step.
   std::uint64_t advance(std::uint64_t n, double t_stop = 1e300) override;
@@ -107,6 +109,11 @@ class Simulation final : public Backend {
   /// reads x0, v0, rho0, a, ar; writes x, v, rho (fluid), rho (boundaries).
   void predictor(const StepContext& ctx);
   void corrector(const StepContext& ctx);
+  /// Verlet (physics/verlet.hpp): reads x, v, rho, their q^{n-1} (vxm1 ... rhom1), a, ar;
+  /// writes x0, v0, rho0 (the step's start), x, v, rho (fluid), rho (walls).
+  void verlet(const StepContext& ctx, const physics::VerletStage& vs);
+  /// Verlet, once the step is finite: q^{n-1} := the step's start; the step counter.
+  void commit_verlet(const physics::VerletStage& vs);
   /// Floating bodies (DESIGN.md step 5): reads kind, mk, x, ax, ay, az of body particles;
   /// integrates the bodies (and their lines) over the stage; writes x, v and the normals of
   /// body particles.
@@ -125,6 +132,11 @@ class Simulation final : public Backend {
   double dt_from(const PassExtrema& e) const;
 
  private:
+  double step_symplectic();
+  double step_verlet();
+  /// The end of both recipes: the next dt from the passes' reductions, t, the counters,
+  /// exclusion, the re-sort and the dt-collapse rules.
+  void end_step(double dt, const PassExtrema& ep, const PassExtrema& ec);
   void check_finite(const PassExtrema& e, const char* stage) const;
   void restore_step_start();
   void check_state_finite();
@@ -138,6 +150,8 @@ class Simulation final : public Backend {
   mutable bool cells_stale_ = true;
   double t_ = 0.0;
   double dt_next_ = 0.0;
+  /// Verlet: steps since the last Euler step (DualSPHysics's VerletStep). Checkpointed.
+  std::uint64_t verlet_count_ = 0;
   double dt_min_ = 0.0;
   double cell_margin_ = 0.0;  ///< displacement allowed since the last sort [m]
   double period_y_ = 0.0;     ///< periodic y: the period [m] (0: none)

@@ -28,6 +28,12 @@ struct StepConstants {
   double period_lo = 0.0;  ///< [m]
 };
 
+/// Also checks what the time stepping allows (check_step_algorithm).
 StepConstants derive_step_constants(const Case& c);
+
+/// StepAlgorithm 1 (Verlet) runs fluid, fixed and moving walls, damping zones and periodic y;
+/// throws std::invalid_argument naming the parameter for Verlet with floating bodies or with
+/// NoPenetration (both written for the symplectic stages here), or a VerletSteps below 1.
+void check_step_algorithm(const Case& c);
 
 }  // namespace wavetank::solver

@@ -68,6 +68,15 @@ struct Constants {
 /// reader starts; tests/solver/case/test_parameter_table.cpp holds these defaults to it.
 struct Parameters {
   StepAlgorithm step = StepAlgorithm::symplectic;
+  /// VerletSteps: with StepAlgorithm 1, every this many steps one is an Euler step
+  /// (physics/verlet.hpp) [-], a whole number >= 1.
+  double verlet_steps = 40.0;
+  /// DtAllParticles: the time step's largest speed over every particle (true) or over the
+  /// fluid and floating particles (false, DualSPHysics's default).
+  bool dt_all_particles = false;
+  /// MinFluidStop: the run ends (normally, its outputs written) once fewer than this fraction
+  /// of the initial fluid particles are left [-], in [0, 1]; 0: never.
+  double min_fluid_stop = 0.0;
   KernelType kernel = KernelType::wendland;
   BoundaryMethod boundary = BoundaryMethod::dbc;
   /// MDBCCorrector: the mDBC ghost-node pass also before the symplectic corrector's

@@ -5,9 +5,10 @@
 // the counters, the live particles in the writer's order (id, position, velocity, density),
 // the floating bodies (FloatingBodies::checkpoint's numbers: rigid state and the mooring
 // loads at the present pose), their particles' mDBC normals by id, and the mooring lines'
-// state. The writer's order is kept so that a run resumed on the backend and build that
-// wrote it continues bitwise; another backend re-sorts it at its first step. Values are
-// written as double; the CUDA backend's float velocities and densities round-trip exactly.
+// state, then the laminar + SPS strain rates and Verlet's previous step. The writer's order is kept
+// so that a run resumed on the backend and build that wrote it continues bitwise; another backend
+// re-sorts it at its first step. Values are written as double; the CUDA backend's float velocities
+// and densities round-trip exactly.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +42,11 @@ struct CheckpointState {
   /// ViscoTreatment 2: the strain rates of the particles above, six each in
   /// physics::SymTensor's order [1/s] (empty under artificial viscosity).
   std::vector<float> sps_strain;
+  /// StepAlgorithm 1 (Verlet): the particles' velocity [m/s] and density [kg/m^3] of the step
+  /// before, q^{n-1}, four each (vx, vy, vz, rho) in the order above (empty under the
+  /// symplectic scheme), and the steps since the last Euler step.
+  std::vector<double> verlet_prev;
+  std::uint64_t verlet_count = 0;
 };
 
 /// FNV-1a 64 of what a checkpoint must match: particle count, dp, h, c0, the particles'

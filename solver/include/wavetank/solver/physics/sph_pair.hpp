@@ -32,6 +32,10 @@ struct PairConstants {
   /// alpha is then 0 in visc_fluid and visc_bound.
   bool laminar_sps;
   LaminarSps lam;
+  /// DtAllParticles 1: the pass's largest speed (the time step's max |v|) over every particle,
+  /// walls included; 0 (DualSPHysics's default): over the fluid and floating particles only
+  /// (JSphCpu::PreInteraction_Forces, VelMax from Npb or 0).
+  bool dt_all_particles;
 };
 
 /// What one particle accumulates over its neighbours.
