@@ -19,8 +19,9 @@ void check_step_algorithm(const Case& c) {
     throw std::invalid_argument(
         "parameter NoPenetration: with StepAlgorithm 1 (Verlet) it is not implemented (it "
         "corrects the symplectic corrector): use StepAlgorithm 2 or NoPenetration 0");
-  if (!(p.verlet_steps >= 1.0) || p.verlet_steps != std::floor(p.verlet_steps))
-    throw std::invalid_argument("parameter VerletSteps: must be a whole number >= 1");
+  if (!(p.verlet_steps >= 1.0 && p.verlet_steps <= 1e9) ||
+      p.verlet_steps != std::floor(p.verlet_steps))
+    throw std::invalid_argument("parameter VerletSteps: must be a whole number in [1, 1e9]");
 }
 
 StepConstants derive_step_constants(const Case& c) {

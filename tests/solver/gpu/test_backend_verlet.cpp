@@ -142,6 +142,35 @@ TEST_P(VerletDamBreak, FrontFollowsMartinMoyce) {
   EXPECT_LT(best, 0.05) << "delay " << best_dt;
 }
 
+// Cases built in code (not read from XML) meet the same limits in the backends' constructors:
+// Verlet with NoPenetration, and a VerletSteps that is not a whole number in [1, 1e9].
+TEST_P(VerletDamBreak, UnsupportedSettingsAreRefusedNamingTheParameter) {
+  struct Bad {
+    void (*set)(Case&);
+    const char* says;
+  } bad[] = {
+      {[](Case& c) {
+         c.parameters.boundary = BoundaryMethod::mdbc;
+         c.parameters.slip = SlipMode::free_slip;
+         c.parameters.no_penetration = true;
+       },
+       "NoPenetration"},
+      {[](Case& c) { c.parameters.verlet_steps = 0.0; }, "VerletSteps"},
+      {[](Case& c) { c.parameters.verlet_steps = 2.5; }, "VerletSteps"},
+      {[](Case& c) { c.parameters.verlet_steps = 1e30; }, "VerletSteps"},
+  };
+  for (const Bad& b : bad) {
+    Case c = dam_break(kColumn / 10.0);
+    b.set(c);
+    try {
+      (void)make_backend(GetParam(), c);
+      ADD_FAILURE() << "accepted: " << b.says;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(b.says), std::string::npos) << e.what();
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, VerletDamBreak, ::testing::Values("cpu", "cuda"),
                          [](const auto& info) { return info.param; });
 
