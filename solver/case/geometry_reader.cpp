@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -204,6 +205,20 @@ class Interpreter {
     } else if (name == "setshapemode" || name == "resetdraw" || name == "debugout" ||
                name == "printf") {
       // Output of shapes / debugging only: no effect on the particles.
+    } else if (name == "exportvar") {
+      export_vars(c);
+    } else if (name == "cellsout") {
+      // GenCase's file of the cells its particles occupy (a check of the drawing, like
+      // debugout): checked, not written; the particles are the same.
+      if (src_.text(c, "file").empty()) src_.fail(c, "file", "expected a file name");
+      for (const char* a : {"mkbound", "mkfluid"})
+        if (c.attribute(a)) (void)src_.integer(c, a, vars_);
+      if (!warned_cellsout_) {
+        warned_cellsout_ = true;
+        g_.warnings.push_back(src_.where(c) +
+                              ": <cellsout>: GenCase's file of occupied cells is not written "
+                              "(no effect on the particles)");
+      }
     } else if (name == "setfrdrawmode") {
       if (src_.boolean(c, "auto", false) && !warned_freedraw_) {
         warned_freedraw_ = true;
@@ -660,6 +675,28 @@ class Interpreter {
   std::map<std::string, pugi::xml_node> lists_;
   std::vector<Shape> pending_shapes_;
   bool warned_freedraw_ = false;
+  bool warned_cellsout_ = false;
+
+  /// <exportvar vars="LIST">: GenCase passes the listed variables on to DualSPHysics's
+  /// execution section (GenCase_CaseTemplate.xml: comma-separated names with * and ?
+  /// wildcards, `all`, and a leading - to take one or all out). Every variable defined here is
+  /// usable in the sections after the geometry already, exported or not, so the list is only
+  /// checked: a name or pattern of letters, digits, _, * and ?, or all.
+  void export_vars(pugi::xml_node c) {
+    const std::string list = src_.text(c, "vars");
+    if (trim(list).empty()) src_.fail(c, "vars", "expected a list of variable names");
+    for (std::string item : split(list, ',')) {
+      if (!item.empty() && item[0] == '-') item = trim(item.substr(1));
+      const bool ok = !item.empty() && std::all_of(item.begin(), item.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '*' || ch == '?';
+      });
+      if (!ok)
+        src_.fail(c, "vars",
+                  fmt::format("\"{}\": expected a variable name or pattern (letters, digits, _, * "
+                              "and ?), all, or one of them after -",
+                              item));
+    }
+  }
 };
 
 }  // namespace

@@ -370,5 +370,45 @@ TEST(CaseElements, FloatingRelativeWeightIsItsDensityOverRho0) {
   }
 }
 
+// <exportvar> (GenCase passes variables on to DualSPHysics's execution section; here every
+// variable is usable there already) and <cellsout> (GenCase's file of occupied cells) leave
+// the particles as they are; the second says, once, that its file is not written. Malformed
+// ones are refused naming the attribute.
+TEST(CaseElements, ExportVarAndCellsOutLeaveTheParticlesAsTheyAre) {
+  CaseText plain = base();
+  plain.commands += R"(<newvar Depth="0.5" /><setmkfluid mk="0" /><drawbox><boxfill>solid</boxfill>
+      <point x="0" y="0" z="0" /><size x="1" y="0" z="#Depth" /></drawbox>)";
+  CaseText with = plain;
+  with.commands +=
+      R"(<exportvar vars="-all,Dp,Depth,PosMax*" /><exportvar vars="all,-Dp,-PosMin_?" />
+      <cellsout file="cellsAll" /><cellsout file="cellsFluid0" mkfluid="0" />)";
+  const Case a = plain.read(), b = with.read();
+  ASSERT_GT(a.particles.size(), 0u);
+  ASSERT_EQ(a.particles.size(), b.particles.size());
+  for (std::size_t i = 0; i < a.particles.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_DOUBLE_EQ(a.particles.position[i][k], b.particles.position[i][k]);
+  int said = 0;
+  for (const std::string& w : b.warnings) said += w.find("<cellsout>") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(said, 1);
+
+  const std::pair<const char*, const char*> bad[] = {
+      {R"(<exportvar vars="" />)", "expected a list of variable names"},
+      {R"(<exportvar />)", "vars"},
+      {R"(<exportvar vars="Dp,Dep th" />)", "expected a variable name or pattern"},
+      {R"(<exportvar vars="Dp,,Depth" />)", "expected a variable name or pattern"},
+      {R"(<exportvar vars="-" />)", "expected a variable name or pattern"},
+      {R"(<cellsout />)", "file"},
+      {R"(<cellsout file="c" mkbound="one" />)", "mkbound"},
+  };
+  for (const auto& [xml, says] : bad) {
+    SCOPED_TRACE(xml);
+    CaseText t = base();
+    t.commands += std::string("\n") + xml;
+    const std::string txt = t.str();
+    expect_error(txt, {line_of(txt, xml), says});
+  }
+}
+
 }  // namespace
 }  // namespace wavetank::solver::test
