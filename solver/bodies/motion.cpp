@@ -16,6 +16,29 @@ constexpr double kTwoPi = 6.283185307179586476925;
 
 MotionSample chain_sample(const Motion& m, double tau);
 
+/// circular*: the translation that turns cir_ref by `angle` [rad] (at `rate` [rad/s]) about
+/// the axis (DualSPHysics JMotionObj, Circular*: the boundary moves by ref's displacement):
+/// with r0 = ref - axis point and k the axis, d = R_k(angle) r0 - r0 (Rodrigues) and
+/// v = rate k x R_k(angle) r0.
+MotionSample circular_sample(const Motion& m, double angle, double rate) {
+  const Vec3& k = m.cir_dir;
+  const Vec3 r0{m.cir_ref[0] - m.cir_point[0], m.cir_ref[1] - m.cir_point[1],
+                m.cir_ref[2] - m.cir_point[2]};
+  const Vec3 kxr{k[1] * r0[2] - k[2] * r0[1], k[2] * r0[0] - k[0] * r0[2],
+                 k[0] * r0[1] - k[1] * r0[0]};
+  const double kr = k[0] * r0[0] + k[1] * r0[1] + k[2] * r0[2];
+  const double c = std::cos(angle), sn = std::sin(angle);
+  MotionSample s;
+  Vec3 r{};
+  for (int a = 0; a < 3; ++a) r[a] = r0[a] * c + kxr[a] * sn + k[a] * kr * (1.0 - c);
+  const Vec3 kxrt{k[1] * r[2] - k[2] * r[1], k[2] * r[0] - k[0] * r[2], k[0] * r[1] - k[1] * r[0]};
+  for (int a = 0; a < 3; ++a) {
+    s.displacement[a] = r[a] - r0[a];
+    s.velocity[a] = rate * kxrt[a];
+  }
+  return s;
+}
+
 /// The motion `tau` [s] after its start. v_in [m/s], w_in [rad/s]: the velocity the previous
 /// movement of a chain ended with (rect_ace and rot_ace without <velini> start from it).
 MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, double w_in = 0.0) {
@@ -23,6 +46,17 @@ MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, do
   switch (m.type) {
     case Motion::Type::chain:
       return chain_sample(m, tau);
+    case Motion::Type::circular:
+      return circular_sample(m, m.omega_rot * tau, m.omega_rot);
+    case Motion::Type::circular_ace:
+      return circular_sample(m, m.omega_rot * tau + 0.5 * m.rot_accel * tau * tau,
+                             m.omega_rot + m.rot_accel * tau);
+    case Motion::Type::circular_sinusoidal: {
+      const double w = kTwoPi * m.rot_frequency;
+      return circular_sample(
+          m, m.rot_amplitude * (std::sin(w * tau + m.rot_phase) - std::sin(m.rot_phase)),
+          m.rot_amplitude * w * std::cos(w * tau + m.rot_phase));
+    }
     case Motion::Type::rect:
       for (int c = 0; c < 3; ++c) {
         s.displacement[c] = m.lin_velocity[c] * tau;

@@ -337,6 +337,35 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
       for (const Vec3& v : m.file_displacement) m.file_angle.push_back(v[0] * f);
       m.file_displacement.clear();
     }
+  } else if (kind == "mvcir" || kind == "mvcirace" || kind == "mvcirsinu") {
+    // A translation carrying <ref> round the axis (DualSPHysics JMotionMovCir*): the axis is
+    // read as a turn's, then kept as the circle's (the boundary does not turn).
+    const double f = angle_unit(src, mv);
+    read_axis(ctx, mv, m);
+    m.turns = false;
+    m.cir_point = m.axis_point;
+    m.cir_dir = m.axis_dir;
+    m.axis_point = {0.0, 0.0, 0.0};
+    m.axis_dir = {0.0, 1.0, 0.0};
+    m.cir_ref = src.vec3(src.child(mv, "ref"), ctx.vars);
+    if (kind == "mvcir") {
+      m.type = Motion::Type::circular;
+      m.omega_rot = src.number(src.child(mv, "vel"), "ang", ctx.vars) * f;
+    } else if (kind == "mvcirace") {
+      m.type = Motion::Type::circular_ace;
+      m.rot_accel = src.number(src.child(mv, "ace"), "ang", ctx.vars) * f;
+      if (!mv.child("velini"))
+        src.fail(mv,
+                 "needs <velini> (continuing the previous movement's angular velocity is "
+                 "not supported for mvcirace)");
+      m.omega_rot = src.number(mv.child("velini"), "ang", ctx.vars) * f;
+    } else {
+      m.type = Motion::Type::circular_sinusoidal;
+      m.rot_frequency = src.number(src.child(mv, "freq"), "v", ctx.vars);
+      m.rot_amplitude = src.number(src.child(mv, "ampl"), "v", ctx.vars) * f;
+      if (const pugi::xml_node ph = mv.child("phase"))
+        m.rot_phase = src.number(ph, "v", ctx.vars) * f;
+    }
   } else if (kind == "mvrectfile" || kind == "mvfile") {
     m.type = Motion::Type::file;
     const pugi::xml_node f = src.child(mv, "file");
@@ -347,7 +376,8 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
   } else {
     src.fail(mv,
              "motion type not supported (mvnull, wait, mvrect, mvrectace, mvrectsinu, "
-             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile)");
+             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile, mvcir, mvcirace, "
+             "mvcirsinu)");
   }
   return m;
 }
@@ -419,6 +449,13 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
       for (std::size_t k = 0; k < segs.size(); ++k) {
         const Motion& sg = segs[k];
         if (sg.type == Motion::Type::none) continue;
+        if (sg.type == Motion::Type::circular || sg.type == Motion::Type::circular_ace ||
+            sg.type == Motion::Type::circular_sinusoidal)
+          // DualSPHysics turns the movement's own <ref> with the boundary, so a chain (a loop
+          // above all) starts each run from where its ref was left: not modelled here.
+          src.fail(by_id.at(order[k]),
+                   "mvcir, mvcirace and mvcirsinu in a chain (next=) are not supported (as "
+                   "the one movement of an <objreal> they are)");
         if (sg.turns) {
           if (turn && !same_axis(*turn, sg))
             src.fail(by_id.at(order[k]),

@@ -241,10 +241,10 @@ TEST(CaseErrors, PistonWithoutMotionAndUnsupportedMotions) {
   CaseText m = base();
   m.casedef_extra =
       "<motion><objreal ref=\"0\"><begin mov=\"1\" start=\"0\" />\n"
-      "<mvcir id=\"1\" duration=\"1\"><vel ang=\"1\" /></mvcir>"
+      "<mvpathfile id=\"1\" duration=\"1\"><center x=\"0\" y=\"0\" z=\"0\" /></mvpathfile>"
       "</objreal></motion>";
   s = m.str();
-  expect_error(s, {line_of(s, "<mvcir "), "<mvcir>", "motion type not supported"});
+  expect_error(s, {line_of(s, "<mvpathfile "), "<mvpathfile>", "motion type not supported"});
   CaseText n = base();
   n.casedef_extra =
       "<motion><objreal ref=\"0\"><begin mov=\"1\" start=\"0\" />\n"

@@ -13,9 +13,11 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "case_text.hpp"
+#include "wavetank/solver/bodies/motion.hpp"
 #include "wavetank/solver/simulation.hpp"
 #include "wavetank/wavetheory/dispersion.hpp"
 #include "wavetank/wavetheory/paddle_law.hpp"
@@ -229,6 +231,86 @@ TEST(WavePaddles, BadInputIsRefusedNamingTheElement) {
           {R"(<piston_wavemaker><mkbound value="10" /></piston_wavemaker>)", "not supported"},
       },
       [](const std::string& p) { return tank(p).read(); });
+}
+
+// <mvcir>, <mvcirace>, <mvcirsinu> (DualSPHysics JMotionMovCir*): a translation that carries
+// the point <ref> round the axis; the boundary keeps its orientation. Expected by hand: ref
+// (0.2, 0, 0.5) about the +y axis through (0.1, 0, 0.5), so r0 = (0.1, 0, 0) and, right-handed
+// about +y, r(a) = (0.1 cos a, 0, -0.1 sin a): the displacement r(a) - r0 and the velocity
+// a' (-0.1 sin a, 0, -0.1 cos a).
+TEST(CircularMotions, CarryTheBoundaryRoundTheAxisWithoutTurningIt) {
+  const double deg = std::numbers::pi / 180.0;
+  struct M {
+    std::string law;
+    double t;
+    double a, rate;  // the angle [rad] and its rate [rad/s] at t, by hand
+  } motions[] = {
+      {R"(<mvcir id="1" anglesunits="degrees"><vel ang="90" />)", 1.0, 90.0 * deg, 90.0 * deg},
+      {R"(<mvcirace id="1" anglesunits="radians"><ace ang="2" /><velini ang="0.5" />)", 0.5,
+       0.5 * 0.5 + 0.5 * 2.0 * 0.25, 0.5 + 2.0 * 0.5},
+      {R"(<mvcirsinu id="1" anglesunits="radians"><freq v="2" /><ampl v="0.3" /><phase v="0.2" />)",
+       0.1, 0.3 * (std::sin(2.0 * std::numbers::pi * 2.0 * 0.1 + 0.2) - std::sin(0.2)),
+       0.3 * 2.0 * std::numbers::pi * 2.0 * std::cos(2.0 * std::numbers::pi * 2.0 * 0.1 + 0.2)},
+  };
+  for (const M& mo : motions) {
+    SCOPED_TRACE(mo.law);
+    CaseText t = tank("");
+    t.special = "";
+    const std::string kind = mo.law.substr(1, mo.law.find(' ') - 1);
+    t.casedef_extra = R"(<motion><objreal ref="10"><begin mov="1" start="0" />)" + mo.law +
+                      R"(<ref x="0.2" y="0" z="0.5" /><axisp1 x="0.1" y="0" z="0.5" />
+        <axisp2 x="0.1" y="1" z="0.5" /></)" +
+                      kind + "></objreal></motion>";
+    const Case c = t.read();
+    ASSERT_EQ(c.motions.size(), 1u);
+    EXPECT_FALSE(c.motions[0].turns);
+    const MotionSample s = sample_motion(c.motions[0], mo.t);
+    EXPECT_NEAR(s.displacement[0], 0.1 * std::cos(mo.a) - 0.1, 1e-12);
+    EXPECT_NEAR(s.displacement[1], 0.0, 1e-12);
+    EXPECT_NEAR(s.displacement[2], -0.1 * std::sin(mo.a), 1e-12);
+    EXPECT_NEAR(s.velocity[0], -0.1 * std::sin(mo.a) * mo.rate, 1e-12);
+    EXPECT_NEAR(s.velocity[2], -0.1 * std::cos(mo.a) * mo.rate, 1e-12);
+    EXPECT_NEAR(s.angle, 0.0, 0.0);
+    // In a run every particle of the mk moves by the same vector (no turn).
+    Simulation sim(c, SimulationOptions{2});
+    while (sim.time() < 0.05) sim.step();
+    const MotionSample now = sample_motion(c.motions[0], sim.time());
+    const ParticleState& st = sim.state();
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      if (st.motion[i] < 0) continue;
+      EXPECT_NEAR(st.x[i] - st.x_ref[i], now.displacement[0], 1e-12);
+      EXPECT_NEAR(st.z[i] - st.z_ref[i], now.displacement[2], 1e-12);
+      ++n;
+    }
+    EXPECT_GT(n, 0u);
+  }
+  // In a chain, and mvcirace without <velini>: refused naming the movement.
+  const std::pair<std::string, std::string> bad[] = {
+      {R"(<mvcir id="1" next="2" anglesunits="degrees" duration="1"><vel ang="90" /><ref x="0.2" y="0" z="0.5" />
+        <axisp1 x="0.1" y="0" z="0.5" /><axisp2 x="0.1" y="1" z="0.5" /></mvcir><mvnull id="2" />)",
+       "in a chain (next=) are not supported"},
+      {R"(<mvcirace id="1" anglesunits="degrees"><ace ang="90" /><ref x="0.2" y="0" z="0.5" />
+        <axisp1 x="0.1" y="0" z="0.5" /><axisp2 x="0.1" y="1" z="0.5" /></mvcirace>)",
+       "needs <velini>"},
+      {R"(<mvcir id="1" anglesunits="degrees"><vel ang="90" />
+        <axisp1 x="0.1" y="0" z="0.5" /><axisp2 x="0.1" y="1" z="0.5" /></mvcir>)",
+       "ref"},
+  };
+  for (const auto& [xml, says] : bad) {
+    SCOPED_TRACE(xml);
+    CaseText t = tank("");
+    t.special = "";
+    t.casedef_extra =
+        R"(<motion><objreal ref="10"><begin mov="1" start="0" />)" + xml + "</objreal></motion>";
+    try {
+      (void)t.read();
+      ADD_FAILURE() << "accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("test.xml:"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

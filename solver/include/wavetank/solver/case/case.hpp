@@ -160,7 +160,13 @@ struct Motion {
     rect_ace,  ///< <mvrectace>: constant acceleration
     rot_ace,   ///< <mvrotace>: constant angular acceleration
     rot_file,  ///< <mvrotfile>: an angle series
-    chain      ///< movements run one after the other (<begin mov>, next=): `segments`
+    chain,     ///< movements run one after the other (<begin mov>, next=): `segments`
+    /// <mvcir>, <mvcirace>, <mvcirsinu>: a translation that carries the point cir_ref round
+    /// the axis (cir_point, cir_dir) by the angle of the mvrot, mvrotace or mvrotsinu law
+    /// (omega_rot, rot_accel, rot_*); the boundary keeps its orientation.
+    circular,
+    circular_ace,
+    circular_sinusoidal
   } type = Type::none;
   std::uint32_t mkbound = 0;  ///< which boundary mk moves
   double start = 0.0;         ///< [s]
@@ -198,6 +204,9 @@ struct Motion {
   double rot_accel = 0.0;          ///< [rad/s^2]
   bool initial_given = true;       ///< rect_ace / rot_ace: <velini> was given
   std::vector<double> file_angle;  ///< rot_file: angle at each file_time [rad]
+  // circular*: the reference point [m] and the axis (a point [m], unit direction) it turns
+  // about, right-handed (DualSPHysics JMotionMovCir: ref, axisp1 -> axisp2).
+  Vec3 cir_ref{}, cir_point{}, cir_dir{0.0, 0.0, 1.0};
   /// chain: the movements in the order they run from <begin mov>; each runs for its duration
   /// (<= 0: until the end), from where the previous left the boundary, then hands over to
   /// segments[next[k]] (-1: none, the boundary stays where it is). Their start is 0 (tau of
