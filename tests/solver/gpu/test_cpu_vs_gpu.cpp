@@ -447,6 +447,51 @@ TEST(CpuVsGpu, ChainedMotionOnTheDeviceFollowsTheChain) {
   EXPECT_NEAR(end.displacement[0], 0.01 - 0.005 + 0.01 - 0.005 + 0.008, 1e-12);
 }
 
+// <mvcir> (a translation carrying ref round the axis) on the device: the paddle moves in x
+// and z together, as sample_motion puts it, within the tables' cubic Hermite error
+// (the circle's curvature over a node interval: under a micrometre).
+TEST(CpuVsGpu, CircularMotionOnTheDeviceFollowsItsCircle) {
+  WT_REQUIRE_CUDA();
+  const std::string xml = R"(<?xml version="1.0"?><case><casedef><constantsdef>
+      <gravity x="0" y="0" z="-9.81" /><rhop0 value="1000" /><hswl value="0" auto="true" />
+      <gamma value="7" /><speedsystem value="0" auto="true" /><coefsound value="20" />
+      <speedsound value="0" auto="true" /><coefh value="1.2" /><cflnumber value="0.2" />
+      </constantsdef><mkconfig boundcount="240" fluidcount="10" /><geometry>
+      <definition dp="0.02"><pointmin x="-0.5" y="0" z="-0.5" /><pointmax x="2" y="0" z="1" />
+      </definition><commands><mainlist><setdrawmode mode="full" />
+      <setmkbound mk="10" /><drawbox><boxfill>solid</boxfill><point x="-0.06" y="0" z="0" />
+      <size x="0.06" y="0" z="0.5" /></drawbox>
+      <setmkbound mk="0" /><drawbox><boxfill>bottom | right</boxfill>
+      <point x="-0.2" y="0" z="0" /><size x="1.2" y="0" z="0.6" /></drawbox>
+      <setmkfluid mk="0" /><fillbox x="0.5" y="0" z="0.1"><modefill>void</modefill>
+      <point x="-1" y="0" z="-1" /><size x="3" y="0" z="1.3" /></fillbox>
+      </mainlist></commands></geometry>
+      <motion><objreal ref="10"><begin mov="1" start="0" />
+      <mvcir id="1" anglesunits="degrees"><vel ang="90" /><ref x="-0.03" y="0" z="0.3" />
+      <axisp1 x="0" y="0" z="0.3" /><axisp2 x="0" y="1" z="0.3" /></mvcir>
+      </objreal></motion></casedef>
+      <execution><parameters><parameter key="TimeMax" value="1" />
+      <parameter key="TimeOut" value="0.1" /></parameters></execution></case>)";
+  const Case c = read_case_text(xml, "circle.xml");
+  ASSERT_EQ(c.motions.at(0).type, Motion::Type::circular);
+  CudaSimulation gpu(c);
+  for (double t : {0.1, 0.3}) {
+    gpu.advance(1000000, t);
+    const ParticleState s = gpu.state();
+    const double now = gpu.time();
+    const MotionSample ms = sample_motion(c.motions[0], now);
+    EXPECT_GT(std::abs(ms.displacement[2]), 1e-3);  // it moves in z too
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.motion[i] < 0) continue;
+      EXPECT_NEAR(s.x[i] - s.x_ref[i], ms.displacement[0], 1e-6) << "t = " << now;
+      EXPECT_NEAR(s.z[i] - s.z_ref[i], ms.displacement[2], 1e-6) << "t = " << now;
+      ++moving;
+    }
+    EXPECT_GT(moving, 0u);
+  }
+}
+
 TEST(CpuVsGpu, CellSortIsAStableSortByCell) {
   WT_REQUIRE_CUDA();
   for (bool counting : {true, false})
