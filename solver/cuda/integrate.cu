@@ -8,9 +8,9 @@
 //    the stage's end and the corrector with the periodic wrap and the damping zones
 //    (physics/damping.hpp, DampingProfile::factors);
 //  - verlet: physics/verlet.hpp's update (StepAlgorithm 1), fused as the corrector;
-//  - finish_step: dt from both passes (the one pass under Verlet) (physics/time_step.hpp), DtMin
-//  and the dt-collapse
-//    rules (numerical_faults.hpp's dt_collapse_step, as the CPU), t += dt;
+//  - finish_step: dt from both passes, or Verlet's one (physics/time_step.hpp), DtMin and the
+//    dt-collapse rules (numerical_faults.hpp's dt_collapse_step, as the CPU), t += dt, and
+//    Verlet's step counter;
 //  - exclude: fluid particles out of the domain or the density range, or non-finite
 //    (numerical_faults.hpp's exclusion_check, as the CPU), are marked excluded (they sort
 //    after every cell and are never neighbours again) and recorded in the Faults buffer.
