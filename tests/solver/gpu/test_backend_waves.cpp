@@ -41,6 +41,7 @@ constexpr double kDepth = 0.13;      // [m] (data/waves/make_cases.py)
 constexpr double kHeightC = 0.0267;  // [m] wave C (seed Table 6.2)
 constexpr double kPeriodC = 0.9;     // [s]
 constexpr double kPi = std::numbers::pi;
+constexpr double kRegularEnd = 5.4;  // [s] the regular waves' runs and windows end here
 
 /// The run's resolution and tolerances: the on the GPU, the coarse CI flume's on the CPU
 /// (data/waves/README.md: at dp = 20 mm the beach reflects about 10 % and the gauges' heights
@@ -54,12 +55,11 @@ struct Setting {
   double jonswap_tol;          ///< Hm0
   double jonswap_correlation;  ///< least correlation with the linear superposition
   double jonswap_tmax;         ///< [s] run length of the irregular sea
-  double regular_tmax;         ///< [s] run length of the regular waves (window from 2.7 s)
 };
 
 Setting setting(const std::string& backend) {
-  if (backend == "cuda") return {"0.005", 0.03, 0.03, 0.25, 0.05, 0.05, 0.85, 112.0, 7.2};
-  return {"0.02", 0.25, 0.15, 0.60, 0.10, 0.15, 0.6, 20.0, 5.4};
+  if (backend == "cuda") return {"0.005", 0.03, 0.03, 0.25, 0.05, 0.05, 0.85, 112.0};
+  return {"0.02", 0.25, 0.15, 0.60, 0.10, 0.15, 0.6, 20.0};
 }
 
 class WavePaddleTest : public ::testing::TestWithParam<std::string> {
@@ -205,12 +205,13 @@ std::pair<double, double> peak(const std::vector<double>& t, const std::vector<d
 // law is built to make; the second harmonic over x = 0.2 ... 1.035 m, split by least squares
 // into a bound part (wave number 2k, Stokes) and a free part (the wave number of 2 omega by the
 // dispersion relation), has a free part below the tolerance times Stokes's bound amplitude.
-// Window from 2.7 s, after the ramp and the front have passed 1.035 m, to 7.2 s on the GPU (five
-// periods, before the beach's reflection is back) or 5.4 s on the CPU (three).
+// Window 2.7-5.4 s: three periods after the ramp and the front have passed 1.035 m, before the
+// reflection of the upper beach is back at the gauges (later, the gauges' heights spread by
+// twice as much along the flume: bench/RESULTS.md, "The wave paddles at dp 0.005").
 TEST_P(WavePaddleTest, PistonMakesBieselsHeightAndLittleFreeSecondHarmonic) {
   const Setting s = setting(GetParam());
-  const Gauges g = run_flume(GetParam(), "piston", s.regular_tmax);
-  expect_wave_c_heights(g, "piston", s.regular_tmax, s.gauge_tol, s.incident_tol);
+  const Gauges g = run_flume(GetParam(), "piston", kRegularEnd);
+  expect_wave_c_heights(g, "piston", kRegularEnd, s.gauge_tol, s.incident_tol);
   const wt::LinearWave w1 = wt::linear_wave(kPeriodC, kDepth);
   const double k_free = wt::wavenumber(kPeriodC / 2.0, kDepth);
   const double bound_theory = wt::make_stokes2(kHeightC, kPeriodC, kDepth).second_amp;
@@ -219,7 +220,7 @@ TEST_P(WavePaddleTest, PistonMakesBieselsHeightAndLittleFreeSecondHarmonic) {
   for (const auto& gauge : g.eta) {
     const double x = gauge.first;
     if (x < 0.19) continue;  // the paddle's evanescent modes die within about 1.5 d
-    const std::complex<double> z = harmonic(g, x, 2, 2.7, s.regular_tmax);
+    const std::complex<double> z = harmonic(g, x, 2, 2.7, kRegularEnd);
     const std::complex<double> eb = std::polar(1.0, -2.0 * w1.k * x),
                                ef = std::polar(1.0, -k_free * x);
     a11 += std::norm(eb);
@@ -244,8 +245,8 @@ TEST_P(WavePaddleTest, PistonMakesBieselsHeightAndLittleFreeSecondHarmonic) {
 constexpr double kFlapTol = 0.05;
 TEST_P(WavePaddleTest, FlapMakesBieselsHeight) {
   const Setting s = setting(GetParam());
-  const Gauges g = run_flume(GetParam(), "flap", s.regular_tmax);
-  expect_wave_c_heights(g, "flap", s.regular_tmax, std::max(s.gauge_tol, kFlapTol),
+  const Gauges g = run_flume(GetParam(), "flap", kRegularEnd);
+  expect_wave_c_heights(g, "flap", kRegularEnd, std::max(s.gauge_tol, kFlapTol),
                         std::max(s.incident_tol, kFlapTol));
 }
 
