@@ -33,7 +33,7 @@ std::size_t segment_samples(const analysis::Signal& s, double tp) {
   const double dt = (s.t.back() - s.t.front()) / static_cast<double>(s.t.size() - 1);
   const auto n = s.t.size();
   const auto want = static_cast<std::size_t>(std::lround(20.0 * tp / dt));
-  return std::clamp<std::size_t>(std::max(want, n / 4), 16, n);
+  return std::clamp<std::size_t>(std::max(want, n / 4), std::min<std::size_t>(16, n), n);
 }
 
 /// The time [s] and value of a record's largest sample, refined by a parabola through the three
