@@ -49,7 +49,7 @@ struct WaveTheory {
   double stroke = 0.0;  ///< S0 [m]
   wavetheory::MadsenPiston paddle{};
   wavetheory::Stokes2 stokes{};
-  wavetheory::Regime regime;
+  wavetheory::Regime regime{};
   /// The stream-function wave (Fenton 1988) of the same H and T when the regime recommends a
   /// theory above Stokes 2 (a closed flume: no mass transport); empty otherwise.
   std::optional<wavetheory::StreamFunctionWave> stream;

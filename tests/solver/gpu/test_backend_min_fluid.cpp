@@ -89,4 +89,4 @@ TEST_P(MinFluidStop, EndsTheRunOnceTooFewFluidParticlesAreLeft) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, MinFluidStop, ::testing::Values("cpu", "cuda"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });

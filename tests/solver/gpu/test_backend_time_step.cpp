@@ -58,4 +58,4 @@ TEST_P(DtAllParticles, CountsTheWallsSpeedsOnlyWhenAsked) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, DtAllParticles, ::testing::Values("cpu", "cuda"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });

@@ -172,7 +172,7 @@ TEST_P(VerletDamBreak, UnsupportedSettingsAreRefusedNamingTheParameter) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, VerletDamBreak, ::testing::Values("cpu", "cuda"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 namespace {
 
