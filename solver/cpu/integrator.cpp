@@ -34,13 +34,7 @@ void Simulation::predictor(const StepContext& ctx) {
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
   for (long ii = 0; ii < n; ++ii) {
     const std::size_t i = std::size_t(ii);
-    s.x0[i] = s.x[i];
-    s.y0[i] = s.y[i];
-    s.z0[i] = s.z[i];
-    s.vx0[i] = s.vx[i];
-    s.vy0[i] = s.vy[i];
-    s.vz0[i] = s.vz[i];
-    s.rho0[i] = s.rho[i];
+    s.save_step_start(i);
     if (s.kind[i] == ParticleKind::fluid) {
       s.rho[i] = physics::symplectic_half(s.rho0[i], s.ar[i], ctx.dt);
       s.x[i] = physics::symplectic_half(s.x0[i], s.vx0[i], ctx.dt);

@@ -18,14 +18,7 @@ void Simulation::verlet(const StepContext& ctx, const physics::VerletStage& vs) 
 #pragma omp parallel for schedule(static) num_threads(options_.threads)
   for (long ii = 0; ii < n; ++ii) {
     const std::size_t i = std::size_t(ii);
-    // The step's start, for the displacement since the sort and a restore after NaN.
-    s.x0[i] = s.x[i];
-    s.y0[i] = s.y[i];
-    s.z0[i] = s.z[i];
-    s.vx0[i] = s.vx[i];
-    s.vy0[i] = s.vy[i];
-    s.vz0[i] = s.vz[i];
-    s.rho0[i] = s.rho[i];
+    s.save_step_start(i);  // the displacement since the sort, a restore after NaN
     // The base of the rate update: q^{n-1} for a leapfrog step, q^n for the Euler one.
     const double rb = vs.euler ? s.rho[i] : s.rhom1[i];
     const double rho_new = physics::verlet_update(rb, s.ar[i], f, dt);

@@ -38,6 +38,18 @@ struct ParticleState {
   std::vector<double> vxm1, vym1, vzm1, rhom1;
 
   std::size_t size() const { return x.size(); }
+  /// Keeps particle i's position, velocity and density as the step's start (x0 ... rho0):
+  /// the symplectic base, and for both schemes the displacement since the sort and the state
+  /// restored after a numerical fault.
+  void save_step_start(std::size_t i) {
+    x0[i] = x[i];
+    y0[i] = y[i];
+    z0[i] = z[i];
+    vx0[i] = vx[i];
+    vy0[i] = vy[i];
+    vz0[i] = vz[i];
+    rho0[i] = rho[i];
+  }
   void resize(std::size_t n);
   /// Applies a permutation: new[i] = old[perm[i]] for every array.
   void permute(const std::vector<std::uint32_t>& perm);
