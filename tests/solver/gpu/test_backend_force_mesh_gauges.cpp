@@ -198,7 +198,8 @@ TEST_P(ForceMeshGauges, MeshVelocityOfUniformCurrent) {
   }
   m.kc_limit = -1.0;  // NONE: the raw sums
   const MeshReading raw = mesh_reading(m, sums, c.constants.massfluid);
-  for (unsigned k = 0; k < 20; ++k) EXPECT_NEAR(raw.vel[k][0], u0[0] * sums[k].w_vol, 1e-9);
+  // 1e-7: the CUDA backend holds velocities in float (0.3 becomes 0.3 + 1.2e-8).
+  for (unsigned k = 0; k < 20; ++k) EXPECT_NEAR(raw.vel[k][0], u0[0] * sums[k].w_vol, 1e-7);
   // Inside the water, away from its surface, sum W V is the kernel's partition of unity.
   EXPECT_NEAR(sums[5].w_vol, 1.0, 0.02);
 }
