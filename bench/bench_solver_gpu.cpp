@@ -155,18 +155,10 @@ void phase_table(const Case& c, const char* label, const CudaOptions& o, int war
   }
   std::printf("  %-34s %9.4f ms\n  %-34s %9.4f ms\n", "sum (ungraphed)", sum,
               "graphed step (advance)", graphed);
-  const CudaListStats ls = sim.neighbour_list_stats();
-  std::printf(
-      "  neighbour list: %s, %u entries a particle (most found %u), %.2f GiB, grown %llu, "
-      "corrector sweeps %llu\n",
-      ls.on ? "on" : "off", ls.capacity, ls.max_count, double(ls.bytes) / double(1u << 30),
-      ls.grown, ls.sweeps);
   std::printf(
       "json: {\"phases\": \"%s\", \"phases_ms\": {%s}, \"ungraphed_ms\": %.4f, "
-      "\"graphed_ms\": %.4f, \"ns_per_particle_step\": %.3f, \"list\": %s, "
-      "\"list_capacity\": %u, \"list_max\": %u, \"list_sweeps\": %llu}\n",
-      label, js.c_str(), sum, graphed, graphed * 1e6 / double(c.particles.size()),
-      ls.on ? "true" : "false", ls.capacity, ls.max_count, ls.sweeps);
+      "\"graphed_ms\": %.4f}\n",
+      label, js.c_str(), sum, graphed);
   std::fflush(stdout);
 }
 
@@ -341,7 +333,7 @@ int main(int argc, char** argv) {
       std::printf("case %s: %zu particles, read in %.1f s\n", case_xml.c_str(), c.particles.size(),
                   seconds(t0));
       std::fflush(stdout);
-      const Variant vc[] = {{"default (auto fast trim list)", 0, true, 0, 128, true},
+      const Variant vc[] = {{"default (auto fast trim)", 0, true, 0, 128, true},
                             {"baseline (l1 exact whole)", 1, false, 0, 128, true, false},
                             {"lanes4 fast trim", 4, true, 0, 128, true}};
       const int phase_steps = std::atoi(arg_after(argc, argv, "--phases", "0").c_str());
@@ -372,11 +364,6 @@ int main(int argc, char** argv) {
         with("cell_reach 3", [](CudaOptions& o) { o.cell_reach = 3; });
         with("cell_reach 4", [](CudaOptions& o) { o.cell_reach = 4; });
         with("lanes 2", [](CudaOptions& o) { o.lanes = 2; });
-        // The step's neighbour list (CudaOptions::neighbour_list; automatic: on at lanes 1)
-        // off, and other skins (default 0.05 h).
-        with("list off", [](CudaOptions& o) { o.neighbour_list = -1; });
-        with("list_skin 0.02", [](CudaOptions& o) { o.list_skin = 0.02; });
-        with("list_skin 0.1", [](CudaOptions& o) { o.list_skin = 0.1; });
         const std::string picked = arg_after(argc, argv, "--variants", "");
         for (std::size_t b = 0; !picked.empty() && b <= picked.size();) {
           const std::size_t e = std::min(picked.find(',', b), picked.size());

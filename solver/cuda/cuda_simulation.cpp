@@ -55,15 +55,6 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     throw std::invalid_argument("CUDA backend: gauge_lanes must be 0 (automatic), 4, 8, 16 or 32");
   if (options.block_size < 32 || options.block_size > 1024 || options.block_size % 32 != 0)
     throw std::invalid_argument("CUDA backend: block_size must be a multiple of 32 in [32, 1024]");
-  if (options.neighbour_list < -1 || options.neighbour_list > 1)
-    throw std::invalid_argument(
-        "CUDA backend: neighbour_list must be -1 (off), 0 (automatic) or 1 (on)");
-  if (!(options.list_skin > 0.0 && options.list_skin <= 0.15))
-    throw std::invalid_argument("CUDA backend: list_skin must be in (0, 0.15] (a fraction of h)");
-  if (options.neighbour_list == 1 && options.lanes > 1)
-    throw std::invalid_argument(
-        "CUDA backend: neighbour_list 1 needs one thread per particle (lanes 0 or 1), not " +
-        std::to_string(options.lanes));
   WT_CUDA(cudaSetDevice(options.device));
   m.c = c;
   m.o = options;
@@ -83,7 +74,6 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
   if (m.lanes == 0) {
     m.lanes = 1;
     while (m.lanes < 8 && std::int64_t(n) * m.lanes < (std::int64_t(1) << 18)) m.lanes *= 2;
-    if (options.neighbour_list == 1) m.lanes = 1;
   }
   // mDBC: the same rule over the boundary particles alone (one thread each would leave the
   // device idle on the 2D flume's ~10,000), for about 2^17 threads, at most 8: on an H100
@@ -308,7 +298,6 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
       m.mt.nz = const_cast<double*>(m.st.nz);
     }
   }
-  m.setup_list(c.dp);
   WT_CUDA(cudaMallocHost(reinterpret_cast<void**>(&m.h_ctl), sizeof(Control)));
   WT_CUDA(cudaMallocHost(reinterpret_cast<void**>(&m.h_bounds), sizeof(Bounds)));
   m.d_ctl = m.alloc<Control>(1);
@@ -339,19 +328,6 @@ std::vector<CudaPhaseTime> CudaSimulation::profile_phases(int steps) {
   return impl_->profile(steps);
 }
 
-CudaListStats CudaSimulation::neighbour_list_stats() const {
-  Impl& m = *impl_;
-  m.read_control();
-  CudaListStats st;
-  st.on = m.w.nlist != nullptr;
-  st.capacity = st.on ? m.w.nlist_cap : 0u;
-  st.max_count = m.h_ctl->list_max;
-  st.sweeps = m.h_ctl->list_sweeps;
-  st.grown = m.list_grown;
-  st.bytes = st.on ? std::size_t(m.w.nlist_cap) * std::size_t(m.p.n) * sizeof(std::uint32_t) : 0;
-  return st;
-}
-
 PassExtrema CudaSimulation::interact() {
   Impl& m = *impl_;
   m.read_control();
@@ -366,7 +342,6 @@ PassExtrema CudaSimulation::interact() {
   launch_sort(m.p, m.g, from, to, m.w, m.sort, s);
   launch_body_slots(m.p, m.bd, to, m.d_ctl, true, s);
   launch_pack(m.p, m.g, to, m.w, m.d_ctl, true, s);
-  launch_build_list(m.p, m.g, to, m.w, m.d_ctl, m.o.trim_ranges, true, s);
   launch_mdbc(m.p, m.g, to, m.w, m.st, m.d_ctl, m.mdbc_lanes, m.o.trim_ranges, true, s);
   m.interact(to, 0, true, s);
   m.cur = 1 - m.cur;

@@ -82,26 +82,7 @@ struct Work {
   /// StepAlgorithm 1 (null otherwise): each particle's velocity [m/s] and density [kg/m^3]
   /// of the step before the last, q^{n-1} (physics/verlet.hpp), by id (never reordered).
   float4* verlet_m1;
-  /// The neighbour list (CudaOptions::neighbour_list; null when off), built once a step from
-  /// the first pack's positions (neighbours.cu) and read by the step's interaction passes:
-  /// every candidate within list_radius of particle i (fluid neighbours only for a DBC or
-  /// floating boundary particle; none for an mDBC wall), in the order of the cell sweep. Entry
-  /// k of particle i is nlist[k n + i] (consecutive threads, consecutive words): the
-  /// neighbour's index in the low 30 bits, its periodic image in the top two (kImage*).
-  std::uint32_t* nlist;
-  /// [i] the neighbours particle i found (may exceed nlist_cap: then its passes sweep the
-  /// cells, as without a list).
-  std::uint32_t* ncount;
-  std::uint32_t nlist_cap;  ///< entries per particle
-  float list_radius;        ///< 2h + skin [m]
-  float list_skin2;         ///< skin^2 [m^2]
 };
-
-/// A neighbour list entry's periodic image (Work::nlist): the shift of wrap_row.
-constexpr std::uint32_t kImageBits = 30u;
-constexpr std::uint32_t kIndexMask = (1u << kImageBits) - 1u;
-constexpr std::uint32_t kImagePlus = 1u;   ///< shift +period_y
-constexpr std::uint32_t kImageMinus = 2u;  ///< shift -period_y
 
 /// Per-particle data indexed by id (never reordered).
 struct Static {
@@ -152,13 +133,6 @@ struct Control {
   int dt_collapse;                   ///< DtCollapse of the stop (0: none)
   /// Verlet: steps since the last Euler step (physics::verlet_stage's count).
   unsigned long long verlet_count;
-  /// The neighbour list (Work::nlist): float bits of the largest squared displacement [m^2]
-  /// of a particle between the list's positions and the second pass's (reset each step);
-  /// the most neighbours a particle found since the host last reset it; the corrector passes
-  /// that swept the cells because a particle moved more than half the skin.
-  unsigned int list_disp2;
-  unsigned int list_max;
-  unsigned long long list_sweeps;
 };
 
 /// One fluid particle excluded on the device, as the host writes it to excluded.csv
@@ -310,14 +284,8 @@ std::size_t sort_temp_bytes(const SortPlan& plan, int n, std::uint32_t ncells);
 /// trim: the rows and cells around the ghost node that reach within the support only.
 void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, const Control* ctl,
                  int lanes, bool trim, bool force, cudaStream_t s);
-/// check_list: also the largest displacement since the list's positions (Control::list_disp2),
-/// for the pack before a pass that reads the list built earlier in the step.
-void launch_pack(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, bool force,
-                 cudaStream_t s, bool check_list = false);
-/// The step's neighbour list (Work::nlist) from the packed positions (neighbours.cu); a no-op
-/// without one. trim: the cells within list_radius only.
-void launch_build_list(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, bool trim,
-                       bool force, cudaStream_t s);
+void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control* ctl, bool force,
+                 cudaStream_t s);
 /// trim: search grid.cuh's for_each_range_near (rows and cells beyond the support skipped).
 void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, int pass,
                      int block, int lanes, bool trim, bool force, cudaStream_t s);

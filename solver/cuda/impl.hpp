@@ -13,7 +13,6 @@
 #include <cstring>
 #include <istream>
 #include <limits>
-#include <numbers>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -79,7 +78,6 @@ struct CudaSimulation::Impl {
   ExcludedParticle last{};                 ///< the latest one recorded
   cudaGraphExec_t exec[2] = {nullptr, nullptr};
   std::vector<void*> allocs;
-  unsigned long long list_grown = 0;  ///< times grow_list() grew the neighbour list
   mutable ParticleState host_state;  ///< state()'s copy
 
   template <typename T>
@@ -101,7 +99,6 @@ struct CudaSimulation::Impl {
       if (e) cudaGraphExecDestroy(e);
     for (void* ptr : gauge_allocs) cudaFree(ptr);
     for (void* ptr : allocs) cudaFree(ptr);
-    if (w.nlist) cudaFree(w.nlist);
     if (h_ctl) cudaFreeHost(h_ctl);
     if (h_bounds) cudaFreeHost(h_bounds);
     if (h_table) cudaFreeHost(h_table);
@@ -114,73 +111,6 @@ struct CudaSimulation::Impl {
         cudaGraphExecDestroy(e);
         e = nullptr;
       }
-  }
-
-  /// Allocates the neighbour list of `cap` entries per particle (Work::nlist) if it fits in
-  /// half the card's free memory; false (and no list) otherwise.
-  bool alloc_list(std::size_t cap) {
-    std::size_t free_b = 0, total_b = 0;
-    WT_CUDA(cudaMemGetInfo(&free_b, &total_b));
-    const std::size_t bytes = cap * std::size_t(std::max(p.n, 1)) * sizeof(std::uint32_t);
-    w.nlist = nullptr;
-    w.nlist_cap = 0;
-    if (cap > 0xffffffffu || bytes > free_b / 2) return false;
-    void* ptr = nullptr;
-    if (cudaMalloc(&ptr, bytes) != cudaSuccess) {
-      (void)cudaGetLastError();  // a failed allocation leaves no sticky error
-      return false;
-    }
-    w.nlist = static_cast<std::uint32_t*>(ptr);
-    w.nlist_cap = std::uint32_t(cap);
-    return true;
-  }
-
-  /// CudaOptions::neighbour_list at construction (p, g and lanes set; dp [m] the case's).
-  void setup_list(double dp) {
-    w.nlist = nullptr;
-    w.ncount = nullptr;
-    w.nlist_cap = 0;
-    const double skin = o.list_skin * p.h;
-    w.list_radius = float(2.0 * p.h + skin);
-    w.list_skin2 = float(skin * skin);
-    if (o.neighbour_list < 0 || p.n == 0) return;
-    // The candidate block reaches `reach` cells beyond the particle's own on each side.
-    const double cover = double(g.reach) * std::min(g.size, p.two_d ? g.size : g.size_y);
-    const bool fits_block = 2.0 * p.h + skin <= cover;
-    if (o.neighbour_list == 0 && (lanes != 1 || !fits_block)) return;
-    if (!fits_block)
-      throw std::invalid_argument(
-          "CUDA backend: neighbour_list 1: the cell block reaches " + std::to_string(cover) +
-          " m, less than 2h + skin = " + std::to_string(2.0 * p.h + skin) +
-          " m (choose a smaller list_skin or another cell_reach)");
-    std::size_t cap = o.list_capacity;
-    if (cap == 0) {
-      // A lattice of spacing dp inside the list's radius, with a quarter more for the
-      // compressed and disordered fluid.
-      const double r = double(w.list_radius) / dp;
-      const double lattice = p.two_d ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
-      cap = std::size_t(1.25 * lattice) + 32;
-    }
-    cap = (cap + 31) / 32 * 32;
-    w.ncount = alloc<std::uint32_t>(std::size_t(p.n));
-    if (!alloc_list(cap) && o.neighbour_list == 1)
-      throw std::invalid_argument(
-          "CUDA backend: neighbour_list 1: " + std::to_string(cap) +
-          " entries per particle need " +
-          std::to_string(double(cap) * double(p.n) * 4.0 / double(1u << 30)) +
-          " GiB, more than half the card's free memory (choose neighbour_list 0 or -1)");
-  }
-
-  /// After a batch (h_ctl just read): a particle found more neighbours than the list holds
-  /// (it swept the cells, so nothing was lost): the list grows to a tenth more than that, or
-  /// goes off where that does not fit. The graphs hold the old list, so they go.
-  void grow_list() {
-    if (!w.nlist || h_ctl->list_max <= w.nlist_cap) return;
-    const std::size_t want = (std::size_t(h_ctl->list_max) * 11 / 10 + 16 + 31) / 32 * 32;
-    WT_CUDA(cudaFree(w.nlist));
-    alloc_list(want);
-    drop_graphs();
-    ++list_grown;
   }
 
   /// The interaction pass, exact or fast-math (CudaOptions::fast_math).
@@ -223,8 +153,6 @@ struct CudaSimulation::Impl {
     launch_body_slots(p, bd, to, d_ctl, false, s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (1)", s);
-    launch_build_list(p, g, to, w, d_ctl, o.trim_ranges, false, s);  // the step's neighbours
-    mark("neighbour list", s);
     launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, o.trim_ranges, false, s);  // 3. mDBC
     mark("mdbc (1)", s);
     interact(to, 0, false, s);  // 4. predictor pass
@@ -233,7 +161,7 @@ struct CudaSimulation::Impl {
     launch_bodies(p, bd, to, w, d_ctl, 0, s);         // 5. bodies at t + dt/2
     moor.fork(bd, d_ctl, d_bounds, s);                //    lines t -> t + dt on the host
     mark("predictor, bodies, move", s);
-    launch_pack(p, g, to, w, d_ctl, false, s, true);  // and how far particles moved since
+    launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (2)", s);
     if (p.mdbc_corrector)
       launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, o.trim_ranges, false, s);  // 3.
@@ -262,8 +190,6 @@ struct CudaSimulation::Impl {
     mark("sort", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack", s);
-    launch_build_list(p, g, to, w, d_ctl, o.trim_ranges, false, s);  // the step's neighbours
-    mark("neighbour list", s);
     launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, o.trim_ranges, false, s);  // 3. mDBC
     mark("mdbc", s);
     interact(to, 0, false, s);  // 4. the one pass
@@ -305,7 +231,6 @@ struct CudaSimulation::Impl {
           ms[k] += double(e);
         }
         read_control();
-        grow_list();
         drain_records();
         if (h_ctl->steps == steps0) break;  // the device ran no step (a stop)
       }
@@ -535,7 +460,6 @@ struct CudaSimulation::Impl {
       for (std::uint64_t k = 0; k < batch; ++k) launch_step();
       cells_valid = true;  // every step sorts
       read_control();
-      grow_list();
       drain_records();  // a device-to-host copy only after a batch that excluded particles
       drain_step_log(steps0);
       done += h_ctl->steps - steps0;

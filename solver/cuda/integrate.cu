@@ -41,7 +41,6 @@ __global__ void begin_step_kernel(Control* c, const Bounds* b, bool has_motion, 
   if (run && !fits) c->table_overrun = 1;
   for (int p = 0; p < 2; ++p)
     for (int k = 0; k < 3; ++k) c->red[p][k] = 0u;
-  c->list_disp2 = 0u;
 }
 
 struct MoveArgs {

@@ -33,38 +33,25 @@ struct PackArgs {
   Grid g;
   Fields f;
   Work w;
-  Control* ctl;
+  const Control* ctl;
   bool force;
-  bool check_list;
 };
 
 __global__ void pack_kernel(PackArgs a) {
   if (!a.force && !a.ctl->active) return;
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  float d2 = 0.f;
-  if (i < a.p.n) {
-    const physics::TaitEos<double> eos(a.p.rho0, a.p.c0, a.p.gamma, a.p.b);
-    const double rho = double(a.f.rho[i]);
-    const bool bound = a.f.kind[i] != kFluid;
-    const float4 pos = make_float4(float(a.f.x[i] - a.g.ox), float(a.f.y[i] - a.g.oy),
-                                   float(a.f.z[i] - a.g.oz), float(eos.pressure(rho)));
-    if (a.check_list && a.f.kind[i] != kExcluded) {
-      // The packed position it replaces is the list's (the step's first pack): the list
-      // holds every pair within 2h of each other as long as no particle moved half the skin.
-      const float4 was = a.w.pos[i];
-      const float dx = pos.x - was.x, dy = pos.y - was.y, dz = pos.z - was.z;
-      d2 = dx * dx + dy * dy + dz * dz;
-    }
-    a.w.pos[i] = pos;
-    a.w.vel[i] = make_float4(a.f.vx[i], a.f.vy[i], a.f.vz[i], bound ? -a.f.rho[i] : a.f.rho[i]);
-    if (a.w.tau)
-      a.w.tau[i] = bound ? physics::SymTensor{}
-                         : a.p.pair.lam.tau_over_rho2(a.w.sps_strain[a.f.id[i]], a.f.rho[i]);
-  }
-  if (a.check_list) warp_atomic_max(&a.ctl->list_disp2, d2);
+  if (i >= a.p.n) return;
+  const physics::TaitEos<double> eos(a.p.rho0, a.p.c0, a.p.gamma, a.p.b);
+  const double rho = double(a.f.rho[i]);
+  const bool bound = a.f.kind[i] != kFluid;
+  a.w.pos[i] = make_float4(float(a.f.x[i] - a.g.ox), float(a.f.y[i] - a.g.oy),
+                           float(a.f.z[i] - a.g.oz), float(eos.pressure(rho)));
+  a.w.vel[i] = make_float4(a.f.vx[i], a.f.vy[i], a.f.vz[i], bound ? -a.f.rho[i] : a.f.rho[i]);
+  if (a.w.tau)
+    a.w.tau[i] = bound ? physics::SymTensor{}
+                       : a.p.pair.lam.tau_over_rho2(a.w.sps_strain[a.f.id[i]], a.f.rho[i]);
 }
 #endif
-
 
 struct InteractArgs {
   Params p;
@@ -100,13 +87,6 @@ __global__ void interact_kernel(InteractArgs a) {
   // Shifting's pass: the symplectic corrector's (1), Verlet's one (0), as on the CPU.
   const bool shift_pass = a.w.shift && a.pass == (p.verlet_steps > 0 ? 0 : 1);
   s.ddt_on = p.pair.ddt != physics::DiffusionMode::none;
-  // The neighbour list serves the pass unless a particle moved half its skin since it was
-  // built (the corrector's pass: then every pass of the grid sweeps the cells).
-  bool use_list = a.w.nlist != nullptr;
-  if (use_list && a.pass == 1) {
-    use_list = 4.f * __uint_as_float(a.ctl->list_disp2) < a.w.list_skin2;
-    if (!use_list && t == 0) atomicAdd(&a.ctl->list_sweeps, 1ull);
-  }
   const bool valid = i < p.n && a.f.kind[i] != kExcluded;
   bool bi = false, fi = false;
   float4 vi4 = make_float4(0.f, 0.f, 0.f, 0.f);
@@ -167,46 +147,30 @@ __global__ void interact_kernel(InteractArgs a) {
     // Rows and cells farther than the support are skipped (trim), with a margin over the
     // float rounding of the cell faces and of sqrt: no candidate inside it is dropped.
     const float radius = 2.f * hf * (1.f + 1e-4f) + 1e-3f * float(a.g.size);
-    // body(j, shift_y) for each candidate: the step's neighbour list where it holds all of
-    // particle i's (the same candidates in the same order as the cells give, less those
-    // beyond the list's radius), else the candidate rows of the cell block.
-    const bool listed = use_list && a.w.ncount[i] <= a.w.nlist_cap;
-    auto each = [&](auto&& body) {
-      if (listed) {
-        const std::uint32_t m = a.w.ncount[i];
-        const std::uint32_t* e = a.w.nlist + i;
-        const float py = float(a.g.period_y);
-        for (std::uint32_t k = 0; k < m; ++k, e += p.n) {
-          const std::uint32_t v = __ldg(e);
-          const std::uint32_t im = v >> kImageBits;
-          body(v & kIndexMask, im == 0u ? 0.f : (im == kImagePlus ? py : -py));
-        }
-        return;
-      }
-      auto rows = [&](std::uint32_t b, std::uint32_t e, float sy) {
-        for (std::uint32_t j = b + lane; j < e; j += step) body(j, sy);
-      };
+    auto ranges = [&](auto&& fn) {
       if (a.trim)
-        for_each_range_near(a.g, a.w.start, cc, pi4.x, pi4.y, pi4.z, radius, D == 2, rows);
+        for_each_range_near(a.g, a.w.start, cc, pi4.x, pi4.y, pi4.z, radius, D == 2, fn);
       else
-        for_each_range(a.g, a.w.start, cc, rows);
+        for_each_range(a.g, a.w.start, cc, fn);
     };
     if (bi) {
       // As cpu/interaction.cpp: DBC continuity from fluid neighbours, and for a floating-body
       // particle the fluid's force on it (its body sums them, bodies.cu).
       if (!p.mdbc || fi) {
-        each([&](std::uint32_t j, float sy) {
-          if (__ldg(&a.w.vel[j]).w < 0.f) return;  // fluid neighbours only
-          physics::PairView q;
-          if (!view(j, sy, q)) return;
-          if (!p.mdbc) physics::add_boundary_pair(p.pair, q, s);
-          if (fi) physics::add_body_pair(p.pair, q, s);
-          if (Sps && fi) {
-            const physics::BodyPairTerms t =
-                physics::body_laminar_sps_terms(p.pair, q, a.w.tau[j]);
-            s.acx += t.ax;
-            s.acy += t.ay;
-            s.acz += t.az;
+        ranges([&](std::uint32_t b, std::uint32_t e, float sy) {
+          for (std::uint32_t j = b + lane; j < e; j += step) {
+            if (__ldg(&a.w.vel[j]).w < 0.f) continue;  // fluid neighbours only
+            physics::PairView q;
+            if (!view(j, sy, q)) continue;
+            if (!p.mdbc) physics::add_boundary_pair(p.pair, q, s);
+            if (fi) physics::add_body_pair(p.pair, q, s);
+            if (Sps && fi) {
+              const physics::BodyPairTerms t =
+                  physics::body_laminar_sps_terms(p.pair, q, a.w.tau[j]);
+              s.acx += t.ax;
+              s.acy += t.ay;
+              s.acz += t.az;
+            }
           }
         });
       }
@@ -214,28 +178,30 @@ __global__ void interact_kernel(InteractArgs a) {
       const bool nopen = a.pass == 1 && a.w.nopen;  // NoPenetration: the corrector's pass
       const float dpf = float(p.dp);
       const physics::SymTensor tau_i = Sps ? a.w.tau[i] : physics::SymTensor{};
-      each([&](std::uint32_t j, float sy) {
-        physics::PairView q;
-        if (!view(j, sy, q)) return;
-        physics::add_fluid_pair(p.pair, q, s);
-        if constexpr (Sps) {
-          const physics::LaminarSpsTerms t =
-              physics::laminar_sps_terms(p.pair, q, tau_i, a.w.tau[j]);
-          s.acx += t.ax;
-          s.acy += t.ay;
-          s.acz += t.az;
-          physics::add_strain(strain, t.strain);
+      ranges([&](std::uint32_t b, std::uint32_t e, float sy) {
+        for (std::uint32_t j = b + lane; j < e; j += step) {
+          physics::PairView q;
+          if (!view(j, sy, q)) continue;
+          physics::add_fluid_pair(p.pair, q, s);
+          if constexpr (Sps) {
+            const physics::LaminarSpsTerms t =
+                physics::laminar_sps_terms(p.pair, q, tau_i, a.w.tau[j]);
+            s.acx += t.ax;
+            s.acy += t.ay;
+            s.acz += t.az;
+            physics::add_strain(strain, t.strain);
+          }
+          if (nopen && q.bj && __ldg(&a.f.kind[j]) != kFloating) {
+            const float4 nj = __ldg(&a.w.wall_n[j]);
+            physics::no_penetration_add(q.dx, q.dy, q.dz, q.r2, nj.x, nj.y, nj.z, q.dvx, q.dvy,
+                                        q.dvz, dpf, np);
+          }
+          // Shifting (physics/shifting.hpp; CPU: cpu/interaction.cpp): the neighbour's mass
+          // as the pair terms see it (a dry SlipMode 2/3 wall weighs nothing).
+          if (shift_pass)
+            physics::shift_add_neighbour(sh, p.shift.mode, q.bj, __ldg(&a.f.kind[j]) == kFixed,
+                                         q.dx, q.dy, q.dz, q.fac, q.mj, q.rhoj);
         }
-        if (nopen && q.bj && __ldg(&a.f.kind[j]) != kFloating) {
-          const float4 nj = __ldg(&a.w.wall_n[j]);
-          physics::no_penetration_add(q.dx, q.dy, q.dz, q.r2, nj.x, nj.y, nj.z, q.dvx, q.dvy,
-                                      q.dvz, dpf, np);
-        }
-        // Shifting (physics/shifting.hpp; CPU: cpu/interaction.cpp): the neighbour's mass
-        // as the pair terms see it (a dry SlipMode 2/3 wall weighs nothing).
-        if (shift_pass)
-          physics::shift_add_neighbour(sh, p.shift.mode, q.bj, __ldg(&a.f.kind[j]) == kFixed,
-                                       q.dx, q.dy, q.dz, q.fac, q.mj, q.rhoj);
       });
     }
   }
@@ -430,11 +396,10 @@ __global__ void mdbc_kernel(MdbcArgs a) {
 }  // namespace
 
 #ifndef WT_FAST_PAIRS
-void launch_pack(const Params& p, const Grid& g, Fields f, Work w, Control* ctl, bool force,
-                 cudaStream_t s, bool check_list) {
+void launch_pack(const Params& p, const Grid& g, Fields f, Work w, const Control* ctl, bool force,
+                 cudaStream_t s) {
   if (p.n == 0) return;
-  pack_kernel<<<blocks(p.n, 256), 256, 0, s>>>(
-      PackArgs{p, g, f, w, ctl, force, check_list && w.nlist != nullptr});
+  pack_kernel<<<blocks(p.n, 256), 256, 0, s>>>(PackArgs{p, g, f, w, ctl, force});
   WT_CUDA_LAUNCH("pack_kernel");
 }
 

@@ -6,7 +6,7 @@ wavetank_test(test_solver_gpu gpu test_backend_bodies.cpp test_cpu_vs_gpu.cpp
               test_backend_verlet.cpp test_backend_time_step.cpp test_backend_min_fluid.cpp
               test_backend_mdbc_slip.cpp test_backend_save_dt.cpp
               test_backend_buoy_rest.cpp
-              test_backend_force_mesh_gauges.cpp test_gpu_neighbour_list.cpp
+              test_backend_force_mesh_gauges.cpp
               LIBS wavetank::solver wavetank::analysis wavetank::wavetheory)
 
 # The host node of the GPU's mooring lines is plain C++ (cuda/moorings_host.hpp): checked on

@@ -13,8 +13,7 @@
 //  - the graph replay is bitwise the plain launch sequence;
 //  - a particle shot out of the domain is excluded on both backends;
 //  - the same one-step comparison with mDBC's SlipMode 2 and 3 and NoPenetration.
-// (The flume and exclusion cases use the default options; the random block runs lanes 1 (with
-// the neighbour list, CudaOptions::neighbour_list's default there) and 8 (without),
+// (The flume and exclusion cases use the default options; the random block runs lanes 1 and 8,
 // each with the exact pass over the whole cell block and with the fast-math pass over the
 // trimmed ranges: --use_fast_math's division and square root are within a few ulp, far
 // under the tolerances above.)
@@ -252,7 +251,6 @@ TEST(CpuVsGpu, TrimmedRangesKeepEveryNeighbour) {
       const Case c = random_block(two_d, BoundaryMethod::dbc, two_d ? 21u : 22u);
       CudaOptions on, off;
       on.lanes = off.lanes = lanes;
-      on.neighbour_list = off.neighbour_list = -1;  // the sweeps themselves
       on.fast_math = off.fast_math = false;
       on.trim_ranges = true;
       off.trim_ranges = false;

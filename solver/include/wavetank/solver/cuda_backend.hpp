@@ -80,31 +80,6 @@ struct CudaOptions {
   /// early and the host recovers the rest from the particle arrays: nothing is lost, so this
   /// sets only memory and how often a mass exclusion costs a host scan.
   std::uint64_t excluded_capacity = 0;
-  /// The step's neighbour list (cuda/neighbours.cu): built once a step from the cell sweep,
-  /// every candidate within 2h + skin, and read by both interaction passes, which then test
-  /// only those (the same pairs in the same order, so the same sums). -1: off; 0: automatic
-  /// (on where the interaction runs one thread per particle, lanes 1, and the list fits in
-  /// half the card's free memory); 1: on (lanes must be 0 or 1; refused where it does not
-  /// fit).
-  int neighbour_list = 0;
-  /// The list's skin beyond the support, as a fraction of h (0 < list_skin <= 0.15): the
-  /// corrector's pass reads the list unless a particle moved more than half of it since the
-  /// first pass (then it sweeps the cells).
-  double list_skin = 0.05;
-  /// Entries per particle the list starts with; 0: automatic (1.25 times the particles a
-  /// lattice of spacing dp puts inside 2h + skin, plus 32). A particle that finds more
-  /// sweeps the cells in that step's passes, and the list grows after the batch.
-  unsigned list_capacity = 0;
-};
-
-/// The neighbour list's state (CudaSimulation::neighbour_list_stats).
-struct CudaListStats {
-  bool on = false;                 ///< the passes read a neighbour list
-  unsigned capacity = 0;           ///< entries per particle
-  unsigned max_count = 0;          ///< the most neighbours a particle found so far
-  unsigned long long sweeps = 0;   ///< corrector passes that swept the cells (skin exceeded)
-  unsigned long long grown = 0;    ///< times the list grew after a batch
-  std::size_t bytes = 0;           ///< device memory of the list [bytes]
 };
 
 /// One operator group of a step and its GPU time (CudaSimulation::profile_phases).
@@ -143,8 +118,6 @@ class CudaSimulation final : public Backend {
   /// The operators before the first pass of a step at the current time (move boundaries,
   /// sort, mDBC, interaction): rates land in state().ax..ar; returns the pass's reductions.
   PassExtrema interact();
-  /// The neighbour list's capacity, use and memory (CudaOptions::neighbour_list).
-  CudaListStats neighbour_list_stats() const;
 
   double time() const override;     ///< [s]
   double next_dt() const override;  ///< [s]
