@@ -12,30 +12,39 @@
 namespace wavetank::solver {
 
 namespace {
-/// sum_j W V_j and sum_j W V_j u_j over fluid within 2h of p.
-template <class Kernel>
-void shepard_sums(const Simulation& sim, const Kernel& k, const Vec3& p, double& sw, Vec3* su) {
+/// fn(j, dx, dy, dz, r2) for each fluid particle j within 2h of p (dx = p - x_j [m], y to the
+/// image of the row, r2 = |dx|^2 [m^2]): the one neighbour walk of the gauges.
+template <typename Fn>
+void for_each_fluid_within(const Simulation& sim, const Vec3& p, Fn&& fn) {
   const ParticleState& s = sim.state();
-  const double m = sim.case_def().constants.massfluid;
   const double h = sim.case_def().constants.h;
   const bool two_d = sim.case_def().two_d;
   const double sup2 = 4.0 * h * h;
-  sw = 0.0;
-  if (su) *su = {0.0, 0.0, 0.0};
   sim.cells().for_each_range(p[0], p[1], p[2], [&](std::uint32_t b, std::uint32_t e, double sy) {
     for (std::uint32_t j = b; j < e; ++j) {
       if (s.kind[j] != ParticleKind::fluid) continue;
       const double dx = p[0] - s.x[j], dz = p[2] - s.z[j];
       const double dy = two_d ? 0.0 : p[1] - (s.y[j] + sy);
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= sup2) continue;
-      const double wv = double(k.w(std::sqrt(r2))) * m / s.rho[j];
-      sw += wv;
-      if (su) {
-        (*su)[0] += wv * s.vx[j];
-        (*su)[1] += wv * s.vy[j];
-        (*su)[2] += wv * s.vz[j];
-      }
+      if (r2 < sup2) fn(j, dx, dy, dz, r2);
+    }
+  });
+}
+
+/// sum_j W V_j and sum_j W V_j u_j over fluid within 2h of p.
+template <class Kernel>
+void shepard_sums(const Simulation& sim, const Kernel& k, const Vec3& p, double& sw, Vec3* su) {
+  const ParticleState& s = sim.state();
+  const double m = sim.case_def().constants.massfluid;
+  sw = 0.0;
+  if (su) *su = {0.0, 0.0, 0.0};
+  for_each_fluid_within(sim, p, [&](std::uint32_t j, double, double, double, double r2) {
+    const double wv = double(k.w(std::sqrt(r2))) * m / s.rho[j];
+    sw += wv;
+    if (su) {
+      (*su)[0] += wv * s.vx[j];
+      (*su)[1] += wv * s.vy[j];
+      (*su)[2] += wv * s.vz[j];
     }
   });
 }
@@ -56,31 +65,20 @@ auto with_kernel(const Simulation& sim, F&& f) {
 std::vector<PointSums> measure_point_sums(const Simulation& sim, const std::vector<Vec3>& points) {
   const ParticleState& s = sim.state();
   const double m = sim.case_def().constants.massfluid;
-  const double h = sim.case_def().constants.h;
-  const bool two_d = sim.case_def().two_d;
-  const double sup2 = 4.0 * h * h;
   std::vector<PointSums> out(points.size());
   with_kernel(sim, [&](const auto& k) {
     for (std::size_t q = 0; q < points.size(); ++q) {
-      const Vec3& p = points[q];
       PointSums& o = out[q];
-      sim.cells().for_each_range(p[0], p[1], p[2],
-                                 [&](std::uint32_t b, std::uint32_t e, double sy) {
-                                   for (std::uint32_t j = b; j < e; ++j) {
-                                     if (s.kind[j] != ParticleKind::fluid) continue;
-                                     const double dx = p[0] - s.x[j], dz = p[2] - s.z[j];
-                                     const double dy = two_d ? 0.0 : p[1] - (s.y[j] + sy);
-                                     const double r2 = dx * dx + dy * dy + dz * dz;
-                                     if (r2 >= sup2) continue;
-                                     const double w = double(k.w(std::sqrt(r2)));
-                                     const double wv = w * m / s.rho[j];
-                                     o.w_vol += wv;
-                                     o.w_vol_vel[0] += wv * s.vx[j];
-                                     o.w_vol_vel[1] += wv * s.vy[j];
-                                     o.w_vol_vel[2] += wv * s.vz[j];
-                                     o.w_mass += w * m;
-                                   }
-                                 });
+      for_each_fluid_within(sim, points[q],
+                            [&](std::uint32_t j, double, double, double, double r2) {
+                              const double w = double(k.w(std::sqrt(r2)));
+                              const double wv = w * m / s.rho[j];
+                              o.w_vol += wv;
+                              o.w_vol_vel[0] += wv * s.vx[j];
+                              o.w_vol_vel[1] += wv * s.vy[j];
+                              o.w_vol_vel[2] += wv * s.vz[j];
+                              o.w_mass += w * m;
+                            });
     }
     return 0;
   });
@@ -91,32 +89,24 @@ Vec3 measure_boundary_force(const Simulation& sim, std::uint32_t mkbound) {
   const Case& c = sim.case_def();
   const ParticleState& s = sim.state();
   const std::uint32_t mk = mkbound + c.mk_bound_first;
-  const double m = c.constants.massfluid, h = c.constants.h;
-  const bool two_d = c.two_d;
-  const double sup2 = 4.0 * h * h;
+  const double m = c.constants.massfluid;
   const physics::TaitEos<double> eos(c.constants.rho0, c.constants.c0, c.constants.gamma,
                                      c.constants.b);
-  const CellList& cells = sim.cells();
   return with_kernel(sim, [&](const auto& k) {
     Vec3 acc{0.0, 0.0, 0.0};  // sum over the boundary's particles of their acceleration
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (s.mk[i] != mk || s.kind[i] == ParticleKind::fluid) continue;
       const double pa = eos.pressure(s.rho[i]), rhoa = s.rho[i];
-      cells.for_each_range(
-          s.x[i], s.y[i], s.z[i], [&](std::uint32_t b, std::uint32_t e, double sy) {
-            for (std::uint32_t j = b; j < e; ++j) {
-              if (s.kind[j] != ParticleKind::fluid) continue;
-              const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-              const double dy = two_d ? 0.0 : s.y[i] - (s.y[j] + sy);
-              const double r2 = dx * dx + dy * dy + dz * dz;
-              if (r2 >= sup2 || r2 < 1e-18) continue;
-              const double f = physics::gauge_force_pair(pa, rhoa, eos.pressure(s.rho[j]), s.rho[j],
-                                                         m, double(k.f(std::sqrt(r2))));
-              acc[0] += f * dx;
-              acc[1] += f * dy;
-              acc[2] += f * dz;
-            }
-          });
+      for_each_fluid_within(sim, {s.x[i], s.y[i], s.z[i]},
+                            [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+                              if (r2 < 1e-18) return;
+                              const double f = physics::gauge_force_pair(
+                                  pa, rhoa, eos.pressure(s.rho[j]), s.rho[j], m,
+                                  double(k.f(std::sqrt(r2))));
+                              acc[0] += f * dx;
+                              acc[1] += f * dy;
+                              acc[2] += f * dz;
+                            });
     }
     const double mb = c.constants.massbound;
     return Vec3{acc[0] * mb, acc[1] * mb, acc[2] * mb};
