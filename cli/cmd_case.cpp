@@ -67,6 +67,12 @@ void run_case_summary(const CaseOptions& o) {
                       {"inertia", f.inertia},
                       {"translation_free", f.translation_free},
                       {"rotation_free", f.rotation_free}});
+  // The force and mesh gauges (<gauges><force>, <mesh>): what each measures.
+  nlohmann::json force = nlohmann::json::array(), mesh = nlohmann::json::array();
+  for (const sv::ForceGauge& g : c.force_gauges)
+    force.push_back({{"name", g.name}, {"mkbound", g.mkbound}});
+  for (const sv::MeshGauge& g : c.mesh_gauges)
+    mesh.push_back({{"name", g.name}, {"points", g.points()}});
   if (o.json) {
     nlohmann::json per_mk = nlohmann::json::array();
     for (const auto& m : mks)
@@ -99,6 +105,8 @@ void run_case_summary(const CaseOptions& o) {
                           {"motions", c.motions.size()},
                           {"damping_zones", c.damping.size()},
                           {"gauges", c.gauges.size()},
+                          {"force_gauges", force},
+                          {"mesh_gauges", mesh},
                           {"bodies", bodies},
                           {"mooring_lines", c.moorings ? c.moorings->lines.size() : 0},
                           {"warnings", c.warnings}};
@@ -135,6 +143,7 @@ void run_case_summary(const CaseOptions& o) {
                      {"motions", "1"},
                      {"damping_zones", "1"},
                      {"gauges", "1"},
+                     {"points", "1"},
                      {"mooring_lines", "1"}});
     return;
   }
@@ -164,6 +173,11 @@ void run_case_summary(const CaseOptions& o) {
         "inertia diag ({:.4g}, {:.4g}, {:.4g}) kg m^2\n",
         f.mkbound, f.count, f.mass, c.two_d ? "/m" : "", f.centre[0], f.centre[1], f.centre[2],
         f.inertia[0][0], f.inertia[1][1], f.inertia[2][2]);
+  for (const sv::ForceGauge& g : c.force_gauges)
+    fmt::print("  force gauge {}: the fluid's force on mkbound {}\n", g.name, g.mkbound);
+  for (const sv::MeshGauge& g : c.mesh_gauges)
+    fmt::print("  mesh gauge  {}: {} x {} x {} points from ({:.5g}, {:.5g}, {:.5g}) m\n", g.name,
+               g.n[0], g.n[1], g.n[2], g.point[0], g.point[1], g.point[2]);
   if (c.moorings) fmt::print("  moorings   {} line(s)\n", c.moorings->lines.size());
 }
 

@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "run_cli.hpp"
@@ -74,6 +76,38 @@ TEST(CliJson, Wave) {
 TEST(CliJson, Sphere) {
   expect_schema("sphere --radius 0.030795 --mass 0.06078 --json");
   expect_schema("sphere --radius 0.030795 --mass 0.06078 --release 0.02 --json");
+}
+
+// `case --json` lists the force and mesh gauges (name; the boundary or the grid's points): a
+// copy of the 2D flume with one of each, whose mesh of 0.1 m every 0.05 m along x and 0.1 m
+// every 0.1 m along z holds 3 x 2 points (JMeshData: floor((length + 0.01 distpt) / distpt) + 1).
+TEST(CliJson, CaseListsForceAndMeshGauges) {
+  std::ifstream in(kData + "flume2d/flume2d_waveC_dp0.01.xml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  const std::string close = "</gauges>";
+  const auto at = xml.find(close);
+  ASSERT_NE(at, std::string::npos);
+  xml.insert(at, R"(<force name="Paddle"><target mkbound="10" /></force>
+      <mesh name="Column"><point x="1.0" y="0" z="-0.1" /><vec1 x="1" y="0" z="0" />
+      <vec3 x="0" y="0" z="1" /><size1 length="0.1" distpt="0.05" />
+      <size3 length="0.1" distpt="0.1" /><outputdata value="vel" /></mesh>)");
+  const std::string path = temp("flume_with_gauges.xml");
+  std::ofstream(path) << xml;
+  expect_schema("case " + path + " --json");
+  const auto r = run_cli("case " + path + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["force_gauges"].size(), 1u);
+  EXPECT_EQ(j["force_gauges"][0]["name"], "Paddle");
+  EXPECT_EQ(j["force_gauges"][0]["mkbound"].get<int>(), 10);
+  ASSERT_EQ(j["mesh_gauges"].size(), 1u);
+  EXPECT_EQ(j["mesh_gauges"][0]["name"], "Column");
+  EXPECT_EQ(j["mesh_gauges"][0]["points"].get<int>(), 6);
+  const auto text = run_cli("case " + path);
+  EXPECT_NE(text.out.find("force gauge Paddle"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("mesh gauge  Column: 3 x 1 x 2 points"), std::string::npos) << text.out;
 }
 
 TEST(CliJson, CaseRunAndBench) {
