@@ -227,7 +227,7 @@ BuoyRun read_buoy_run(const TableReader& r) {
 
 /// An irregular or solitary [[wave]]: its own keys; what only a regular wave has is refused.
 Wave read_other_wave(const TableReader& r, Wave w) {
-  for (const char* k : {"period", "stroke", "free_buoy", "moored_buoy"})
+  for (const char* k : {"period", "stroke", "free_buoy", "moored_buoy", "sph3d_gauges"})
     if (r.has(k))
       r.fail(r.table().get(k), k,
              "a " + to_string(w.kind) + " wave has no " + k +
@@ -282,7 +282,8 @@ Wave read_other_wave(const TableReader& r, Wave w) {
 
 Wave read_wave(const TableReader& r) {
   r.only({"name", "kind", "period", "stroke", "height", "window", "sph", "experiment", "free_buoy",
-          "moored_buoy", "spectrum", "hm0", "tp", "gamma", "band", "theory"});
+          "moored_buoy", "sph3d_gauges", "sph3d_about", "spectrum", "hm0", "tp", "gamma", "band",
+          "theory"});
   Wave w;
   w.name = r.string("name", "a short name, e.g. \"C\"");
   const std::string kind =
@@ -308,6 +309,12 @@ Wave read_wave(const TableReader& r) {
   if (r.has("experiment")) w.experiment = read_experiment(r.sub("experiment", true));
   if (r.has("free_buoy")) w.free_buoy = read_buoy_run(r.sub("free_buoy", true));
   if (r.has("moored_buoy")) w.moored_buoy = read_buoy_run(r.sub("moored_buoy", true));
+  w.sph3d_gauges = r.opt_existing_path("sph3d_gauges", "a 3D run's gauges.csv");
+  if (auto v = r.opt_string("sph3d_about", "a description of the 3D SPH run")) {
+    if (w.sph3d_gauges.empty())
+      r.fail(r.table().get("sph3d_about"), "sph3d_about", "sph3d_about needs sph3d_gauges");
+    w.sph3d_about = *v;
+  }
   return w;
 }
 

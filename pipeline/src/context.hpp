@@ -133,6 +133,10 @@ std::string run_sph_local(Context& ctx, int jobs,
 std::string collect_sph_tasks(Context& ctx);
 /// Writes a completed task's stamp (OUT/stamps/sph_NAME.stamp).
 void write_sph_stamp(const SphRun& r);
+/// The free surface of each eta(x=..) column of our gauges.csv (2D or 3D names), by x [m],
+/// each relative to its first sample (the still water); throws naming the file when it has
+/// none.
+std::map<double, analysis::Signal> read_eta_gauges(const std::filesystem::path& gauges_csv);
 
 // Stages (each throws on failure; the runner records it).
 void stage_theory(Context& ctx, WaveState& w);

@@ -340,7 +340,8 @@ PipelineResult run_pipeline(Campaign campaign, const PipelineOptions& options) {
                         return std::string();
                       }});
     if (!campaign.flume.reflection_gauges.empty() &&
-        (wv.sph || (has_exp && !wv.experiment->reflection_columns.empty())))
+        (wv.sph || !wv.sph3d_gauges.empty() ||
+         (has_exp && !wv.experiment->reflection_columns.empty())))
       plan.push_back({"reflection " + wv.name, true, [&](auto&) {
                         need_theory(w);
                         section_reflection(ctx, w);

@@ -214,13 +214,17 @@ void section_reflection(Context& ctx, WaveState& w) {
   for (double x : f.reflection_gauges) xmin = std::min(xmin, x);
   const double T = th.paddle.period;
   auto one = [&](const std::string& label, const std::string& key, Role role, bool synthetic,
-                 const std::map<double, analysis::Signal>& recs, double length) {
+                 const std::map<double, analysis::Signal>& recs, double length, int dash = 0,
+                 bool to_record_end = false) {
     const double back = length > 0.0 ? (2.0 * length - xmin) / th.stokes.wave.group_celerity +
                                            th.paddle.ramp_periods * T
                                      : 0.0;
     double a0 = t0, a1 = t1;
     double rec_end = 1e300;
     for (const auto& [x, s] : recs) rec_end = std::min(rec_end, s.t.back());
+    // A record of its own length (not the one the comparison window ends with): from the
+    // window's start to its end, unless the campaign gave the window.
+    if (to_record_end && !w.wave->window) a1 = rec_end;
     if (back > 0.0 && rec_end > back + 4.0 * T) {
       a0 = std::max(t0, back + T);
       a1 = std::min(rec_end, a0 + 10.0 * T);
@@ -256,13 +260,21 @@ void section_reflection(Context& ctx, WaveState& w) {
                {"window", {a0, a1}}};
     analysis::Curve pts{label + " gauges", {}, r.gauge_heights, "points"};
     for (const auto& gg : g) pts.x.push_back(gg.x);
-    fig.add(styled(role, pts))
-        .add(styled(role, {label + " envelope fit", r.envelope_x, r.envelope_h, "lines"}));
+    analysis::Curve fit = styled(role, {label + " envelope fit", r.envelope_x, r.envelope_h});
+    if (dash > 0) fit.dash = dash;  // a second record of the role: its colour, other dashes
+    fig.add(styled(role, pts)).add(fit);
     for (const auto& s : r.validity) notes.push_back(label + ": " + s);
     for (const auto& s : r.warnings) notes.push_back(label + ": " + s);
   };
   if (w.sph)
     one("numerical (SPH)", "numerical_sph", Role::sph, false, w.sph->eta, f.numerical_length);
+  if (!w.wave->sph3d_gauges.empty()) {
+    // The 3D flume's run ([[wave]] sph3d_gauges): its own gauges at the same positions, over
+    // the comparison window (its absorber's distance is not the 2D flume's).
+    one("numerical 3D (SPH)", "numerical_sph3d", Role::sph, false,
+        read_eta_gauges(w.wave->sph3d_gauges), 0.0, 2, true);
+    if (!w.wave->sph3d_about.empty()) notes.push_back("numerical 3D (SPH): " + w.wave->sph3d_about);
+  }
   const bool syn = w.wave->experiment && w.wave->experiment->synthetic;
   if (!w.exp.eta_array.empty())
     one(syn ? "physical (experiment, synthetic)" : "physical (experiment)", "physical_experiment",
@@ -272,7 +284,7 @@ void section_reflection(Context& ctx, WaveState& w) {
                          "Healy's (1953) envelope method, the study's: K_R = (H_max - H_min) / "
                          "(H_max + H_min) of the envelope fitted to the gauges' heights "
                          "(`wavetank reflection --method healy`). Seed: K_R < 4.5 % in the 2D "
-                         "numerical flume, < 10 % in all runs." +
+                         "numerical flume, 6.65 % in the 3D one, < 10 % in all runs." +
                              std::string(syn ? " The physical flume's gauges are SYNTHETIC here: "
                                                "their K_R checks the pipeline, not the flume."
                                              : ""));

@@ -151,6 +151,17 @@ void load_dualsphysics(const Context& ctx, WaveSph& s, const SphSource& src) {
 
 }  // namespace
 
+std::map<double, analysis::Signal> read_eta_gauges(const std::filesystem::path& gauges_csv) {
+  const auto g = analysis::read_series(gauges_csv.string());
+  std::map<double, analysis::Signal> eta;
+  for (const auto& c : g.channels) {
+    double x = 0, z = 0, datum = 0;
+    if (parse_position(c.name, "eta", x, z)) eta[x] = relative_to_first(g.time, c.values, datum);
+  }
+  if (eta.empty()) throw std::runtime_error(gauges_csv.string() + ": no eta(x=..) columns");
+  return eta;
+}
+
 std::vector<SphTask> plan_sph_tasks(Context& ctx) {
   std::vector<SphTask> tasks;
   for (const auto& ws : ctx.waves) {

@@ -62,6 +62,12 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
     EXPECT_TRUE(std::filesystem::exists(w.moored_buoy->sph_mooring)) << w.moored_buoy->sph_mooring;
   }
   EXPECT_NEAR(c.buoy.moored_x, 0.925, 1e-12);  // over the anchor, REFERENCE.md sec. 6.5
+  // The 3D flume's gauges for its reflection: waves A and C (our mDBC runs), not B.
+  for (int k : {0, 2}) {
+    EXPECT_TRUE(fs::exists(c.waves[std::size_t(k)].sph3d_gauges)) << k;
+    EXPECT_NE(c.waves[std::size_t(k)].sph3d_about.find("mDBC"), std::string::npos) << k;
+  }
+  EXPECT_TRUE(c.waves[1].sph3d_gauges.empty());
   // The free buoy under every wave: our 3D GPU runs, no experiment record.
   for (const auto& w : c.waves) {
     ASSERT_TRUE(w.free_buoy.has_value()) << w.name;
@@ -127,6 +133,10 @@ TEST(PipelineCampaign, ErrorsNameFileLineKeyAndExpectation) {
   e = error_of(std::string(kMinimal) + "[decay]\n[[decay.sph_run]]\nmk = 50\n");
   EXPECT_NE(e.find("decay.sph_run[0].bodies"), std::string::npos) << e;
   EXPECT_NE(e.find("missing"), std::string::npos) << e;
+  // A description of a 3D run without its gauges.
+  e = error_of(std::string(kMinimal) + "sph3d_about = \"3D\"\n");
+  EXPECT_NE(e.find("wave[0].sph3d_about"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs sph3d_gauges"), std::string::npos) << e;
   // No waves.
   e = error_of("title = \"t\"\n[flume]\ndepth = 0.1\ngauge_x = 1\nprobe_z = -0.01\n");
   EXPECT_NE(e.find("wave"), std::string::npos) << e;

@@ -34,6 +34,8 @@ constexpr double kD = 0.13, kT = 0.9, kH = 0.0267, kXg = 1.035, kZp = -0.05, kXb
 constexpr double kDatOffset = 1.5, kVideoOffset = 0.8, kKr = 0.2, kLnum = 3.0;
 constexpr double kTd = 0.35, kZeta = 0.05, kTension = 0.7, kXbSph = 1.0;
 constexpr double kTd2 = 0.363, kZeta2 = 0.09;  // the second decay record's period [s], damping
+// The 3D flume's gauges (sph3d_gauges): the full wave, K_R = kKr3 from x = kL3, over 12 s.
+constexpr double kKr3 = 0.08, kL3 = 2.5, kT3end = 12.0;
 const double kGauges[] = {0.5, 0.6, 0.7, 0.8, 0.9, 1.035};
 
 fs::path fresh(const std::string& name) {
@@ -109,6 +111,23 @@ std::string write_inputs(const fs::path& d, bool broken_sph) {
     for (int i = 0; i <= 500; ++i) {
       const double t = i * 0.02, u = 0.9 * airy.u(kXg, kZp, t), ww = 0.9 * airy.w(kXg, kZp, t);
       p << t << ',' << u << ',' << ww << ',' << std::hypot(u, ww) << '\n';
+    }
+  }
+  {  // The 3D run's gauges (3D names, beside the buoy's line), longer than the 2D record.
+    std::ofstream g(d / "sph3d_gauges.csv");
+    g.precision(10);
+    g << "t [s]";
+    for (double x : kGauges) g << ",eta(x=" << x << " y=0.06) [m]";
+    g << '\n';
+    for (int i = 0; i <= int(kT3end / 0.02 + 0.5); ++i) {
+      const double t = i * 0.02;
+      g << t;
+      for (double x : kGauges)
+        g << ','
+          << -0.002 + (t == 0 ? 0.0
+                              : w.a * (std::cos(lw.k * x - lw.omega * t) +
+                                       kKr3 * std::cos(lw.k * (2 * kL3 - x) - lw.omega * t)));
+      g << '\n';
     }
   }
   {  // The wavemaker .dat on a clock kDatOffset ahead: paddle (first order) and the gauges.
@@ -188,6 +207,8 @@ x = 0.9
 name = "C"
 period = 0.9
 height = 0.0267
+sph3d_gauges = "sph3d_gauges.csv"
+sph3d_about = "a synthetic 3D record"
   [wave.sph]
   outputs = "sph"
   [wave.experiment]
@@ -289,6 +310,11 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   EXPECT_NEAR(refl["numerical_sph"]["kr"].get<double>(), kKr, 0.02);
   EXPECT_NEAR(refl["numerical_sph"]["incident_height"].get<double>(), 0.9 * kH, 0.001);
   EXPECT_LT(refl["physical_experiment"]["kr"].get<double>(), 0.03);
+  // The 3D flume's record: its own K_R and height, over its own length (12 s, not the 2D's 10).
+  EXPECT_NEAR(refl["numerical_sph3d"]["kr"].get<double>(), kKr3, 0.02);
+  EXPECT_NEAR(refl["numerical_sph3d"]["incident_height"].get<double>(), kH, 0.001);
+  EXPECT_NEAR(refl["numerical_sph3d"]["window"][1].get<double>(), kT3end, 1e-9);
+  EXPECT_NE(html.find("numerical 3D (SPH): a synthetic 3D record"), std::string::npos);
   // Decay: the period and damping written into bodies.csv.
   EXPECT_NEAR(js["decay"]["sph"]["damped_period"].get<double>(), kTd, 0.002);
   EXPECT_NEAR(js["decay"]["sph"]["damping_ratio"].get<double>(), kZeta, 0.005);

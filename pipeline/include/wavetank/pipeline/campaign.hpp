@@ -132,6 +132,10 @@ struct Wave {
   std::optional<Experiment> experiment;
   std::optional<BuoyRun> free_buoy;
   std::optional<BuoyRun> moored_buoy;
+  /// A 3D SPH run's gauges.csv (our `wavetank run` of the 3D flume: eta(x=.. y=..) columns at
+  /// flume.reflection_gauges), for the 3D flume's reflection beside the 2D one; empty: none.
+  std::filesystem::path sph3d_gauges;
+  std::string sph3d_about;  ///< what that run is (resolution, backend), for the report
 };
 
 /// A further SPH record of the decay test (another geometry or resolution), shown beside the
