@@ -269,8 +269,8 @@ void section_reflection(Context& ctx, WaveState& w) {
   if (w.sph)
     one("numerical (SPH)", "numerical_sph", Role::sph, false, w.sph->eta, f.numerical_length);
   if (!w.wave->sph3d_gauges.empty()) {
-    // The 3D flume's run ([[wave]] sph3d_gauges): its own gauges at the same positions, over
-    // the comparison window (its absorber's distance is not the 2D flume's).
+    // The 3D flume's run ([[wave]] sph3d_gauges): its own gauges at the same positions, from
+    // the comparison window's start to its record's end (its absorber is not the 2D flume's).
     one("numerical 3D (SPH)", "numerical_sph3d", Role::sph, false,
         read_eta_gauges(w.wave->sph3d_gauges), 0.0, 2, true);
     if (!w.wave->sph3d_about.empty()) notes.push_back("numerical 3D (SPH): " + w.wave->sph3d_about);
