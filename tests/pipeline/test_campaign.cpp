@@ -57,17 +57,17 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
     EXPECT_FALSE(w.moored_buoy->synthetic) << w.name;
     EXPECT_TRUE(w.moored_buoy->experiment_synthetic) << w.name;
     EXPECT_EQ(w.moored_buoy->mk, 15) << w.name;
-    EXPECT_NE(w.moored_buoy->sph_about.find("DBC"), std::string::npos) << w.name;
+    EXPECT_NE(w.moored_buoy->sph_about.find("mDBC"), std::string::npos) << w.name;
+    EXPECT_NE(w.moored_buoy->sph_bodies.string().find("nopen"), std::string::npos) << w.name;
     EXPECT_TRUE(std::filesystem::exists(w.moored_buoy->sph_bodies)) << w.moored_buoy->sph_bodies;
     EXPECT_TRUE(std::filesystem::exists(w.moored_buoy->sph_mooring)) << w.moored_buoy->sph_mooring;
   }
   EXPECT_NEAR(c.buoy.moored_x, 0.925, 1e-12);  // over the anchor, REFERENCE.md sec. 6.5
-  // The 3D flume's gauges for its reflection: waves A and C (our mDBC runs), not B.
-  for (int k : {0, 2}) {
-    EXPECT_TRUE(fs::exists(c.waves[std::size_t(k)].sph3d_gauges)) << k;
-    EXPECT_NE(c.waves[std::size_t(k)].sph3d_about.find("mDBC"), std::string::npos) << k;
+  // The 3D flume's gauges for its reflection, every wave: our mDBC runs of the moored buoy.
+  for (const auto& w : c.waves) {
+    EXPECT_TRUE(fs::exists(w.sph3d_gauges)) << w.name;
+    EXPECT_NE(w.sph3d_about.find("mDBC"), std::string::npos) << w.name;
   }
-  EXPECT_TRUE(c.waves[1].sph3d_gauges.empty());
   // The free buoy under every wave: our 3D GPU runs, no experiment record.
   for (const auto& w : c.waves) {
     ASSERT_TRUE(w.free_buoy.has_value()) << w.name;

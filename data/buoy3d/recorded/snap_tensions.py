@@ -2,7 +2,7 @@
 """The moored buoy's line snaps: each peak against an elastic impact of the buoy on its line.
 
 For each record moored_wave{A,B,C}_dp0.0065_dbc_gpu/ (bodies.csv, mooring.csv), or with
-`nopen` the records moored_wave{A,C}_dp0.0065_nopen_gpu/ (the true draft, mDBC), finds the
+`nopen` the records moored_wave{A,B,C}_dp0.0065_nopen_gpu/ (the true draft, mDBC), finds the
 samples where the fairlead-anchor distance reaches the line's length L (the line comes taut
 from slack), and compares the largest fairlead tension of that interval with an elastic impact:
 a mass m_eff arriving at speed v_r on a spring k = EA / L peaks at F = v_r sqrt(k m_eff). m_eff
@@ -27,7 +27,7 @@ K = EA / L                                   # the taut line's axial stiffness [
 M = 0.06078                                  # buoy mass [kg]
 # The record sets: folder pattern, drawn radius [m], waves.
 SETS = {"dbc": ("moored_wave%s_dp0.0065_dbc_gpu", 0.030795 - 0.0065 / 2, "ABC"),
-        "nopen": ("moored_wave%s_dp0.0065_nopen_gpu", 0.030137, "AC")}
+        "nopen": ("moored_wave%s_dp0.0065_nopen_gpu", 0.030137, "ABC")}
 ANCHOR = (0.925, 0.0, -0.1)                  # <fixconnection> [m]
 FAIRLEAD0 = (0.925, 0.0, -0.0368)            # <vesselconnection> at t = 0 [m]
 
