@@ -208,7 +208,8 @@ Experiment read_experiment(const TableReader& r) {
 
 BuoyRun read_buoy_run(const TableReader& r) {
   r.only({"sph_bodies", "mk", "sph_mooring", "experiment", "experiment_offset", "published",
-          "published_peak", "synthetic", "experiment_synthetic", "sph_about"});
+          "published_peak", "published_excursion", "agreement_factor", "published_peak_below",
+          "synthetic", "experiment_synthetic", "sph_about"});
   BuoyRun b;
   b.sph_bodies = r.opt_existing_path("sph_bodies", "bodies.csv or FloatingInfo CSV");
   if (!b.sph_bodies.empty()) b.mk = r.integer("mk", 0, 1 << 20, "the buoy's mkbound");
@@ -219,6 +220,14 @@ BuoyRun read_buoy_run(const TableReader& r) {
   b.published_peak =
       r.opt_number("published_peak", 0.0, 1e9, "the study's peak tension per period [N]")
           .value_or(0.0);
+  b.published_excursion = r.opt_number("published_excursion", 0.0, 100.0,
+                                       "the study's largest distance of the buoy from its rest [m]")
+                              .value_or(0.0);
+  b.agreement_factor =
+      r.opt_number("agreement_factor", 1.0, 1e3,
+                   "the factor within which a peak tension agrees with published_peak [-]")
+          .value_or(1.5);
+  b.published_peak_below = r.boolean("published_peak_below", false);
   b.synthetic = r.boolean("synthetic", false);
   b.experiment_synthetic = r.boolean("experiment_synthetic", false);
   if (auto v = r.opt_string("sph_about", "a description of the SPH run")) b.sph_about = *v;

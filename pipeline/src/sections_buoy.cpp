@@ -122,11 +122,16 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
                     : std::string(": the theory is drawn at both places (dashed: the "
                                   "campaign's). ")) +
             "";
-  text += moored ? "Seed: the moored buoy never moves more than 4 cm from rest. "
-                 : "Theory: a small body following the surface (heave = eta, surge = particle "
-                   "excursion at z = 0 plus the Stokes drift less the closed flume's return "
-                   "current). Seed: surge drifts forward each period; SPH and experiment agree "
-                   "on surge, heave differs by the side-wall reflection. ";
+  const double limit = run ? run->published_excursion : 0.0;  // [m]
+  if (moored && limit > 0.0)
+    text +=
+        "Study: the moored buoy never moves more than " + num(limit * 100, 3) + " cm from rest. ";
+  if (!moored)
+    text +=
+        "Theory: a small body following the surface (heave = eta, surge = particle "
+        "excursion at z = 0 plus the Stokes drift less the closed flume's return "
+        "current). Seed: surge drifts forward each period; SPH and experiment agree "
+        "on surge, heave differs by the side-wall reflection. ";
   if (sph) text += "SPH: " + sph->source + ". ";
   if (sph && !run->sph_about.empty()) text += "SPH run: " + run->sph_about + ". ";
   if (exp) text += "Experiment: " + exp->source + ". ";
@@ -160,9 +165,19 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     double dmax = 0.0;
     for (std::size_t i = 0; i < m->heave.x.size(); ++i)
       dmax = std::max(dmax, std::hypot(m->surge.x[i], m->heave.x[i]));
-    notes.push_back(m->source + ": largest distance from the start " + num(dmax * 100, 3) + " cm");
-    js["max_excursion"][m == &*sph ? "sph" : (from_file ? "experiment" : "tracked")] = dmax;
+    const std::string key = m == &*sph ? "sph" : (from_file ? "experiment" : "tracked");
+    std::string note =
+        m->source + ": largest distance from the start " + num(dmax * 100, 3) + " cm";
+    if (limit > 0.0) {
+      const bool within = dmax <= limit;
+      note += within ? ", within the study's " : ", beyond the study's ";
+      note += num(limit * 100, 3) + " cm";
+      js["excursion_within_published"][key] = within;
+    }
+    notes.push_back(note);
+    js["max_excursion"][key] = dmax;
   }
+  if (limit > 0.0) js["published_excursion"] = limit;
   if (!notes.empty()) ctx.report.add_list(notes);
 
   if (moored && run && !run->sph_mooring.empty()) {
@@ -194,6 +209,7 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
       t.header.push_back("mean / study's " + num(run->published_peak, 3) + " N [-]");
       t.header.push_back("samples' mean / study's [-]");
     }
+    std::vector<std::string> verdicts;
     for (std::size_t i = 0; i < mt.names.size(); ++i) {
       const std::string key = identifier(mt.names[i]);
       // Every line end is an SPH record: the SPH colour, one dash type per end.
@@ -259,8 +275,25 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
           row.push_back(ratio ? num(ps / run->published_peak, 3) : "");
         }
         if (ratio) {
-          jt["peak_per_period"]["ratio_to_published"] = pm / run->published_peak;
-          jt["peak_per_period"]["samples_ratio_to_published"] = ps / run->published_peak;
+          // Agreement: the ratio within [1 / f, f], both for the true peaks and for the
+          // peaks the study's own sampling could see.
+          const double f = run->agreement_factor, r = pm / run->published_peak,
+                       rs = ps / run->published_peak;
+          const double lo = run->published_peak_below ? 0.0 : 1.0 / f;
+          const bool ok = r <= f && r >= lo, ok_s = rs <= f && rs >= lo;
+          auto& jp = jt["peak_per_period"];
+          jp["ratio_to_published"] = r;
+          jp["samples_ratio_to_published"] = rs;
+          jp["agrees_with_published"] = ok;
+          jp["samples_agree_with_published"] = ok_s;
+          auto says = [&](double x, bool a) {
+            return num(x, 3) + " times the study's" +
+                   (run->published_peak_below ? " upper bound" : "") +
+                   (a ? " (agrees" : " (does not agree") + " within a factor " + num(f, 3) + ")";
+          };
+          verdicts.push_back(mt.names[i] + ": the mean peak per period is " + says(r, ok) +
+                             " at the line's own step, and " + says(rs, ok_s) +
+                             " in the samples alone (what an output every interval sees)");
         }
       } else {
         row.insert(row.end(), {"n/a", "n/a", "n/a", "n/a"});
@@ -271,6 +304,7 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     if (run->published_peak > 0.0) js["tension_published_peak"] = run->published_peak;
     ctx.report.add_figure(fig);
     ctx.report.add_table(t);
+    if (!verdicts.empty()) ctx.report.add_list(verdicts);
   }
 }
 

@@ -225,6 +225,9 @@ sph3d_about = "a synthetic 3D record"
   sph_bodies = "moored_bodies.csv"
   mk = 61
   sph_mooring = "mooring.csv"
+  published_peak = 1.08
+  agreement_factor = 1.2
+  published_excursion = 0.01
 [decay]
 synthetic = true
 sph_bodies = "decay_bodies.csv"
@@ -354,6 +357,21 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   EXPECT_NEAR(ten["max"].get<double>(), 0.02 + kTension, 0.01);
   EXPECT_NEAR(ten["peak"].get<double>(), 1.5 * (0.02 + kTension), 0.015);
   EXPECT_NEAR(ten["peak_per_period"]["mean"].get<double>(), 1.5 * (0.02 + kTension), 0.03);
+  // Against the published 1.08 N = 1.5 (0.02 + kTension) within a factor 1.2: the interval
+  // peaks agree (ratio 1), the samples (ratio 1 / 1.5) do not.
+  EXPECT_TRUE(ten["peak_per_period"]["agrees_with_published"].get<bool>());
+  EXPECT_FALSE(ten["peak_per_period"]["samples_agree_with_published"].get<bool>());
+  // The buoy follows 0.3 eta in surge and 0.9 eta in heave (eta of amplitude H / 2 = 1.335 cm):
+  // hypot(0.3, 0.9) H / 2 = 1.267 cm from its start at a crest, and at least cos(pi 0.02 s / T)
+  // of that in samples every 0.02 s (1.264 cm): beyond the published 1 cm.
+  const auto& mb = js["waves"]["C"]["moored_buoy"];
+  EXPECT_GT(mb["max_excursion"]["sph"].get<double>(), 0.0126);
+  EXPECT_LT(mb["max_excursion"]["sph"].get<double>(), 0.0128);
+  EXPECT_FALSE(mb["excursion_within_published"]["sph"].get<bool>());
+  EXPECT_NEAR(mb["published_excursion"].get<double>(), 0.01, 1e-12);
+  const std::string page = slurp(d / "out" / "index.html");
+  EXPECT_NE(page.find("beyond the study's 1 cm"), std::string::npos);
+  EXPECT_NE(page.find("does not agree within a factor 1.2"), std::string::npos);
   // The interval peaks are drawn beside the samples, only where they stand above them.
   const std::string tcsv = slurp(d / "out" / "figures" / "tension_waveC.csv");
   EXPECT_NE(tcsv.find("line0 fairlead, interval peaks"), std::string::npos);

@@ -92,6 +92,14 @@ struct BuoyRun {
   /// The study's peak fairlead tension per wave period [N] (0: none): compared with the SPH
   /// line's peaks per period.
   double published_peak = 0.0;
+  /// The study's largest distance of the buoy from its rest [m] (0: none): "never moves more
+  /// than 4 cm" for the moored buoy; each record's largest distance is judged against it.
+  double published_excursion = 0.0;
+  /// Our peak tension agrees with published_peak when their ratio lies within
+  /// [1 / agreement_factor, agreement_factor] [-].
+  double agreement_factor = 1.5;
+  /// published_peak is an upper bound ("below 0.2 N"): any ratio up to agreement_factor agrees.
+  bool published_peak_below = false;
   bool synthetic = false;             ///< both records are synthetic stand-ins
   bool experiment_synthetic = false;  ///< only the experiment's record is synthetic
   std::string sph_about;  ///< what the SPH run is (resolution, backend, caveats), for the report
