@@ -1,10 +1,12 @@
-// Imposed boundary motions: sinusoidal, tabulated and the Madsen piston.
+// Imposed boundary motions: DualSPHysics's movements and chains, the Madsen piston and the
+// wavemaker laws, each evaluated exactly at t as a rigid motion (rotation and translation).
 #include "wavetank/solver/bodies/motion.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "wavetank/wavetheory/madsen.hpp"
 #include "wavetank/wavetheory/paddle_law.hpp"
@@ -14,66 +16,107 @@ namespace wavetank::solver {
 namespace {
 constexpr double kTwoPi = 6.283185307179586476925;
 
-MotionSample chain_sample(const Motion& m, double tau);
+using physics::Quat;
+using physics::V3;
 
-/// circular*: the translation that turns cir_ref by `angle` [rad] (at `rate` [rad/s]) about
-/// the axis (DualSPHysics JMotionObj, Circular*: the boundary moves by ref's displacement):
-/// with r0 = ref - axis point and k the axis, d = R_k(angle) r0 - r0 (Rodrigues) and
-/// v = rate k x R_k(angle) r0.
-MotionSample circular_sample(const Motion& m, double angle, double rate) {
-  const Vec3& k = m.cir_dir;
-  const Vec3 r0{m.cir_ref[0] - m.cir_point[0], m.cir_ref[1] - m.cir_point[1],
-                m.cir_ref[2] - m.cir_point[2]};
-  const Vec3 kxr{k[1] * r0[2] - k[2] * r0[1], k[2] * r0[0] - k[0] * r0[2],
-                 k[0] * r0[1] - k[1] * r0[0]};
-  const double kr = k[0] * r0[0] + k[1] * r0[1] + k[2] * r0[2];
-  const double c = std::cos(angle), sn = std::sin(angle);
-  MotionSample s;
-  Vec3 r{};
-  for (int a = 0; a < 3; ++a) r[a] = r0[a] * c + kxr[a] * sn + k[a] * kr * (1.0 - c);
-  const Vec3 kxrt{k[1] * r[2] - k[2] * r[1], k[2] * r[0] - k[0] * r[2], k[0] * r[1] - k[1] * r[0]};
-  for (int a = 0; a < 3; ++a) {
-    s.displacement[a] = r[a] - r0[a];
-    s.velocity[a] = rate * kxrt[a];
-  }
-  return s;
+V3 v3(const Vec3& a) { return {a[0], a[1], a[2]}; }
+Vec3 vec(V3 a) { return {a.x, a.y, a.z}; }
+
+/// What a movement of a chain hands to the next (DualSPHysics's JMotionMovActive::NextMov:
+/// an mvrectace or mvrotace/mvcirace without <velini>, or a sinusoid without <phase>, takes
+/// its predecessor's Vel, VelAng, Phase or PhaseUni, which ConfigData sets only for the
+/// movements that have one and leaves zero for the others).
+struct Carry {
+  Vec3 vel{};              ///< of an mvrect or mvrectace [m/s]
+  double vel_ang = 0.0;    ///< of an mvrot, mvrotace, mvcir or mvcirace [rad/s]
+  Vec3 phase{};            ///< of an mvrectsinu [rad]
+  double phase_uni = 0.0;  ///< of an mvrotsinu or mvcirsinu [rad]
+};
+
+/// One movement tau [s] after its start, as a transform of case space: a turn R about the
+/// point a, then a translation e: y = a + R (x - a) + e, with velocity
+/// omega x (y - a - e) + de/dt.
+struct Local {
+  Quat q;
+  V3 a, e, omega, e_rate;
+  bool turns = false;      ///< a turn (R and omega may be other than I and 0)
+  double cir_angle = 0.0;  ///< circular*: the angle its ref turned in this run [rad]
+  Carry out;               ///< the hand-over state at tau
+};
+
+Local turn(const Motion& m, double angle, double rate) {
+  Local l;
+  const V3 k = v3(m.axis_dir);
+  l.q = physics::qrotation(physics::scale(angle, k));
+  l.a = v3(m.axis_point);
+  l.omega = physics::scale(rate, k);
+  l.turns = true;
+  return l;
 }
 
-/// The motion `tau` [s] after its start. v_in [m/s], w_in [rad/s]: the velocity the previous
-/// movement of a chain ended with (rect_ace and rot_ace without <velini> start from it).
-MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, double w_in = 0.0) {
-  MotionSample s;
+/// circular*: the translation that carries the ref round the axis (DualSPHysics
+/// JMotionObj::ProcesTime, Circular*: p2 = MatrixRot(ang, axisp1, axisp2) p1, the boundary
+/// moves by p2 - p1 and the ref stays at p2): from R(a0) r0 to R(a0 + angle) r0, r0 = ref -
+/// axis point, a0 the angle of the movement's earlier runs (a loop).
+Local circular(const Motion& m, double a0, double angle, double rate) {
+  Local l;
+  const V3 k = v3(m.cir_dir);
+  const V3 r0 = physics::sub(v3(m.cir_ref), v3(m.cir_point));
+  const V3 before = physics::qrotate(physics::qrotation(physics::scale(a0, k)), r0);
+  const V3 now = physics::qrotate(physics::qrotation(physics::scale(a0 + angle, k)), r0);
+  l.e = physics::sub(now, before);
+  l.e_rate = physics::scale(rate, physics::cross(k, now));
+  l.cir_angle = angle;
+  return l;
+}
+
+/// The movement m `tau` [s] after its start, from the hand-over state `in` and, for a
+/// circular movement, the angle a0 [rad] its ref turned in its earlier runs.
+Local local_sample(const Motion& m, double tau, const Carry& in = {}, double a0 = 0.0) {
+  Local l;
   switch (m.type) {
     case Motion::Type::chain:
-      return chain_sample(m, tau);
+      throw std::invalid_argument("motion of mkbound " + std::to_string(m.mkbound) +
+                                  ": a chain inside a chain");
     case Motion::Type::circular:
-      return circular_sample(m, m.omega_rot * tau, m.omega_rot);
-    case Motion::Type::circular_ace:
-      return circular_sample(m, m.omega_rot * tau + 0.5 * m.rot_accel * tau * tau,
-                             m.omega_rot + m.rot_accel * tau);
+      l = circular(m, a0, m.omega_rot * tau, m.omega_rot);
+      l.out.vel_ang = m.omega_rot;
+      break;
+    case Motion::Type::circular_ace: {
+      const double w0 = m.initial_given ? m.omega_rot : in.vel_ang;
+      l = circular(m, a0, w0 * tau + 0.5 * m.rot_accel * tau * tau, w0 + m.rot_accel * tau);
+      l.out.vel_ang = w0 + m.rot_accel * tau;
+      break;
+    }
     case Motion::Type::circular_sinusoidal: {
       const double w = kTwoPi * m.rot_frequency;
-      return circular_sample(
-          m, m.rot_amplitude * (std::sin(w * tau + m.rot_phase) - std::sin(m.rot_phase)),
-          m.rot_amplitude * w * std::cos(w * tau + m.rot_phase));
+      const double ph = m.phase_given ? m.rot_phase : in.phase_uni;
+      l = circular(m, a0, m.rot_amplitude * (std::sin(w * tau + ph) - std::sin(ph)),
+                   m.rot_amplitude * w * std::cos(w * tau + ph));
+      l.out.phase_uni = ph + w * tau;
+      break;
     }
     case Motion::Type::rect:
-      for (int c = 0; c < 3; ++c) {
-        s.displacement[c] = m.lin_velocity[c] * tau;
-        s.velocity[c] = m.lin_velocity[c];
-      }
+      l.e = physics::scale(tau, v3(m.lin_velocity));
+      l.e_rate = v3(m.lin_velocity);
+      l.out.vel = m.lin_velocity;
       break;
     case Motion::Type::rect_ace:
       for (int c = 0; c < 3; ++c) {
-        const double v0 = m.initial_given ? m.lin_velocity[c] : v_in[c];
-        s.displacement[c] = v0 * tau + 0.5 * m.lin_accel[c] * tau * tau;
-        s.velocity[c] = v0 + m.lin_accel[c] * tau;
+        const double v0 = m.initial_given ? m.lin_velocity[c] : in.vel[c];
+        l.out.vel[c] = v0 + m.lin_accel[c] * tau;
+      }
+      {
+        const V3 v0 = m.initial_given ? v3(m.lin_velocity) : v3(in.vel);
+        l.e =
+            physics::add(physics::scale(tau, v0), physics::scale(0.5 * tau * tau, v3(m.lin_accel)));
+        l.e_rate = v3(l.out.vel);
       }
       break;
     case Motion::Type::rot_ace: {
-      const double w0 = m.initial_given ? m.omega_rot : w_in;
-      s.angle = w0 * tau + 0.5 * m.rot_accel * tau * tau;
-      s.angular_velocity = w0 + m.rot_accel * tau;
+      const double w0 = m.initial_given ? m.omega_rot : in.vel_ang;
+      l = turn(m, w0 * tau + 0.5 * m.rot_accel * tau * tau, w0 + m.rot_accel * tau);
+      l.out.vel_ang = w0 + m.rot_accel * tau;
       break;
     }
     case Motion::Type::rot_file: {
@@ -83,30 +126,37 @@ MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, do
         throw std::invalid_argument("motion of mkbound " + std::to_string(m.mkbound) +
                                     ": the rotation file '" + m.file +
                                     "' gave no (time, angle) rows");
+      double angle = 0.0, rate = 0.0;
       if (tau <= tt.front()) {
-        s.angle = aa.front();
+        angle = aa.front();
       } else if (tau >= tt.back()) {
-        s.angle = aa.back();
+        angle = aa.back();
       } else {
         const std::size_t k = std::size_t(std::upper_bound(tt.begin(), tt.end(), tau) - tt.begin());
         const double a = (tau - tt[k - 1]) / (tt[k] - tt[k - 1]);
-        s.angle = aa[k - 1] + a * (aa[k] - aa[k - 1]);
-        s.angular_velocity = (aa[k] - aa[k - 1]) / (tt[k] - tt[k - 1]);
+        angle = aa[k - 1] + a * (aa[k] - aa[k - 1]);
+        rate = (aa[k] - aa[k - 1]) / (tt[k] - tt[k - 1]);
       }
+      l = turn(m, angle, rate);
       break;
     }
     case Motion::Type::none:
       break;
-    case Motion::Type::rect_sinusoidal:
+    case Motion::Type::rect_sinusoidal: {
       // x(tau) = A sin(2 pi f tau + phase) - A sin(phase): DualSPHysics mvrectsinu starts at
-      // the rest position.
+      // the rest position; its phase advances only where the amplitude is not zero.
+      Vec3 e{}, rate{};
       for (int c = 0; c < 3; ++c) {
         const double w = kTwoPi * m.frequency[c];
-        s.displacement[c] =
-            m.amplitude[c] * (std::sin(w * tau + m.phase[c]) - std::sin(m.phase[c]));
-        s.velocity[c] = m.amplitude[c] * w * std::cos(w * tau + m.phase[c]);
+        const double ph = m.phase_given ? m.phase[c] : in.phase[c];
+        e[c] = m.amplitude[c] * (std::sin(w * tau + ph) - std::sin(ph));
+        rate[c] = m.amplitude[c] * w * std::cos(w * tau + ph);
+        l.out.phase[c] = m.amplitude[c] != 0.0 ? ph + w * tau : ph;
       }
+      l.e = v3(e);
+      l.e_rate = v3(rate);
       break;
+    }
     case Motion::Type::file: {
       const auto& tt = m.file_time;
       if (tt.empty() || tt.size() != m.file_displacement.size())
@@ -114,22 +164,25 @@ MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, do
                                     ": the motion file '" + m.file +
                                     "' gave no (time, displacement) rows");
       if (tau <= tt.front()) {
-        s.displacement = m.file_displacement.front();
+        l.e = v3(m.file_displacement.front());
         break;
       }
       if (tau >= tt.back()) {
-        s.displacement = m.file_displacement.back();
+        l.e = v3(m.file_displacement.back());
         break;
       }
       const auto it = std::upper_bound(tt.begin(), tt.end(), tau);
       const std::size_t k = std::size_t(it - tt.begin());
       const double t0 = tt[k - 1], t1 = tt[k];
       const double a = (tau - t0) / (t1 - t0);
+      Vec3 e{}, rate{};
       for (int c = 0; c < 3; ++c) {
         const double d0 = m.file_displacement[k - 1][c], d1 = m.file_displacement[k][c];
-        s.displacement[c] = d0 + a * (d1 - d0);
-        s.velocity[c] = (d1 - d0) / (t1 - t0);
+        e[c] = d0 + a * (d1 - d0);
+        rate[c] = (d1 - d0) / (t1 - t0);
       }
+      l.e = v3(e);
+      l.e_rate = v3(rate);
       break;
     }
     case Motion::Type::piston_wave: {
@@ -137,26 +190,24 @@ MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, do
                                                     m.wave_phase, m.ramp, m.wave_order >= 2);
       const double e = wavetheory::madsen_displacement(p, tau);
       const double v = wavetheory::madsen_velocity(p, tau);
-      const double norm =
-          std::sqrt(m.piston_dir[0] * m.piston_dir[0] + m.piston_dir[1] * m.piston_dir[1] +
-                    m.piston_dir[2] * m.piston_dir[2]);
+      const double norm = std::sqrt(physics::dot(v3(m.piston_dir), v3(m.piston_dir)));
       if (!(norm > 0.0))
         throw std::invalid_argument("wavepaddles piston of mkbound " + std::to_string(m.mkbound) +
                                     ": pistondir is the zero vector");
-      for (int c = 0; c < 3; ++c) {
-        s.displacement[c] = e * m.piston_dir[c] / norm;
-        s.velocity[c] = v * m.piston_dir[c] / norm;
-      }
+      l.e = physics::scale(e / norm, v3(m.piston_dir));
+      l.e_rate = physics::scale(v / norm, v3(m.piston_dir));
       break;
     }
     case Motion::Type::rotation:
-      s.angle = m.omega_rot * tau;
-      s.angular_velocity = m.omega_rot;
+      l = turn(m, m.omega_rot * tau, m.omega_rot);
+      l.out.vel_ang = m.omega_rot;
       break;
     case Motion::Type::rot_sinusoidal: {
       const double w = kTwoPi * m.rot_frequency;
-      s.angle = m.rot_amplitude * (std::sin(w * tau + m.rot_phase) - std::sin(m.rot_phase));
-      s.angular_velocity = m.rot_amplitude * w * std::cos(w * tau + m.rot_phase);
+      const double ph = m.phase_given ? m.rot_phase : in.phase_uni;
+      l = turn(m, m.rot_amplitude * (std::sin(w * tau + ph) - std::sin(ph)),
+               m.rot_amplitude * w * std::cos(w * tau + ph));
+      l.out.phase_uni = ph + w * tau;
       break;
     }
     case Motion::Type::paddle_law: {
@@ -166,50 +217,76 @@ MotionSample local_sample(const Motion& m, double tau, const Vec3& v_in = {}, do
       const double x = m.law->position(tau), v = m.law->velocity(tau);
       if (m.turns) {
         // The still-water point of the flap, l above the hinge, moves by X horizontally.
-        const double l = m.hinge_depth;
-        s.angle = std::atan2(x, l);
-        s.angular_velocity = v * l / (l * l + x * x);
+        const double hl = m.hinge_depth;
+        l = turn(m, std::atan2(x, hl), v * hl / (hl * hl + x * x));
         break;
       }
-      const double norm =
-          std::sqrt(m.piston_dir[0] * m.piston_dir[0] + m.piston_dir[1] * m.piston_dir[1] +
-                    m.piston_dir[2] * m.piston_dir[2]);
-      for (int c = 0; c < 3; ++c) {
-        s.displacement[c] = x * m.piston_dir[c] / norm;
-        s.velocity[c] = v * m.piston_dir[c] / norm;
-      }
+      const double norm = std::sqrt(physics::dot(v3(m.piston_dir), v3(m.piston_dir)));
+      l.e = physics::scale(x / norm, v3(m.piston_dir));
+      l.e_rate = physics::scale(v / norm, v3(m.piston_dir));
       break;
     }
   }
+  return l;
+}
+
+/// The movement l applied after the pose s (about the centre c): with r = c + d - a,
+/// d' = R_l r - (c - a) + e, R' = R_l R, omega' = omega_l, v' = omega_l x R_l r + de/dt.
+/// A translation (R_l = I) adds e to d exactly whatever a is.
+MotionSample compose(const Local& l, const MotionSample& s, V3 c) {
+  if (!l.turns) {
+    MotionSample out = s;
+    out.displacement = vec(physics::add(v3(s.displacement), l.e));
+    out.angular_velocity = {0.0, 0.0, 0.0};
+    out.velocity = vec(l.e_rate);
+    return out;
+  }
+  const V3 r = physics::sub(physics::add(c, v3(s.displacement)), l.a);
+  const V3 rr = physics::qrotate(l.q, r);
+  MotionSample out;
+  out.displacement = vec(physics::add(physics::sub(rr, physics::sub(c, l.a)), l.e));
+  out.rotation = physics::qnormalised(physics::qmul(l.q, s.rotation));
+  out.angular_velocity = vec(l.omega);
+  out.velocity = vec(physics::add(physics::cross(l.omega, rr), l.e_rate));
+  return out;
+}
+
+MotionSample at_rest(MotionSample s) {
+  s.velocity = {0.0, 0.0, 0.0};
+  s.angular_velocity = {0.0, 0.0, 0.0};
   return s;
 }
-/// A chain of movements (DualSPHysics's JMotion: each movement continues from where the last
-/// left the boundary, for its duration, then hands over to its next): walked from the first.
-/// A chain that loops (next pointing back) runs until the end of the run.
+
+/// A chain of movements (DualSPHysics's JMotionObj::ProcesTime: each movement continues from
+/// where the last left the boundary, for its duration, then hands over to its next): walked
+/// from the first. A chain that loops (next pointing back) runs until the end of the run.
 MotionSample chain_sample(const Motion& m, double tau) {
-  MotionSample acc;  // displacement and angle at the current movement's start
-  Vec3 v_in{};
-  double w_in = 0.0, t0 = 0.0;
+  const V3 c = v3(m.axis_point);
+  MotionSample acc;  // the pose at the current movement's start
+  Carry in;
+  std::vector<double> cir_turned(m.segments.size(), 0.0);  // each mvcir's ref angle so far
+  double t0 = 0.0;
   int k = m.segments.empty() ? -1 : 0;
   // A bound on the walk: a loop of movements of zero duration would never end.
   for (std::size_t guard = 0; k >= 0 && guard < 100000000; ++guard) {
-    const Motion& seg = m.segments[std::size_t(k)];
+    const std::size_t ks = std::size_t(k);
+    const Motion& seg = m.segments[ks];
     const bool forever = !(seg.duration > 0.0);
-    if (forever || tau < t0 + seg.duration) {
-      MotionSample s = local_sample(seg, tau - t0, v_in, w_in);
-      for (int c = 0; c < 3; ++c) s.displacement[c] += acc.displacement[c];
-      s.angle += acc.angle;
-      return s;
-    }
-    const MotionSample end = local_sample(seg, seg.duration, v_in, w_in);
-    for (int c = 0; c < 3; ++c) acc.displacement[c] += end.displacement[c];
-    acc.angle += end.angle;
-    v_in = end.velocity;
-    w_in = end.angular_velocity;
+    if (forever || tau < t0 + seg.duration)
+      return compose(local_sample(seg, tau - t0, in, cir_turned[ks]), acc, c);
+    const Local end = local_sample(seg, seg.duration, in, cir_turned[ks]);
+    acc = compose(end, acc, c);
+    cir_turned[ks] += end.cir_angle;
+    in = end.out;
     t0 += seg.duration;
-    k = m.next[std::size_t(k)];
+    k = m.next[ks];
   }
-  return acc;  // the chain ended: the boundary stays where the last movement left it
+  return at_rest(acc);  // the chain ended: the boundary stays where the last movement left it
+}
+
+MotionSample local_motion(const Motion& m, double tau) {
+  if (m.type == Motion::Type::chain) return chain_sample(m, tau);
+  return compose(local_sample(m, tau), MotionSample{}, v3(m.axis_point));
 }
 
 /// The motion at t [s] without <begin finish>: zero before the start, held after a bounded
@@ -217,25 +294,31 @@ MotionSample chain_sample(const Motion& m, double tau) {
 MotionSample unclamped(const Motion& m, double t) {
   if (t <= m.start) return {};
   const bool bounded = m.duration > 0.0;
-  if (bounded && t >= m.start + m.duration) {
-    MotionSample end = local_sample(m, m.duration);
-    end.velocity = {0.0, 0.0, 0.0};
-    end.angular_velocity = 0.0;
-    return end;
-  }
-  return local_sample(m, t - m.start);
+  if (bounded && t >= m.start + m.duration) return at_rest(local_motion(m, m.duration));
+  return local_motion(m, t - m.start);
 }
 
 }  // namespace
 
 MotionSample sample_motion(const Motion& m, double t) {
-  if (m.finish && t >= *m.finish) {
-    MotionSample end = unclamped(m, *m.finish);
-    end.velocity = {0.0, 0.0, 0.0};
-    end.angular_velocity = 0.0;
-    return end;
-  }
+  if (m.finish && t >= *m.finish) return at_rest(unclamped(m, *m.finish));
   return unclamped(m, t);
+}
+
+double turn_angle(const MotionSample& s, const Vec3& k) {
+  Quat q = s.rotation;
+  if (q.w < 0.0) q = {-q.w, -q.x, -q.y, -q.z};
+  return 2.0 * std::atan2(q.x * k[0] + q.y * k[1] + q.z * k[2], q.w);
+}
+
+physics::RigidMotion rigid_motion(const MotionSample& s, const Vec3& c) {
+  physics::RigidMotion r;
+  r.c = v3(c);
+  r.q = s.rotation;
+  r.d = v3(s.displacement);
+  r.omega = v3(s.angular_velocity);
+  r.v = v3(s.velocity);
+  return r;
 }
 
 double MotionCorrection::displacement(double t) const {

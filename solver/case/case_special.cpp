@@ -497,6 +497,7 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
     m.type = Motion::Type::rect_sinusoidal;
     m.frequency = src.vec3(src.child(mv, "freq"), ctx.vars);
     m.amplitude = src.vec3(src.child(mv, "ampl"), ctx.vars);
+    m.phase_given = bool(mv.child("phase"));
     if (const pugi::xml_node ph = mv.child("phase")) {
       const double f = angle_unit(src, mv);
       m.phase = src.vec3(ph, ctx.vars);
@@ -517,6 +518,7 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
       m.type = Motion::Type::rot_sinusoidal;
       m.rot_frequency = src.number(src.child(mv, "freq"), "v", ctx.vars);
       m.rot_amplitude = src.number(src.child(mv, "ampl"), "v", ctx.vars) * f;
+      m.phase_given = bool(mv.child("phase"));
       if (const pugi::xml_node ph = mv.child("phase"))
         m.rot_phase = src.number(ph, "v", ctx.vars) * f;
     } else {
@@ -545,15 +547,13 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
     } else if (kind == "mvcirace") {
       m.type = Motion::Type::circular_ace;
       m.rot_accel = src.number(src.child(mv, "ace"), "ang", ctx.vars) * f;
-      if (!mv.child("velini"))
-        src.fail(mv,
-                 "needs <velini> (continuing the previous movement's angular velocity is "
-                 "not supported for mvcirace)");
-      m.omega_rot = src.number(mv.child("velini"), "ang", ctx.vars) * f;
+      m.initial_given = bool(mv.child("velini"));
+      if (m.initial_given) m.omega_rot = src.number(mv.child("velini"), "ang", ctx.vars) * f;
     } else {
       m.type = Motion::Type::circular_sinusoidal;
       m.rot_frequency = src.number(src.child(mv, "freq"), "v", ctx.vars);
       m.rot_amplitude = src.number(src.child(mv, "ampl"), "v", ctx.vars) * f;
+      m.phase_given = bool(mv.child("phase"));
       if (const pugi::xml_node ph = mv.child("phase"))
         m.rot_phase = src.number(ph, "v", ctx.vars) * f;
     }
@@ -571,17 +571,6 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
              "mvcirsinu)");
   }
   return m;
-}
-
-bool same_axis(const Motion& a, const Motion& b) {
-  for (int c = 0; c < 3; ++c)
-    if (std::abs(a.axis_dir[c] - b.axis_dir[c]) > 1e-12) return false;
-  // b's point on a's axis: (q - p) parallel to the direction.
-  const Vec3 d{b.axis_point[0] - a.axis_point[0], b.axis_point[1] - a.axis_point[1],
-               b.axis_point[2] - a.axis_point[2]};
-  const Vec3& k = a.axis_dir;
-  const Vec3 x{d[1] * k[2] - d[2] * k[1], d[2] * k[0] - d[0] * k[2], d[0] * k[1] - d[1] * k[0]};
-  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) < 1e-9;
 }
 
 }  // namespace
@@ -634,35 +623,15 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
     if (segs.size() == 1 && next[0] < 0) {
       m = segs[0];
     } else {
-      // A chain: translations, or turns about one axis (with pauses between either).
-      const Motion* turn = nullptr;
-      bool moves = false;
-      for (std::size_t k = 0; k < segs.size(); ++k) {
-        const Motion& sg = segs[k];
-        if (sg.type == Motion::Type::none) continue;
-        if (sg.type == Motion::Type::circular || sg.type == Motion::Type::circular_ace ||
-            sg.type == Motion::Type::circular_sinusoidal)
-          // DualSPHysics turns the movement's own <ref> with the boundary, so a chain (a loop
-          // above all) starts each run from where its ref was left: not modelled here.
-          src.fail(by_id.at(order[k]),
-                   "mvcir, mvcirace and mvcirsinu in a chain (next=) are not supported (as "
-                   "the one movement of an <objreal> they are)");
-        if (sg.turns) {
-          if (turn && !same_axis(*turn, sg))
-            src.fail(by_id.at(order[k]),
-                     "a chain of turns about different axes is not supported (one axis)");
-          turn = &sg;
-        } else {
-          moves = true;
-        }
-      }
-      if (turn && moves) src.fail(obj, "a chain mixing translations and turns is not supported");
+      // A chain (DualSPHysics's JMotionObj::ProcesTime): translations and turns about any
+      // axes in any order, a rigid motion about the first turn's axis point.
       m.type = Motion::Type::chain;
-      if (turn) {
-        m.turns = true;
-        m.axis_point = turn->axis_point;
-        m.axis_dir = turn->axis_dir;
-      }
+      for (const Motion& sg : segs)
+        if (sg.turns && !m.turns) {
+          m.turns = true;
+          m.axis_point = sg.axis_point;
+          m.axis_dir = sg.axis_dir;
+        }
       m.segments = std::move(segs);
       m.next = std::move(next);
     }

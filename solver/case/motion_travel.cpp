@@ -35,7 +35,9 @@ void check_motion_travel(const XmlSource& src, const Case& c) {
   const Parameters& par = c.parameters;
   const InitialParticles& P = c.particles;
   for (const Motion& m : c.motions) {
-    if (m.type == Motion::Type::none) continue;
+    // A turning motion's displacement is its centre's, not its particles' travel: checked
+    // for translations only.
+    if (m.type == Motion::Type::none || m.turns) continue;
     // Rest bounding box of this mk's particles.
     const std::uint32_t mk = m.mkbound + c.mk_bound_first;
     Vec3 lo{}, hi{};

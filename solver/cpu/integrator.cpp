@@ -121,11 +121,12 @@ void Simulation::move_boundaries(const StepContext& ctx) {
     const MotionSample& ms = m[std::size_t(k)];
     const Motion& mo = case_.motions[std::size_t(k)];
     if (mo.turns) {
-      // A turning paddle (physics/imposed_motion.hpp); its mDBC normal turns with it.
+      // A turning motion (physics/imposed_motion.hpp, the CUDA move's formula); its mDBC
+      // normal turns with it.
+      const physics::RigidMotion rm = rigid_motion(ms, mo.axis_point);
       const double p[3] = {s.x_ref[i], s.y_ref[i], s.z_ref[i]};
       double x[3], u[3];
-      physics::place_turned(p, mo.axis_point.data(), mo.axis_dir.data(), ms.angle,
-                            ms.angular_velocity, ms.displacement.data(), ms.velocity.data(), x, u);
+      physics::place_rigid(rm, p, x, u);
       s.x[i] = x[0];
       s.y[i] = x[1];
       s.z[i] = x[2];
@@ -134,7 +135,7 @@ void Simulation::move_boundaries(const StepContext& ctx) {
       s.vz[i] = u[2];
       if (s.id[i] < normals.size()) {
         double n[3];
-        physics::turn_vector(mo.axis_dir.data(), ms.angle, normals[s.id[i]].data(), n);
+        physics::turn_normal(rm, normals[s.id[i]].data(), n);
         s.nx[i] = n[0];
         s.ny[i] = n[1];
         s.nz[i] = n[2];

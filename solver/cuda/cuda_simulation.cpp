@@ -279,8 +279,8 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
     std::vector<double> axes;
     for (const Motion& mo : c.motions) {
       turns = turns || mo.turns;
-      axes.insert(axes.end(), {mo.axis_point[0], mo.axis_point[1], mo.axis_point[2], mo.axis_dir[0],
-                               mo.axis_dir[1], mo.axis_dir[2], mo.turns ? 1.0 : 0.0});
+      axes.insert(axes.end(),
+                  {mo.axis_point[0], mo.axis_point[1], mo.axis_point[2], mo.turns ? 1.0 : 0.0});
     }
     if (turns) {
       // The case's normals by id (the rest pose), and the live ones the move turns.

@@ -13,6 +13,7 @@
 #include "cuda/moorings_data.hpp"
 #include "wavetank/solver/numerical_faults.hpp"
 #include "wavetank/solver/physics/damping.hpp"
+#include "wavetank/solver/physics/imposed_motion.hpp"
 #include "wavetank/solver/physics/mdbc.hpp"
 #include "wavetank/solver/physics/rigid_body.hpp"
 #include "wavetank/solver/physics/shifting.hpp"
@@ -158,20 +159,20 @@ struct Faults {
   unsigned long long min_fluid;
 };
 
-/// Motion tables: per motion, nodes at t0 + k dt of (displacement xyz [m], velocity xyz
-/// [m/s], turn angle [rad], its rate [rad/s]) sampled on the host by sample_motion
-/// (bodies/motion.hpp), read by cubic Hermite interpolation of the displacement and the angle
-/// and linear interpolation of the rates. The host rewrites the block (head, then data) before
-/// each batch of steps.
-constexpr int kTableStride = 8;
+/// Motion tables: per motion, nodes at t0 + k dt of the rigid motion (displacement xyz [m],
+/// velocity xyz [m/s], rotation quaternion wxyz [-], angular velocity xyz [rad/s], at
+/// physics/imposed_motion.hpp's kNode* offsets) sampled on the host by sample_motion
+/// (bodies/motion.hpp), read by physics::interpolate_nodes (cubic Hermite of the displacement
+/// and of the rotation vector, linear rates). The host rewrites the block (head, then data)
+/// before each batch of steps.
+constexpr int kTableStride = physics::kNodeSize;
 struct MotionTables {
   const double* head;  ///< {t0 [s], dt [s]}
   const double* data;  ///< [motion][node][kTableStride]
   int nodes;           ///< nodes per motion
-  /// Turning motions (flaps; null when none): per motion the axis point [m], its unit
-  /// direction [-] and 1 for a turning motion, 0 for a translation (7 numbers each); the
-  /// case's mDBC normals by id [m], and the normals mDBC reads (Static's arrays), which the
-  /// move turns with the particle.
+  /// Turning motions (null when none): per motion the centre of its rotation [m] and 1 for a
+  /// turning motion, 0 for a translation (4 numbers each); the case's mDBC normals by id [m],
+  /// and the normals mDBC reads (Static's arrays), which the move turns with the particle.
   const double* axes;
   const double *n0x, *n0y, *n0z;
   double *nx, *ny, *nz;

@@ -293,13 +293,8 @@ struct CudaSimulation::Impl {
           const MotionSample ms = corrections.empty()
                                       ? sample_motion(c.motions[m], tk)
                                       : sample_motion(c.motions[m], tk, corrections[m]);
-          double* node = h_table + 2 + (m * kTableNodes + std::size_t(k)) * kTableStride;
-          for (int a = 0; a < 3; ++a) {
-            node[a] = ms.displacement[std::size_t(a)];
-            node[3 + a] = ms.velocity[std::size_t(a)];
-          }
-          node[6] = ms.angle;
-          node[7] = ms.angular_velocity;
+          physics::write_node(rigid_motion(ms, c.motions[m].axis_point),
+                              h_table + 2 + (m * kTableNodes + std::size_t(k)) * kTableStride);
         }
       h_bounds->table_end = t + span;
       const std::size_t bytes =

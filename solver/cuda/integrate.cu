@@ -52,8 +52,9 @@ struct MoveArgs {
   double frac;  ///< the stage time is t + frac dt
 };
 
-// Moving boundary particle i at stage time t: cubic Hermite on the tables' (displacement,
-// velocity) nodes; linear for the velocity.
+// Moving boundary particle i at stage time t: the tables' rigid motion between the two nodes
+// about t (physics::interpolate_nodes: cubic Hermite of the displacement and of the rotation
+// vector; linear for the velocities).
 __device__ void move_particle(int i, Fields f, const Static& st, const MotionTables& mt, double t) {
   const std::uint32_t id = f.id[i];
   const int m = st.motion[id];
@@ -69,23 +70,16 @@ __device__ void move_particle(int i, Fields f, const Static& st, const MotionTab
   const double* n0 =
       mt.data + (std::size_t(m) * std::size_t(mt.nodes) + std::size_t(k)) * kTableStride;
   const double* n1 = n0 + kTableStride;
-  const double u2 = u * u, u3 = u2 * u;
-  const double h00 = 2.0 * u3 - 3.0 * u2 + 1.0, h10 = u3 - 2.0 * u2 + u;
-  const double h01 = -2.0 * u3 + 3.0 * u2, h11 = u3 - u2;
-  double d[3], v[3];
-  for (int c = 0; c < 3; ++c) {
-    d[c] = h00 * n0[c] + h10 * tdt * n0[3 + c] + h01 * n1[c] + h11 * tdt * n1[3 + c];
-    v[c] = n0[3 + c] + u * (n1[3 + c] - n0[3 + c]);
-  }
-  if (mt.axes && mt.axes[7 * m + 6] != 0.0) {
-    // A turning paddle (physics/imposed_motion.hpp, as the CPU's move_boundaries); its mDBC
+  const bool turns = mt.axes && mt.axes[4 * m + 3] != 0.0;
+  const double* ax = turns ? mt.axes + 4 * m : nullptr;
+  const physics::RigidMotion rm = physics::interpolate_nodes(
+      n0, n1, u, tdt, turns ? physics::V3{ax[0], ax[1], ax[2]} : physics::V3{});
+  if (turns) {
+    // A turning motion (physics/imposed_motion.hpp, as the CPU's move_boundaries); its mDBC
     // normal turns with it.
-    const double ang = h00 * n0[6] + h10 * tdt * n0[7] + h01 * n1[6] + h11 * tdt * n1[7];
-    const double om = n0[7] + u * (n1[7] - n0[7]);
-    const double* ax = mt.axes + 7 * m;
     const double p[3] = {st.xref[id], st.yref[id], st.zref[id]};
     double x[3], w[3];
-    physics::place_turned(p, ax, ax + 3, ang, om, d, v, x, w);
+    physics::place_rigid(rm, p, x, w);
     f.x[i] = x[0];
     f.y[i] = x[1];
     f.z[i] = x[2];
@@ -94,18 +88,18 @@ __device__ void move_particle(int i, Fields f, const Static& st, const MotionTab
     f.vz[i] = float(w[2]);
     const double n[3] = {mt.n0x[id], mt.n0y[id], mt.n0z[id]};
     double nt[3];
-    physics::turn_vector(ax + 3, ang, n, nt);
+    physics::turn_normal(rm, n, nt);
     mt.nx[id] = nt[0];
     mt.ny[id] = nt[1];
     mt.nz[id] = nt[2];
     return;
   }
-  f.x[i] = st.xref[id] + d[0];
-  f.y[i] = st.yref[id] + d[1];
-  f.z[i] = st.zref[id] + d[2];
-  f.vx[i] = float(v[0]);
-  f.vy[i] = float(v[1]);
-  f.vz[i] = float(v[2]);
+  f.x[i] = st.xref[id] + rm.d.x;
+  f.y[i] = st.yref[id] + rm.d.y;
+  f.z[i] = st.zref[id] + rm.d.z;
+  f.vx[i] = float(rm.v.x);
+  f.vy[i] = float(rm.v.y);
+  f.vz[i] = float(rm.v.z);
 }
 
 __global__ void move_kernel(MoveArgs a) {

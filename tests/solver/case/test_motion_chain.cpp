@@ -89,9 +89,9 @@ TEST(MotionChain, TurnsAboutOneAxis) {
   const Motion& m = c.motions[0];
   EXPECT_TRUE(m.turns);
   EXPECT_NEAR(m.axis_dir[1], 1.0, 1e-15);
-  EXPECT_NEAR(sample_motion(m, 0.5).angle, kPi / 4, 1e-12);
-  EXPECT_NEAR(sample_motion(m, 2.0).angle, 0.75 * kPi, 1e-12);
-  EXPECT_NEAR(sample_motion(m, 1.5).angular_velocity, kPi / 4, 1e-12);
+  EXPECT_NEAR(turn_angle(sample_motion(m, 0.5), m.axis_dir), kPi / 4, 1e-12);
+  EXPECT_NEAR(turn_angle(sample_motion(m, 2.0), m.axis_dir), 0.75 * kPi, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 1.5).angular_velocity[1], kPi / 4, 1e-12);
 }
 
 // <mvrotfile>: time and angle columns, in anglesunits, interpolated linearly (a rolling tank).
@@ -109,24 +109,15 @@ TEST(MotionChain, RotationFromAFile) {
   EXPECT_EQ(m.type, Motion::Type::rot_file);
   EXPECT_TRUE(m.turns);
   const double deg = kPi / 180.0;
-  EXPECT_NEAR(sample_motion(m, 0.5).angle, 5 * deg, 1e-12);
-  EXPECT_NEAR(sample_motion(m, 1.5).angle, 0.0, 1e-12);
-  EXPECT_NEAR(sample_motion(m, 1.5).angular_velocity, -20 * deg, 1e-12);
-  EXPECT_NEAR(sample_motion(m, 5.0).angle, -10 * deg, 1e-12);
+  EXPECT_NEAR(turn_angle(sample_motion(m, 0.5), m.axis_dir), 5 * deg, 1e-12);
+  EXPECT_NEAR(turn_angle(sample_motion(m, 1.5), m.axis_dir), 0.0, 1e-12);
+  EXPECT_NEAR(sample_motion(m, 1.5).angular_velocity[1], -20 * deg, 1e-12);
+  EXPECT_NEAR(turn_angle(sample_motion(m, 5.0), m.axis_dir), -10 * deg, 1e-12);
 }
 
 TEST(MotionChain, BadChainsAreRefusedNamingTheElement) {
   expect_refusals(
       {
-          {R"(<begin mov="1" start="0" /><mvrect id="1" duration="1" next="2"><vel x="1" y="0" z="0" /></mvrect>
-          <mvrot id="2" duration="1" anglesunits="degrees"><vel ang="90" />
-          <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>)",
-           "mixing translations and turns"},
-          {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="degrees" next="2"><vel ang="90" />
-          <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>
-          <mvrot id="2" duration="1" anglesunits="degrees"><vel ang="90" />
-          <axisp1 x="1" y="0" z="0" /><axisp2 x="1" y="1" z="0" /></mvrot>)",
-           "different axes"},
           {R"(<begin mov="1" start="0" /><mvnull id="1" /><mvnull id="1" />)",
            "a second movement with id 1"},
           {R"(<begin mov="1" start="1" finish="0.5" /><mvnull id="1" />)", "must be after start"},

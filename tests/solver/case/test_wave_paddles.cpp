@@ -270,7 +270,7 @@ TEST(CircularMotions, CarryTheBoundaryRoundTheAxisWithoutTurningIt) {
     EXPECT_NEAR(s.displacement[2], -0.1 * std::sin(mo.a), 1e-12);
     EXPECT_NEAR(s.velocity[0], -0.1 * std::sin(mo.a) * mo.rate, 1e-12);
     EXPECT_NEAR(s.velocity[2], -0.1 * std::cos(mo.a) * mo.rate, 1e-12);
-    EXPECT_NEAR(s.angle, 0.0, 0.0);
+    EXPECT_NEAR(s.rotation.w, 1.0, 1e-15);  // no turn
     // In a run every particle of the mk moves by the same vector (no turn).
     Simulation sim(c, SimulationOptions{2});
     while (sim.time() < 0.05) sim.step();
@@ -285,14 +285,9 @@ TEST(CircularMotions, CarryTheBoundaryRoundTheAxisWithoutTurningIt) {
     }
     EXPECT_GT(n, 0u);
   }
-  // In a chain, and mvcirace without <velini>: refused naming the movement.
+  // Without its <ref>: refused naming the movement (in a chain, and mvcirace without
+  // <velini>, are test_motion_chain.cpp's).
   const std::pair<std::string, std::string> bad[] = {
-      {R"(<mvcir id="1" next="2" anglesunits="degrees" duration="1"><vel ang="90" /><ref x="0.2" y="0" z="0.5" />
-        <axisp1 x="0.1" y="0" z="0.5" /><axisp2 x="0.1" y="1" z="0.5" /></mvcir><mvnull id="2" />)",
-       "in a chain (next=) are not supported"},
-      {R"(<mvcirace id="1" anglesunits="degrees"><ace ang="90" /><ref x="0.2" y="0" z="0.5" />
-        <axisp1 x="0.1" y="0" z="0.5" /><axisp2 x="0.1" y="1" z="0.5" /></mvcirace>)",
-       "needs <velini>"},
       {R"(<mvcir id="1" anglesunits="degrees"><vel ang="90" />
         <axisp1 x="0.1" y="0" z="0.5" /><axisp2 x="0.1" y="1" z="0.5" /></mvcir>)",
        "ref"},

@@ -4,23 +4,36 @@
 #pragma once
 
 #include "wavetank/solver/case/case.hpp"
+#include "wavetank/solver/physics/imposed_motion.hpp"
 
 namespace wavetank::solver {
 
+/// A rigid motion at one time, about the motion's centre c = Motion::axis_point (fixed): the
+/// particle at rest position p goes to x = c + R (p - c) + displacement, with velocity
+/// u = angular_velocity x (x - c - displacement) + velocity (physics/imposed_motion.hpp's
+/// place_rigid). A translation has R = I; a turn about a fixed axis through c (a flap,
+/// mvrot) has displacement 0; a chain of both (DualSPHysics's <motion>) the composition.
 struct MotionSample {
-  Vec3 displacement{};  ///< from the rest position [m]
-  Vec3 velocity{};      ///< [m/s]
-  /// A turning paddle (a flap): the angle about the motion's axis from the rest position
-  /// [rad], right-handed about Motion::axis_dir, and its rate [rad/s]; the particle at
-  /// rest position p goes to c + R(angle) (p - c) + displacement, with velocity
-  /// angular_velocity axis x (x - c) + velocity (c = Motion::axis_point).
-  double angle = 0.0;
-  double angular_velocity = 0.0;
+  Vec3 displacement{};       ///< d: of the centre c, from the rest position [m]
+  Vec3 velocity{};           ///< v = dd/dt, of the point at c + d [m/s]
+  physics::Quat rotation{};  ///< R from the rest pose, unit quaternion (w, x, y, z) [-]
+  Vec3 angular_velocity{};   ///< omega, case axes [rad/s]
 };
+
+/// The angle [rad] of s's rotation about the unit axis k, in (-pi, pi], for a rotation
+/// about k (a turn about another axis has a part this does not show).
+double turn_angle(const MotionSample& s, const Vec3& k);
+
+/// s as the host+device form of physics/imposed_motion.hpp, about the centre c [m].
+physics::RigidMotion rigid_motion(const MotionSample& s, const Vec3& c);
 
 /// The motion at time t [s]: zero before `start`; held at its last displacement with zero
 /// velocity after `start + duration` (duration < 0 or 0: until the end) and after `finish`.
-/// chain: its movements one after the other, each from where the last left the boundary.
+/// chain: its movements one after the other, each from where the last left the boundary
+/// (DualSPHysics's JMotionObj::ProcesTime): each movement's transform, about its axis as
+/// written (case axes, not moved by the earlier movements), applies after those before it,
+/// T(t) = S_k(t - t_k) ... S_1 S_0; an mvcir* translates the boundary by the travel of its
+/// own <ref> round its axis, a ref that stays where the movement's last run left it.
 /// piston_wave: Madsen (1971) second-order (or Biesel first-order) piston stroke from
 /// wavetheory's madsen_from_height, along piston_dir, with DualSPHysics's linear ramp.
 /// paddle_law: the law's X(t) along piston_dir (piston) or as a flap's angle
@@ -43,7 +56,7 @@ struct MotionCorrection {
   double velocity(double t) const;
 };
 
-/// sample_motion(m, t) plus the correction c (along m.piston_dir; a turning motion takes none).
+/// sample_motion(m, t) plus the correction c (a translation along m.piston_dir).
 MotionSample sample_motion(const Motion& m, double t, const MotionCorrection& c);
 
 }  // namespace wavetank::solver

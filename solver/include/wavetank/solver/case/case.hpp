@@ -207,10 +207,13 @@ struct Motion {
   // previous movement of a chain ended with. rot_ace (<mvrotace>): angle w0 tau +
   // rot_accel tau^2 / 2, w0 = omega_rot likewise (initial_given). rot_file (<mvrotfile>):
   // file_time and file_angle, interpolated linearly.
-  Vec3 lin_velocity{};             ///< [m/s]
-  Vec3 lin_accel{};                ///< [m/s^2]
-  double rot_accel = 0.0;          ///< [rad/s^2]
-  bool initial_given = true;       ///< rect_ace / rot_ace: <velini> was given
+  Vec3 lin_velocity{};        ///< [m/s]
+  Vec3 lin_accel{};           ///< [m/s^2]
+  double rot_accel = 0.0;     ///< [rad/s^2]
+  bool initial_given = true;  ///< rect_ace / rot_ace / circular_ace: <velini> was given
+  /// rect_sinusoidal / rot_sinusoidal / circular_sinusoidal: <phase> was given; without it a
+  /// movement of a chain continues its predecessor's phase (DualSPHysics's PhasePrev).
+  bool phase_given = true;
   std::vector<double> file_angle;  ///< rot_file: angle at each file_time [rad]
   // circular*: the reference point [m] and the axis (a point [m], unit direction) it turns
   // about, right-handed (DualSPHysics JMotionMovCir: ref, axisp1 -> axisp2).
@@ -218,7 +221,9 @@ struct Motion {
   /// chain: the movements in the order they run from <begin mov>; each runs for its duration
   /// (<= 0: until the end), from where the previous left the boundary, then hands over to
   /// segments[next[k]] (-1: none, the boundary stays where it is). Their start is 0 (tau of
-  /// the chain) and their turns/axis those of the chain.
+  /// the chain); each turns about its own axis (case axes), translations and turns in any
+  /// order (a rigid motion, bodies/motion.hpp). The chain's axis_point is the centre of its
+  /// samples (its first turn's axis point) and `turns` says whether any movement turns.
   std::vector<Motion> segments;
   std::vector<int> next;
   /// <begin finish>: the motion stops at this time [s] (held where it is), if set.
