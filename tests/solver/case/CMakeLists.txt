@@ -4,7 +4,8 @@
 wavetank_test(test_solver_case unit
   test_expression.cpp test_case_geometry.cpp test_case_elements.cpp test_case_errors.cpp
   test_case_seed.cpp test_flume2d_data.cpp test_vtu_writer.cpp test_run_output_files.cpp
-  test_wave_paddles.cpp test_awas_input.cpp test_motion_chain.cpp test_gencase_suite.cpp
+  test_wave_paddles.cpp test_awas_input.cpp test_motion_chain.cpp test_motion_rigid.cpp
+  test_gencase_suite.cpp
   test_case_normals_ops.cpp test_case_savedt.cpp test_motion_file_times.cpp
   test_case_gauges.cpp
   LIBS wavetank::solver pugixml::pugixml nlohmann_json::nlohmann_json)
