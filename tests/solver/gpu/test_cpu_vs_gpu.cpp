@@ -493,42 +493,16 @@ TEST(CpuVsGpu, CircularMotionOnTheDeviceFollowsItsCircle) {
 }
 
 // A chain mixing translations and turns about different axes, with an <mvcir> in it
-// (DualSPHysics's semantics, bodies/motion.hpp): 0.1 s of <mvrect>, 0.15 s of <mvrot> about
-// the y axis through (0, 0, 0.25), 0.1 s of <mvcir> about another, 0.15 s of <mvrotace>
-// without <velini> (it continues the mvcir's rate) about a third, then back to the start.
-// On the device and on the CPU, at each backend's own time, the paddle's particles and
-// velocities are where physics::place_rigid puts them for sample_motion's exact motion (the
-// device through its tables: the rotation vector's cubic Hermite, within 1e-9 m), and the
-// motion does turn and translate.
+// (DualSPHysics's semantics, bodies/motion.hpp; tests/data/solver/case/mixed_chain_2d.xml):
+// 0.1 s of <mvrect>, 0.15 s of <mvrot>, 0.1 s of <mvcir>, 0.15 s of <mvrotace> about another
+// axis continuing the mvcir's rate, a wait, and again. On the device and on the CPU, at each
+// backend's own time, the paddle's particles and velocities are where physics::place_rigid
+// puts them for sample_motion's exact motion (the device through its tables: the cubic
+// Hermite of the rotation vector, within 1e-9 m), and the motion does turn and translate.
 TEST(CpuVsGpu, MixedChainOnTheDeviceAsOnTheCpu) {
   WT_REQUIRE_CUDA();
-  const std::string xml = R"(<?xml version="1.0"?><case><casedef><constantsdef>
-      <gravity x="0" y="0" z="-9.81" /><rhop0 value="1000" /><hswl value="0" auto="true" />
-      <gamma value="7" /><speedsystem value="0" auto="true" /><coefsound value="20" />
-      <speedsound value="0" auto="true" /><coefh value="1.2" /><cflnumber value="0.2" />
-      </constantsdef><mkconfig boundcount="240" fluidcount="10" /><geometry>
-      <definition dp="0.02"><pointmin x="-0.5" y="0" z="-0.5" /><pointmax x="2" y="0" z="1" />
-      </definition><commands><mainlist><setdrawmode mode="full" />
-      <setmkbound mk="10" /><drawbox><boxfill>solid</boxfill><point x="-0.06" y="0" z="0.1" />
-      <size x="0.04" y="0" z="0.3" /></drawbox>
-      <setmkbound mk="0" /><drawbox><boxfill>bottom | right</boxfill>
-      <point x="-0.2" y="0" z="0" /><size x="1.2" y="0" z="0.6" /></drawbox>
-      <setmkfluid mk="0" /><fillbox x="0.5" y="0" z="0.1"><modefill>void</modefill>
-      <point x="-1" y="0" z="-1" /><size x="3" y="0" z="1.3" /></fillbox>
-      </mainlist></commands></geometry>
-      <motion><objreal ref="10"><begin mov="1" start="0.01" />
-      <mvrect id="1" duration="0.1" next="2"><vel x="0.05" y="0" z="0.02" /></mvrect>
-      <mvrot id="2" duration="0.15" anglesunits="degrees" next="3"><vel ang="40" />
-      <axisp1 x="-0.04" y="0" z="0.25" /><axisp2 x="-0.04" y="1" z="0.25" /></mvrot>
-      <mvcir id="3" duration="0.1" anglesunits="degrees" next="4"><vel ang="-60" />
-      <ref x="-0.04" y="0" z="0.3" /><axisp1 x="-0.04" y="0" z="0.25" />
-      <axisp2 x="-0.04" y="1" z="0.25" /></mvcir>
-      <mvrotace id="4" duration="0.15" anglesunits="degrees" next="1"><ace ang="100" />
-      <axisp1 x="0" y="0" z="0.1" /><axisp2 x="0" y="-1" z="0.1" /></mvrotace>
-      </objreal></motion></casedef>
-      <execution><parameters><parameter key="TimeMax" value="1" />
-      <parameter key="TimeOut" value="0.1" /></parameters></execution></case>)";
-  const Case c = read_case_text(xml, "mixed_chain.xml");
+  const Case c =
+      read_case(std::string(WAVETANK_SOURCE_DIR) + "/tests/data/solver/case/mixed_chain_2d.xml");
   ASSERT_EQ(c.motions.at(0).type, Motion::Type::chain);
   ASSERT_TRUE(c.motions[0].turns);
   CudaSimulation gpu(c);
