@@ -41,6 +41,7 @@ struct Local {
   V3 a, e, omega, e_rate;
   bool turns = false;      ///< a turn (R and omega may be other than I and 0)
   double cir_angle = 0.0;  ///< circular*: the angle its ref turned in this run [rad]
+  V3 centre_moved;         ///< path_file: how far its centre moved in this run [m]
   Carry out;               ///< the hand-over state at tau
 };
 
@@ -70,9 +71,89 @@ Local circular(const Motion& m, double a0, double angle, double rate) {
   return l;
 }
 
-/// The movement m `tau` [s] after its start, from the hand-over state `in` and, for a
-/// circular movement, the angle a0 [rad] its ref turned in its earlier runs.
-Local local_sample(const Motion& m, double tau, const Carry& in = {}, double a0 = 0.0) {
+/// The value [any unit] and rate [unit/s] at t of the rows `v` at times `tt`, linear between
+/// them and held outside (DualSPHysics's JMotionMovActive::DfGetNewPos / DfGetNewAngXYZ).
+void interpolate_rows(const std::vector<double>& tt, const std::vector<Vec3>& v, double t,
+                      Vec3& value, Vec3& rate) {
+  rate = {0.0, 0.0, 0.0};
+  if (t <= tt.front()) {
+    value = v.front();
+    return;
+  }
+  if (t >= tt.back()) {
+    value = v.back();
+    return;
+  }
+  const std::size_t k = std::size_t(std::upper_bound(tt.begin(), tt.end(), t) - tt.begin());
+  const double a = (t - tt[k - 1]) / (tt[k] - tt[k - 1]);
+  for (int c = 0; c < 3; ++c) {
+    value[c] = v[k - 1][c] + a * (v[k][c] - v[k - 1][c]);
+    rate[c] = (v[k][c] - v[k - 1][c]) / (tt[k] - tt[k - 1]);
+  }
+}
+
+/// M(a) of rot_adv_file / path_file (JMatrix4::MatrixRotate with DualSPHysics's
+/// RotateXYZ, which applies it with intrinsic negated): R_e0(a1) R_e1(a2) R_e2(a3) for
+/// <intrinsic> false, R_e2(a3) R_e1(a2) R_e0(a1) for true; and its angular velocity (case
+/// axes) for the angle rates: sum over the factors F_k of F_1 ... F_k-1 (rate_k e_k).
+Quat euler_rotation(const Motion& m, const Vec3& a, const Vec3& rate, V3* omega) {
+  auto axis = [&](int k) {
+    const char ch = m.euler_axes[std::size_t(k)];
+    return ch == 'X' ? V3{1.0, 0.0, 0.0} : ch == 'Y' ? V3{0.0, 1.0, 0.0} : V3{0.0, 0.0, 1.0};
+  };
+  Quat q;
+  V3 w{};
+  for (int f = 0; f < 3; ++f) {
+    const int k = m.euler_intrinsic ? 2 - f : f;
+    const V3 e = axis(k);
+    w = physics::add(w, physics::qrotate(q, physics::scale(rate[k], e)));
+    q = physics::qmul(q, physics::qrotation(physics::scale(a[k], e)));
+  }
+  if (omega) *omega = w;
+  return q;
+}
+
+/// rot_adv_file / path_file at file time tt[0] + tau (JMotionObj::ProcesTime, RotAdvFile and
+/// RotTransFile: each step turns by M(a_new) M(a_last)^-1 about the centre, which a path
+/// carries by its translation, so that from the rest pose x = c + M(a) M(a_0)^-1 (p - c) +
+/// (pos - pos_0)).
+Local euler_file(const Motion& m, double tau, V3 centre_shift) {
+  const auto& tt = m.file_time;
+  if (tt.size() < 2 || tt.size() != m.file_angles3.size() ||
+      (m.type == Motion::Type::path_file && tt.size() != m.file_displacement.size()))
+    throw std::invalid_argument("motion of mkbound " + std::to_string(m.mkbound) +
+                                ": the motion file '" + m.file + "' gave no rows");
+  const double tf = tt.front() + tau;
+  Vec3 a, rate;
+  interpolate_rows(tt, m.file_angles3, tf, a, rate);
+  Local l;
+  l.turns = true;
+  l.a = physics::add(v3(m.axis_point), centre_shift);
+  const Quat q0 = euler_rotation(m, m.file_angles3.front(), {}, nullptr);
+  l.q =
+      physics::qnormalised(physics::qmul(euler_rotation(m, a, rate, &l.omega), physics::qconj(q0)));
+  if (m.type == Motion::Type::path_file) {
+    Vec3 pos, vel;
+    interpolate_rows(tt, m.file_displacement, tf, pos, vel);
+    l.e = physics::sub(v3(pos), v3(m.file_displacement.front()));
+    l.e_rate = v3(vel);
+    l.centre_moved = l.e;
+  }
+  return l;
+}
+
+/// What a movement of a chain keeps from its earlier runs (a loop): an mvcir's ref and an
+/// mvpathfile's centre stay where the last run left them (JMotionObj::ProcesTime moves
+/// mv->Ref->P1 and mv->Center themselves).
+struct Kept {
+  double cir_angle = 0.0;  ///< [rad]
+  V3 centre_shift;         ///< [m]
+};
+
+/// The movement m `tau` [s] after its start, from the hand-over state `in` and what it kept
+/// from its earlier runs.
+Local local_sample(const Motion& m, double tau, const Carry& in = {}, const Kept& kept = {}) {
+  const double a0 = kept.cir_angle;
   Local l;
   switch (m.type) {
     case Motion::Type::chain:
@@ -140,6 +221,10 @@ Local local_sample(const Motion& m, double tau, const Carry& in = {}, double a0 
       l = turn(m, angle, rate);
       break;
     }
+    case Motion::Type::rot_adv_file:
+    case Motion::Type::path_file:
+      l = euler_file(m, tau, kept.centre_shift);
+      break;
     case Motion::Type::none:
       break;
     case Motion::Type::rect_sinusoidal: {
@@ -264,7 +349,7 @@ MotionSample chain_sample(const Motion& m, double tau) {
   const V3 c = v3(m.axis_point);
   MotionSample acc;  // the pose at the current movement's start
   Carry in;
-  std::vector<double> cir_turned(m.segments.size(), 0.0);  // each mvcir's ref angle so far
+  std::vector<Kept> kept(m.segments.size());
   double t0 = 0.0;
   int k = m.segments.empty() ? -1 : 0;
   // A bound on the walk: a loop of movements of zero duration would never end.
@@ -273,10 +358,11 @@ MotionSample chain_sample(const Motion& m, double tau) {
     const Motion& seg = m.segments[ks];
     const bool forever = !(seg.duration > 0.0);
     if (forever || tau < t0 + seg.duration)
-      return compose(local_sample(seg, tau - t0, in, cir_turned[ks]), acc, c);
-    const Local end = local_sample(seg, seg.duration, in, cir_turned[ks]);
+      return compose(local_sample(seg, tau - t0, in, kept[ks]), acc, c);
+    const Local end = local_sample(seg, seg.duration, in, kept[ks]);
     acc = compose(end, acc, c);
-    cir_turned[ks] += end.cir_angle;
+    kept[ks].cir_angle += end.cir_angle;
+    kept[ks].centre_shift = physics::add(kept[ks].centre_shift, end.centre_moved);
     in = end.out;
     t0 += seg.duration;
     k = m.next[ks];

@@ -564,11 +564,57 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
     const int ft = f.attribute("fieldtime") ? src.integer(f, "fieldtime", ctx.vars) : 0;
     read_motion_file(src, f, ctx.base_dir / src.text(f, "name"), ft,
                      {field("fieldx"), field("fieldy"), field("fieldz")}, m, &ctx.out.warnings);
+  } else if (kind == "mvrotadvfile" || kind == "mvpathfile") {
+    // Three angles (and, mvpathfile, a position) from a file (DualSPHysics's JMotion::ReadXml
+    // and JMotionMovRotAdvFile / JMotionMovPathFile, with their defaults: columns time 0,
+    // angles 1 2 3 (mvpathfile: x y z 1 2 3, angles 4 5 6), axes XYZ, intrinsic false,
+    // movecenter true).
+    const bool path = kind == "mvpathfile";
+    const double f = angle_unit(src, mv);
+    m.type = path ? Motion::Type::path_file : Motion::Type::rot_adv_file;
+    m.turns = true;
+    m.axis_point = src.vec3(src.child(mv, "center"), ctx.vars);
+    const pugi::xml_node fn = src.child(mv, "file");
+    auto field = [&](const char* a, int def) {
+      return fn.attribute(a) ? src.integer(fn, a, ctx.vars) : def;
+    };
+    const int ft = field("fieldtime", 0);
+    const auto file = ctx.base_dir / src.text(fn, "name");
+    Motion angles;
+    read_motion_file(src, fn, file, ft,
+                     {field("fieldang1", path ? 4 : 1), field("fieldang2", path ? 5 : 2),
+                      field("fieldang3", path ? 6 : 3)},
+                     angles, &ctx.out.warnings);
+    m.file = angles.file;
+    m.file_time = angles.file_time;
+    for (Vec3 a : angles.file_displacement) {
+      for (double& x : a) x *= f;
+      m.file_angles3.push_back(a);
+    }
+    if (path) {
+      Motion pos;
+      std::vector<std::string> again;  // the same rows: its warnings are the angles' own
+      read_motion_file(src, fn, file, ft,
+                       {field("fieldx", 1), field("fieldy", 2), field("fieldz", 3)}, pos, &again);
+      m.file_displacement = pos.file_displacement;
+      if (const pugi::xml_node mc = mv.child("movecenter"); mc && !src.boolean(mc, "value", true))
+        src.fail(mc,
+                 "movecenter false (the centre of the turns left where it was while the path "
+                 "moves the boundary) is not supported");
+    }
+    if (const pugi::xml_node ax = mv.child("axes")) {
+      m.euler_axes = src.text(ax, "value");
+      bool ok = m.euler_axes.size() == 3;
+      for (char ch : m.euler_axes) ok = ok && (ch == 'X' || ch == 'Y' || ch == 'Z');
+      if (!ok) src.fail(ax, "value", "expected three of X, Y, Z (e.g. XYZ, ZYZ)");
+    }
+    if (const pugi::xml_node in = mv.child("intrinsic"))
+      m.euler_intrinsic = src.boolean(in, "value", false);
   } else {
     src.fail(mv,
              "motion type not supported (mvnull, wait, mvrect, mvrectace, mvrectsinu, "
-             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile, mvcir, mvcirace, "
-             "mvcirsinu)");
+             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile, mvrotadvfile, "
+             "mvpathfile, mvcir, mvcirace, mvcirsinu)");
   }
   return m;
 }

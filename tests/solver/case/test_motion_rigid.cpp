@@ -16,8 +16,10 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "case_text.hpp"
@@ -74,16 +76,75 @@ M4 rotation(double ang, const P3& p1, const P3& p2) {
   return mul(translation(p1), mul(r, translation({-p1[0], -p1[1], -p1[2]})));
 }
 
+/// JMatrix4::MatrixRotX/Y/Z (a right-handed turn by ang [rad] about a case axis).
+M4 elemental(char axis, double ang) {
+  const int i = axis == 'X' ? 0 : axis == 'Y' ? 1 : 2, j = (i + 1) % 3, k = (i + 2) % 3;
+  M4 m = identity();
+  m[j][j] = std::cos(ang);
+  m[j][k] = -std::sin(ang);
+  m[k][j] = std::sin(ang);
+  m[k][k] = std::cos(ang);
+  return m;
+}
+/// JMatrix4::MatrixRotateCen(center, a1, a2, a3, axes, intrinsic), as written there.
+M4 rotate_cen(const P3& c, const P3& a, const std::string& axes, bool intrinsic) {
+  M4 r = identity();
+  for (int n = 0; n < 3; ++n) {
+    if (intrinsic)
+      r = mul(r, elemental(axes[std::size_t(n)], a[std::size_t(n)]));
+    else
+      r = mul(r, elemental(axes[std::size_t(2 - n)], a[std::size_t(2 - n)]));
+  }
+  return mul(translation(c), mul(r, translation({-c[0], -c[1], -c[2]})));
+}
+/// JMotionMovActive::DfGetNewPos / DfGetNewAngXYZ: linear between rows, held after the last.
+P3 row_value(const std::vector<double>& tt, const std::vector<P3>& v, double t) {
+  if (t >= tt.back()) return v.back();
+  std::size_t k = 1;
+  while (tt[k] < t) ++k;
+  const double f = (t - tt[k - 1]) / (tt[k] - tt[k - 1]);
+  P3 r{};
+  for (int c = 0; c < 3; ++c) r[c] = v[k - 1][c] + f * (v[k][c] - v[k - 1][c]);
+  return r;
+}
+
 /// One movement as the emulation holds it (angles in radians).
 struct Mv {
-  enum Kind { wait, rect, rectace, rot, rotace, cir, cirace, rectsinu, rotsinu, cirsinu } kind;
-  int steps;  ///< duration in emulation steps
-  int next;   ///< index of the next movement, -1: none
+  enum Kind {
+    wait,
+    rect,
+    rectace,
+    rot,
+    rotace,
+    cir,
+    cirace,
+    rectsinu,
+    rotsinu,
+    cirsinu,
+    rotadvfile,
+    pathfile
+  } kind = wait;
+  int steps = 0;  ///< duration in emulation steps
+  int next = -1;  ///< index of the next movement, -1: none
   P3 vel{}, ace{}, freq{}, ampl{}, phase{};
   double velang = 0.0, aceang = 0.0, freq1 = 0.0, ampl1 = 0.0, phase1 = 0.0;
   bool velini = true, phase_given = true;
   P3 p1{}, p2{}, ref{};
+  // rotadvfile / pathfile: the file's rows, the centre, axes and intrinsic flag.
+  std::vector<double> times;
+  std::vector<P3> angles, pos;
+  P3 center{};
+  std::string axes = "XYZ";
+  bool intrinsic = false;
 };
+
+Mv mv(Mv::Kind kind, int steps, int next) {
+  Mv m;
+  m.kind = kind;
+  m.steps = steps;
+  m.next = next;
+  return m;
+}
 
 /// DualSPHysics's objreal under `movs` from `start_steps`, stepped by dt to `steps`: the
 /// accumulated transform of the boundary's rest positions (the product of the increments).
@@ -94,10 +155,32 @@ M4 emulate(std::vector<Mv> movs, int start_steps, int steps, double dt) {
   P3 vel = movs[0].vel, phase = movs[0].phase;
   double velang = movs[0].velang, phaseuni = movs[0].phase1;
   if (!movs[0].velini) vel = {}, velang = 0.0;
+  P3 last_ang = movs[0].angles.empty() ? P3{} : movs[0].angles[0];
+  P3 last_pos = movs[0].pos.empty() ? P3{} : movs[0].pos[0];
   for (int n = start_steps; n < steps && k >= 0; ++n) {
     Mv& mv = movs[std::size_t(k)];
     M4 inc = identity();
     switch (mv.kind) {
+      case Mv::rotadvfile:
+      case Mv::pathfile: {
+        // t = timestep - Start + DfTimes[0] + dtmov; RotateXYZ(last, new, center, axes,
+        // intrinsic); for a path, the centre moved first and Move(dpos) after.
+        const double t = mv.times[0] + (mv.steps - left + 1) * dt;
+        const P3 na = row_value(mv.times, mv.angles, t);
+        P3 dpos{};
+        if (mv.kind == Mv::pathfile) {
+          const P3 np = row_value(mv.times, mv.pos, t);
+          for (int c = 0; c < 3; ++c) dpos[c] = np[c] - last_pos[c];
+          last_pos = np;
+          for (int c = 0; c < 3; ++c) mv.center[c] += dpos[c];
+        }
+        const P3 minus{-last_ang[0], -last_ang[1], -last_ang[2]};
+        inc = mul(rotate_cen(mv.center, na, mv.axes, !mv.intrinsic),
+                  rotate_cen(mv.center, minus, mv.axes, mv.intrinsic));
+        if (mv.kind == Mv::pathfile) inc = mul(inc, translation(dpos));
+        last_ang = na;
+        break;
+      }
       case Mv::wait:
         break;
       case Mv::rect:
@@ -177,6 +260,9 @@ M4 emulate(std::vector<Mv> movs, int start_steps, int steps, double dt) {
       if ((nx.kind == Mv::rotace || nx.kind == Mv::cirace) && !nx.velini) velang = vap;
       if (nx.kind == Mv::rectsinu && !nx.phase_given) phase = php;
       if ((nx.kind == Mv::rotsinu || nx.kind == Mv::cirsinu) && !nx.phase_given) phaseuni = phup;
+      // DfConfig: a file movement starts from its first row.
+      if (!nx.angles.empty()) last_ang = nx.angles[0];
+      if (!nx.pos.empty()) last_pos = nx.pos[0];
     }
   }
   return total;
@@ -293,23 +379,23 @@ TEST(MotionRigid, MixedChainWithACircleInALoopIsDualSPHysicsOwn) {
   ASSERT_EQ(m.type, Motion::Type::chain);
   const double dt = 1e-3;
   std::vector<Mv> movs(5);
-  movs[0] = {Mv::rect, 300, 1};
+  movs[0] = mv(Mv::rect, 300, 1);
   movs[0].vel = {0.4, -0.1, 0.2};
-  movs[1] = {Mv::rot, 500, 2};
+  movs[1] = mv(Mv::rot, 500, 2);
   movs[1].velang = 60 * kDeg;
   movs[1].p1 = {0.2, 0.1, 0.0};
   movs[1].p2 = {0.2, 0.1, 1.0};
-  movs[2] = {Mv::cir, 400, 3};
+  movs[2] = mv(Mv::cir, 400, 3);
   movs[2].velang = -90 * kDeg;
   movs[2].ref = {1.0, 0.5, 0.3};
   movs[2].p1 = {0.5, 0.5, 0.3};
   movs[2].p2 = {0.6, 1.5, 0.5};
-  movs[3] = {Mv::rotace, 500, 4};
+  movs[3] = mv(Mv::rotace, 500, 4);
   movs[3].aceang = 0.5;
   movs[3].velini = false;
   movs[3].p1 = {0.0, 0.0, 0.0};
   movs[3].p2 = {1.0, 1.0, 1.0};
-  movs[4] = {Mv::wait, 200, 0};
+  movs[4] = mv(Mv::wait, 200, 0);
   std::vector<double> ends;
   for (double e = 0.2; e < 5.0;)
     for (double d : {0.3, 0.5, 0.4, 0.5, 0.2}) ends.push_back(e += d);
@@ -342,7 +428,7 @@ TEST(MotionRigid, SinusoidsHandOverTheirPhaseAsDualSPHysics) {
   const Motion& m = c.motions.at(0);
   const double dt = 1e-3;
   std::vector<Mv> movs(7);
-  movs[0] = {Mv::rotsinu, 500, 1};
+  movs[0] = mv(Mv::rotsinu, 500, 1);
   movs[0].freq1 = 1.0;
   movs[0].ampl1 = 20 * kDeg;
   movs[0].phase1 = 30 * kDeg;
@@ -355,25 +441,25 @@ TEST(MotionRigid, SinusoidsHandOverTheirPhaseAsDualSPHysics) {
   movs[1].phase1 = 0.0;
   movs[1].p1 = {0.3, 0.0, 0.0};
   movs[1].p2 = {0.3, 1.0, 0.0};
-  movs[2] = {Mv::rectsinu, 500, 3};
+  movs[2] = mv(Mv::rectsinu, 500, 3);
   movs[2].freq = {0.5, 0.0, 1.0};
   movs[2].ampl = {0.1, 0.0, 0.05};
   movs[2].phase = {0.0, 0.0, 90 * kDeg};
-  movs[3] = {Mv::rectsinu, 500, 4};
+  movs[3] = mv(Mv::rectsinu, 500, 4);
   movs[3].freq = {0.5, 2.0, 1.0};
   movs[3].ampl = {0.1, 0.05, 0.05};
   movs[3].phase_given = false;
-  movs[4] = {Mv::rectace, 500, 5};
+  movs[4] = mv(Mv::rectace, 500, 5);
   movs[4].ace = {0.2, 0.0, -0.1};
   movs[4].velini = false;
-  movs[5] = {Mv::cirsinu, 500, 6};
+  movs[5] = mv(Mv::cirsinu, 500, 6);
   movs[5].freq1 = 2.0;
   movs[5].ampl1 = 30 * kDeg;
   movs[5].phase_given = false;
   movs[5].ref = {0.2, 0.3, 0.4};
   movs[5].p1 = {0.0, 0.0, 0.0};
   movs[5].p2 = {0.2, 0.1, 1.0};
-  movs[6] = {Mv::cirace, 400, -1};
+  movs[6] = mv(Mv::cirace, 400, -1);
   movs[6].aceang = 45 * kDeg;
   movs[6].velang = 10 * kDeg;
   movs[6].ref = {0.2, 0.3, 0.4};
@@ -393,13 +479,13 @@ TEST(MotionRigid, NormalsTurnAsTheBoundary) {
         <axisp1 x="0" y="0" z="0.5" /><axisp2 x="1" y="0" z="0.5" /></mvrot>)");
   const Motion& m = c.motions.at(0);
   std::vector<Mv> movs(3);
-  movs[0] = {Mv::rot, 500, 1};
+  movs[0] = mv(Mv::rot, 500, 1);
   movs[0].velang = 50 * kDeg;
   movs[0].p1 = {0.2, 0.0, 0.0};
   movs[0].p2 = {0.2, 0.0, 1.0};
-  movs[1] = {Mv::rect, 300, 2};
+  movs[1] = mv(Mv::rect, 300, 2);
   movs[1].vel = {0.1, 0.2, 0.0};
-  movs[2] = {Mv::rot, 1000, -1};
+  movs[2] = mv(Mv::rot, 1000, -1);
   movs[2].velang = -70 * kDeg;
   movs[2].p1 = {0.0, 0.0, 0.5};
   movs[2].p2 = {1.0, 0.0, 0.5};
@@ -411,6 +497,89 @@ TEST(MotionRigid, NormalsTurnAsTheBoundary) {
     double n[3];
     physics::turn_normal(rm, n0.data(), n);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(n[k], b[k] - a[k], 1e-12) << "t = " << t;
+  }
+}
+
+// <mvrotadvfile> and <mvpathfile> (three angles, and a path, from a file) in a loop with a
+// translation: angles about ZYX intrinsic and XYZ extrinsic (DualSPHysics's default), the
+// path's centre carried by the path and kept from one run to the next; the file's first row
+// is the rest pose and its first time the movement's start. Against the emulation.
+TEST(MotionRigid, AngleAndPathFilesAreDualSPHysicsOwn) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "mvpathfile";
+  std::filesystem::create_directories(dir);
+  // time, ang1..3 [deg]; the path: time, x, y, z [m], ang1..3 [deg].
+  std::ofstream(dir / "angles.csv") << "time;a1;a2;a3\n0.5;5;-3;2\n0.8;20;10;-15\n1.2;-10;25;5\n";
+  std::ofstream(dir / "path.csv")
+      << "t x y z a b c\n0 0.1 0 0 0 0 0\n0.4 0.3 0.1 -0.05 30 -10 5\n0.6 0.2 0.3 0.1 10 20 -30\n";
+  CaseText t = paddle_tank();
+  t.casedef_extra = R"(<motion><objreal ref="10"><begin mov="1" start="0.1" />
+      <mvrotadvfile id="1" duration="0.6" anglesunits="degrees" next="2">
+        <file name="angles.csv" /><center x="0.2" y="0.1" z="0.3" />
+        <axes value="ZYX" /><intrinsic value="true" /></mvrotadvfile>
+      <mvrect id="2" duration="0.2" next="3"><vel x="0.1" y="0" z="-0.2" /></mvrect>
+      <mvpathfile id="3" duration="0.7" anglesunits="degrees" next="1">
+        <file name="path.csv" /><center x="-0.1" y="0.2" z="0.5" /></mvpathfile>
+      </objreal></motion>)";
+  const Case c = read_case_text(t.str(), (dir / "case.xml").string(), dir);
+  const Motion& m = c.motions.at(0);
+  ASSERT_EQ(m.type, Motion::Type::chain);
+  EXPECT_EQ(m.segments.at(0).type, Motion::Type::rot_adv_file);
+  EXPECT_EQ(m.segments.at(2).type, Motion::Type::path_file);
+  const double dt = 1e-3;
+  std::vector<Mv> movs(3);
+  movs[0] = mv(Mv::rotadvfile, 600, 1);
+  movs[0].times = {0.5, 0.8, 1.2};
+  movs[0].angles = {{5 * kDeg, -3 * kDeg, 2 * kDeg},
+                    {20 * kDeg, 10 * kDeg, -15 * kDeg},
+                    {-10 * kDeg, 25 * kDeg, 5 * kDeg}};
+  movs[0].center = {0.2, 0.1, 0.3};
+  movs[0].axes = "ZYX";
+  movs[0].intrinsic = true;
+  movs[1] = mv(Mv::rect, 200, 2);
+  movs[1].vel = {0.1, 0.0, -0.2};
+  movs[2] = mv(Mv::pathfile, 700, 0);
+  movs[2].times = {0.0, 0.4, 0.6};
+  movs[2].pos = {{0.1, 0.0, 0.0}, {0.3, 0.1, -0.05}, {0.2, 0.3, 0.1}};
+  movs[2].angles = {
+      {0.0, 0.0, 0.0}, {30 * kDeg, -10 * kDeg, 5 * kDeg}, {10 * kDeg, 20 * kDeg, -30 * kDeg}};
+  movs[2].center = {-0.1, 0.2, 0.5};
+  std::vector<double> ends;
+  for (double e = 0.1; e < 4.0;)
+    for (double d : {0.6, 0.2, 0.7}) ends.push_back(e += d);
+  // Rows fall inside the movements too (kinks of the rates): away from them as well.
+  for (double e = 0.1; e < 4.0; e += 1.5)
+    for (double r : {0.3, 0.7, 1.2, 1.3}) ends.push_back(e + r);
+  expect_as_dualsphysics(m, movs, 0.1, dt, 3.3, ends);
+}
+
+// Bad angle and path files' settings: refused naming the element and what was expected.
+TEST(MotionRigid, BadAngleFileSettingsAreRefused) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "mvrotadvfile_bad";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a.csv") << "0 0 0 0 0 0 0\n1 1 2 3 4 5 6\n";
+  const std::pair<std::string, std::string> bad[] = {
+      {R"(<mvrotadvfile id="1" duration="1" anglesunits="degrees"><file name="a.csv" />
+        <center x="0" y="0" z="0" /><axes value="XYW" /></mvrotadvfile>)",
+       "expected three of X, Y, Z"},
+      {R"(<mvpathfile id="1" duration="1" anglesunits="degrees"><file name="a.csv" />
+        <center x="0" y="0" z="0" /><movecenter value="false" /></mvpathfile>)",
+       "movecenter false"},
+      {R"(<mvpathfile id="1" duration="1" anglesunits="degrees"><file name="a.csv" />
+        </mvpathfile>)",
+       "center"},
+  };
+  for (const auto& [xml, says] : bad) {
+    SCOPED_TRACE(xml);
+    CaseText t = paddle_tank();
+    t.casedef_extra =
+        R"(<motion><objreal ref="10"><begin mov="1" start="0" />)" + xml + "</objreal></motion>";
+    try {
+      (void)read_case_text(t.str(), (dir / "case.xml").string(), dir);
+      ADD_FAILURE() << "accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("case.xml:"), std::string::npos) << e.what();
+    }
   }
 }
 
@@ -501,18 +670,18 @@ TEST(MotionRigid, ACaseWithAMixedChainRuns) {
   // The file's chain: from 0.01 s, 0.1 s at (0.05, 0, 0.02) m/s, then 40 deg/s about the y
   // axis through (-0.03, 0, 0.25) m for 0.15 s, then 0.1 s of mvcir and 0.15 s of mvrotace.
   std::vector<Mv> movs(4);  // on a 1e-5 s grid
-  movs[0] = {Mv::rect, 10000, 1};
+  movs[0] = mv(Mv::rect, 10000, 1);
   movs[0].vel = {0.05, 0.0, 0.02};
-  movs[1] = {Mv::rot, 15000, 2};
+  movs[1] = mv(Mv::rot, 15000, 2);
   movs[1].velang = 40 * kDeg;
   movs[1].p1 = {-0.03, 0.0, 0.25};
   movs[1].p2 = {-0.03, 1.0, 0.25};
-  movs[2] = {Mv::cir, 10000, 3};
+  movs[2] = mv(Mv::cir, 10000, 3);
   movs[2].velang = -60 * kDeg;
   movs[2].ref = {-0.03, 0.0, 0.3};
   movs[2].p1 = {-0.03, 0.0, 0.25};
   movs[2].p2 = {-0.03, 1.0, 0.25};
-  movs[3] = {Mv::rotace, 15000, -1};
+  movs[3] = mv(Mv::rotace, 15000, -1);
   movs[3].aceang = 100 * kDeg;
   movs[3].velini = false;
   movs[3].p1 = {0.0, 0.0, 0.0};

@@ -174,7 +174,11 @@ struct Motion {
     /// (omega_rot, rot_accel, rot_*); the boundary keeps its orientation.
     circular,
     circular_ace,
-    circular_sinusoidal
+    circular_sinusoidal,
+    /// <mvrotadvfile>: three angles from a file about `axis_point` (euler_* below);
+    /// <mvpathfile>: the same and a translation from the file (movecenter true).
+    rot_adv_file,
+    path_file
   } type = Type::none;
   std::uint32_t mkbound = 0;  ///< which boundary mk moves
   double start = 0.0;         ///< [s]
@@ -215,6 +219,15 @@ struct Motion {
   /// movement of a chain continues its predecessor's phase (DualSPHysics's PhasePrev).
   bool phase_given = true;
   std::vector<double> file_angle;  ///< rot_file: angle at each file_time [rad]
+  /// rot_adv_file / path_file (DualSPHysics's JMotionMovRotAdvFile, JMotionMovPathFile): at
+  /// file time file_time[0] + tau the angles a (linear between rows) give the rotation
+  /// M(a) M(a_0)^-1 about axis_point (the <center>), M(a) = R_e0(a1) R_e1(a2) R_e2(a3) for the
+  /// axes e0 e1 e2 of `euler_axes` (<intrinsic> false, DualSPHysics's default) or
+  /// R_e2(a3) R_e1(a2) R_e0(a1) (true); path_file adds the translation file_displacement(t) -
+  /// file_displacement[0] after it.
+  std::vector<Vec3> file_angles3;  ///< [rad]
+  std::string euler_axes = "XYZ";
+  bool euler_intrinsic = false;
   // circular*: the reference point [m] and the axis (a point [m], unit direction) it turns
   // about, right-handed (DualSPHysics JMotionMovCir: ref, axisp1 -> axisp2).
   Vec3 cir_ref{}, cir_point{}, cir_dir{0.0, 0.0, 1.0};
