@@ -455,8 +455,10 @@ void read_motion_file(const XmlSource& src, pugi::xml_node n, const std::filesys
 
 namespace {
 
-/// The factor of a movement's anglesunits to radians.
+/// The factor of a movement's anglesunits to radians (DualSPHysics's JMotion::ReadXml:
+/// degrees where the attribute is absent).
 double angle_unit(const XmlSource& src, pugi::xml_node mv) {
+  if (!mv.attribute("anglesunits")) return std::numbers::pi / 180.0;
   const std::string units = src.text(mv, "anglesunits");
   if (units == "degrees") return std::numbers::pi / 180.0;
   if (units != "radians") src.fail(mv, "anglesunits", "expected degrees or radians");
