@@ -207,17 +207,19 @@ Local local_sample(const Motion& m, double tau, const Carry& in = {}, const Kept
         throw std::invalid_argument("motion of mkbound " + std::to_string(m.mkbound) +
                                     ": the rotation file '" + m.file +
                                     "' gave no (time, angle) rows");
+      const double tf = m.file_from_first_row ? tt.front() + tau : tau;
       double angle = 0.0, rate = 0.0;
-      if (tau <= tt.front()) {
+      if (tf <= tt.front()) {
         angle = aa.front();
-      } else if (tau >= tt.back()) {
+      } else if (tf >= tt.back()) {
         angle = aa.back();
       } else {
-        const std::size_t k = std::size_t(std::upper_bound(tt.begin(), tt.end(), tau) - tt.begin());
-        const double a = (tau - tt[k - 1]) / (tt[k] - tt[k - 1]);
+        const std::size_t k = std::size_t(std::upper_bound(tt.begin(), tt.end(), tf) - tt.begin());
+        const double a = (tf - tt[k - 1]) / (tt[k] - tt[k - 1]);
         angle = aa[k - 1] + a * (aa[k] - aa[k - 1]);
         rate = (aa[k] - aa[k - 1]) / (tt[k] - tt[k - 1]);
       }
+      if (m.file_from_first_row) angle -= aa.front();
       l = turn(m, angle, rate);
       break;
     }
@@ -248,25 +250,11 @@ Local local_sample(const Motion& m, double tau, const Carry& in = {}, const Kept
         throw std::invalid_argument("motion of mkbound " + std::to_string(m.mkbound) +
                                     ": the motion file '" + m.file +
                                     "' gave no (time, displacement) rows");
-      if (tau <= tt.front()) {
-        l.e = v3(m.file_displacement.front());
-        break;
-      }
-      if (tau >= tt.back()) {
-        l.e = v3(m.file_displacement.back());
-        break;
-      }
-      const auto it = std::upper_bound(tt.begin(), tt.end(), tau);
-      const std::size_t k = std::size_t(it - tt.begin());
-      const double t0 = tt[k - 1], t1 = tt[k];
-      const double a = (tau - t0) / (t1 - t0);
       Vec3 e{}, rate{};
-      for (int c = 0; c < 3; ++c) {
-        const double d0 = m.file_displacement[k - 1][c], d1 = m.file_displacement[k][c];
-        e[c] = d0 + a * (d1 - d0);
-        rate[c] = (d1 - d0) / (t1 - t0);
-      }
+      interpolate_rows(tt, m.file_displacement, m.file_from_first_row ? tt.front() + tau : tau, e,
+                       rate);
       l.e = v3(e);
+      if (m.file_from_first_row) l.e = physics::sub(l.e, v3(m.file_displacement.front()));
       l.e_rate = v3(rate);
       break;
     }

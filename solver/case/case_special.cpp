@@ -526,6 +526,7 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
     } else {
       // Two columns: time [s], angle [anglesunits] (DualSPHysics's JMotionMovRotFile).
       m.type = Motion::Type::rot_file;
+      m.file_from_first_row = true;
       const pugi::xml_node fn = src.child(mv, "file");
       read_motion_file(src, fn, ctx.base_dir / src.text(fn, "name"), 0, {1, -1, -1}, m,
                        &ctx.out.warnings);
@@ -561,6 +562,7 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
     }
   } else if (kind == "mvrectfile" || kind == "mvfile") {
     m.type = Motion::Type::file;
+    m.file_from_first_row = true;
     const pugi::xml_node f = src.child(mv, "file");
     auto field = [&](const char* a) { return f.attribute(a) ? src.integer(f, a, ctx.vars) : -1; };
     const int ft = f.attribute("fieldtime") ? src.integer(f, "fieldtime", ctx.vars) : 0;

@@ -115,6 +115,36 @@ TEST(MotionChain, RotationFromAFile) {
   EXPECT_NEAR(turn_angle(sample_motion(m, 5.0), m.axis_dir), -10 * deg, 1e-12);
 }
 
+// DualSPHysics reads a movement's file from its first time and moves the boundary by the
+// change from its first row (JMotionObj::ProcesTime: t = timestep - Start + DfTimes[0];
+// DfLastPos = DfPos[0], DfLastAng = DfAng[0]). By hand: rows (0.5 s, x 0.1, z 0) and (1.5 s,
+// x 0.3, z 0.2): at 0.5 s into the movement the file is read at 1.0 s, (0.2, 0, 0.1) m, so the
+// boundary has moved by (0.1, 0, 0.1) m at (0.2, 0, 0.2) m/s; then angles 10 and 30 degrees at
+// 2 and 3 s: 0.25 s into the mvrotfile it has turned by 15 - 10 = 5 degrees at 20 deg/s.
+TEST(MotionChain, FilesStartAtTheirFirstRow) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "mvfile_first_row";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "path.csv") << "t x z\n0.5 0.1 0\n1.5 0.3 0.2\n";
+  std::ofstream(dir / "roll.csv") << "2 10\n3 30\n";
+  CaseText t = paddle_tank();
+  t.casedef_extra = R"(<motion><objreal ref="10"><begin mov="1" start="0" />
+      <mvrectfile id="1" duration="1" next="2"><file name="path.csv" fields="3" fieldtime="0"
+        fieldx="1" fieldz="2" /></mvrectfile>
+      <mvrotfile id="2" duration="1" anglesunits="degrees"><file name="roll.csv" />
+        <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrotfile>
+      </objreal></motion>)";
+  const Case c = read_case_text(t.str(), (dir / "case.xml").string(), dir);
+  const Motion& m = c.motions.at(0);
+  const MotionSample a = sample_motion(m, 0.5);
+  EXPECT_NEAR(a.displacement[0], 0.1, 1e-12);
+  EXPECT_NEAR(a.displacement[2], 0.1, 1e-12);
+  EXPECT_NEAR(a.velocity[0], 0.2, 1e-12);
+  EXPECT_NEAR(a.velocity[2], 0.2, 1e-12);
+  const MotionSample b = sample_motion(m, 1.25);
+  EXPECT_NEAR(turn_angle(b, {0.0, 1.0, 0.0}), 5.0 * kPi / 180.0, 1e-12);
+  EXPECT_NEAR(b.angular_velocity[1], 20.0 * kPi / 180.0, 1e-12);
+}
+
 TEST(MotionChain, BadChainsAreRefusedNamingTheElement) {
   expect_refusals(
       {

@@ -76,6 +76,7 @@
   </casedef>
   <execution>
     <parameters>
+      <parameter key="StepAlgorithm" value="2" />
       <parameter key="TimeMax" value="0.05" />
       <parameter key="TimeOut" value="0.01" />
     </parameters>

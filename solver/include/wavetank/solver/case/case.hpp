@@ -191,6 +191,11 @@ struct Motion {
   std::vector<double> file_time;        ///< [s]
   std::vector<Vec3> file_displacement;  ///< [m]
   std::string file;                     ///< the motion file's path as resolved (file type)
+  /// file / rot_file of an <objreal> (mvrectfile, mvfile, mvrotfile): DualSPHysics's
+  /// JMotionObj::ProcesTime reads the file at file_time[0] + tau and moves by the change from
+  /// its first row (DfLastPos = DfPos[0]); false (a piston's usefiledata): the values as
+  /// they are, at tau.
+  bool file_from_first_row = false;
   // piston_wave: DualSPHysics <wavepaddles><piston>, driven by wavetheory's Madsen.
   int wave_order = 2;
   double depth = 0.0;        ///< [m]
