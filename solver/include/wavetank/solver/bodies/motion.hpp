@@ -1,6 +1,6 @@
-// Imposed motions of boundary particles (DualSPHysics <motion> and <wavepaddles><piston>):
-// the displacement from the rest position and the velocity at time t, evaluated exactly
-// (not integrated), so that a piston follows its law without drift.
+// Imposed motions of boundary particles (DualSPHysics <motion> and <wavepaddles>): the rigid
+// motion from the rest pose (rotation and translation) and its velocity at time t, evaluated
+// exactly (not integrated), so that a paddle follows its law without drift.
 #pragma once
 
 #include "wavetank/solver/case/case.hpp"
