@@ -455,8 +455,10 @@ void read_motion_file(const XmlSource& src, pugi::xml_node n, const std::filesys
 
 namespace {
 
-/// The factor of a movement's anglesunits to radians.
+/// The factor of a movement's anglesunits to radians (DualSPHysics's JMotion::ReadXml:
+/// degrees where the attribute is absent).
 double angle_unit(const XmlSource& src, pugi::xml_node mv) {
+  if (!mv.attribute("anglesunits")) return std::numbers::pi / 180.0;
   const std::string units = src.text(mv, "anglesunits");
   if (units == "degrees") return std::numbers::pi / 180.0;
   if (units != "radians") src.fail(mv, "anglesunits", "expected degrees or radians");
@@ -497,6 +499,7 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
     m.type = Motion::Type::rect_sinusoidal;
     m.frequency = src.vec3(src.child(mv, "freq"), ctx.vars);
     m.amplitude = src.vec3(src.child(mv, "ampl"), ctx.vars);
+    m.phase_given = bool(mv.child("phase"));
     if (const pugi::xml_node ph = mv.child("phase")) {
       const double f = angle_unit(src, mv);
       m.phase = src.vec3(ph, ctx.vars);
@@ -517,11 +520,13 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
       m.type = Motion::Type::rot_sinusoidal;
       m.rot_frequency = src.number(src.child(mv, "freq"), "v", ctx.vars);
       m.rot_amplitude = src.number(src.child(mv, "ampl"), "v", ctx.vars) * f;
+      m.phase_given = bool(mv.child("phase"));
       if (const pugi::xml_node ph = mv.child("phase"))
         m.rot_phase = src.number(ph, "v", ctx.vars) * f;
     } else {
       // Two columns: time [s], angle [anglesunits] (DualSPHysics's JMotionMovRotFile).
       m.type = Motion::Type::rot_file;
+      m.file_from_first_row = true;
       const pugi::xml_node fn = src.child(mv, "file");
       read_motion_file(src, fn, ctx.base_dir / src.text(fn, "name"), 0, {1, -1, -1}, m,
                        &ctx.out.warnings);
@@ -545,43 +550,77 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
     } else if (kind == "mvcirace") {
       m.type = Motion::Type::circular_ace;
       m.rot_accel = src.number(src.child(mv, "ace"), "ang", ctx.vars) * f;
-      if (!mv.child("velini"))
-        src.fail(mv,
-                 "needs <velini> (continuing the previous movement's angular velocity is "
-                 "not supported for mvcirace)");
-      m.omega_rot = src.number(mv.child("velini"), "ang", ctx.vars) * f;
+      m.initial_given = bool(mv.child("velini"));
+      if (m.initial_given) m.omega_rot = src.number(mv.child("velini"), "ang", ctx.vars) * f;
     } else {
       m.type = Motion::Type::circular_sinusoidal;
       m.rot_frequency = src.number(src.child(mv, "freq"), "v", ctx.vars);
       m.rot_amplitude = src.number(src.child(mv, "ampl"), "v", ctx.vars) * f;
+      m.phase_given = bool(mv.child("phase"));
       if (const pugi::xml_node ph = mv.child("phase"))
         m.rot_phase = src.number(ph, "v", ctx.vars) * f;
     }
   } else if (kind == "mvrectfile" || kind == "mvfile") {
     m.type = Motion::Type::file;
+    m.file_from_first_row = true;
     const pugi::xml_node f = src.child(mv, "file");
     auto field = [&](const char* a) { return f.attribute(a) ? src.integer(f, a, ctx.vars) : -1; };
     const int ft = f.attribute("fieldtime") ? src.integer(f, "fieldtime", ctx.vars) : 0;
     read_motion_file(src, f, ctx.base_dir / src.text(f, "name"), ft,
                      {field("fieldx"), field("fieldy"), field("fieldz")}, m, &ctx.out.warnings);
+  } else if (kind == "mvrotadvfile" || kind == "mvpathfile") {
+    // Three angles (and, mvpathfile, a position) from a file (DualSPHysics's JMotion::ReadXml
+    // and JMotionMovRotAdvFile / JMotionMovPathFile, with their defaults: columns time 0,
+    // angles 1 2 3 (mvpathfile: x y z 1 2 3, angles 4 5 6), axes XYZ, intrinsic false,
+    // movecenter true).
+    const bool path = kind == "mvpathfile";
+    const double f = angle_unit(src, mv);
+    m.type = path ? Motion::Type::path_file : Motion::Type::rot_adv_file;
+    m.turns = true;
+    m.axis_point = src.vec3(src.child(mv, "center"), ctx.vars);
+    const pugi::xml_node fn = src.child(mv, "file");
+    auto field = [&](const char* a, int def) {
+      return fn.attribute(a) ? src.integer(fn, a, ctx.vars) : def;
+    };
+    const int ft = field("fieldtime", 0);
+    const auto file = ctx.base_dir / src.text(fn, "name");
+    Motion angles;
+    read_motion_file(src, fn, file, ft,
+                     {field("fieldang1", path ? 4 : 1), field("fieldang2", path ? 5 : 2),
+                      field("fieldang3", path ? 6 : 3)},
+                     angles, &ctx.out.warnings);
+    m.file = angles.file;
+    m.file_time = angles.file_time;
+    for (Vec3 a : angles.file_displacement) {
+      for (double& x : a) x *= f;
+      m.file_angles3.push_back(a);
+    }
+    if (path) {
+      Motion pos;
+      std::vector<std::string> again;  // the same rows: its warnings are the angles' own
+      read_motion_file(src, fn, file, ft,
+                       {field("fieldx", 1), field("fieldy", 2), field("fieldz", 3)}, pos, &again);
+      m.file_displacement = pos.file_displacement;
+      if (const pugi::xml_node mc = mv.child("movecenter"); mc && !src.boolean(mc, "value", true))
+        src.fail(mc,
+                 "movecenter false (the centre of the turns left where it was while the path "
+                 "moves the boundary) is not supported");
+    }
+    if (const pugi::xml_node ax = mv.child("axes")) {
+      m.euler_axes = src.text(ax, "value");
+      bool ok = m.euler_axes.size() == 3;
+      for (char ch : m.euler_axes) ok = ok && (ch == 'X' || ch == 'Y' || ch == 'Z');
+      if (!ok) src.fail(ax, "value", "expected three of X, Y, Z (e.g. XYZ, ZYZ)");
+    }
+    if (const pugi::xml_node in = mv.child("intrinsic"))
+      m.euler_intrinsic = src.boolean(in, "value", false);
   } else {
     src.fail(mv,
              "motion type not supported (mvnull, wait, mvrect, mvrectace, mvrectsinu, "
-             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile, mvcir, mvcirace, "
-             "mvcirsinu)");
+             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile, mvrotadvfile, "
+             "mvpathfile, mvcir, mvcirace, mvcirsinu)");
   }
   return m;
-}
-
-bool same_axis(const Motion& a, const Motion& b) {
-  for (int c = 0; c < 3; ++c)
-    if (std::abs(a.axis_dir[c] - b.axis_dir[c]) > 1e-12) return false;
-  // b's point on a's axis: (q - p) parallel to the direction.
-  const Vec3 d{b.axis_point[0] - a.axis_point[0], b.axis_point[1] - a.axis_point[1],
-               b.axis_point[2] - a.axis_point[2]};
-  const Vec3& k = a.axis_dir;
-  const Vec3 x{d[1] * k[2] - d[2] * k[1], d[2] * k[0] - d[0] * k[2], d[0] * k[1] - d[1] * k[0]};
-  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) < 1e-9;
 }
 
 }  // namespace
@@ -634,35 +673,15 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
     if (segs.size() == 1 && next[0] < 0) {
       m = segs[0];
     } else {
-      // A chain: translations, or turns about one axis (with pauses between either).
-      const Motion* turn = nullptr;
-      bool moves = false;
-      for (std::size_t k = 0; k < segs.size(); ++k) {
-        const Motion& sg = segs[k];
-        if (sg.type == Motion::Type::none) continue;
-        if (sg.type == Motion::Type::circular || sg.type == Motion::Type::circular_ace ||
-            sg.type == Motion::Type::circular_sinusoidal)
-          // DualSPHysics turns the movement's own <ref> with the boundary, so a chain (a loop
-          // above all) starts each run from where its ref was left: not modelled here.
-          src.fail(by_id.at(order[k]),
-                   "mvcir, mvcirace and mvcirsinu in a chain (next=) are not supported (as "
-                   "the one movement of an <objreal> they are)");
-        if (sg.turns) {
-          if (turn && !same_axis(*turn, sg))
-            src.fail(by_id.at(order[k]),
-                     "a chain of turns about different axes is not supported (one axis)");
-          turn = &sg;
-        } else {
-          moves = true;
-        }
-      }
-      if (turn && moves) src.fail(obj, "a chain mixing translations and turns is not supported");
+      // A chain (DualSPHysics's JMotionObj::ProcesTime): translations and turns about any
+      // axes in any order, a rigid motion about the first turn's axis point.
       m.type = Motion::Type::chain;
-      if (turn) {
-        m.turns = true;
-        m.axis_point = turn->axis_point;
-        m.axis_dir = turn->axis_dir;
-      }
+      for (const Motion& sg : segs)
+        if (sg.turns && !m.turns) {
+          m.turns = true;
+          m.axis_point = sg.axis_point;
+          m.axis_dir = sg.axis_dir;
+        }
       m.segments = std::move(segs);
       m.next = std::move(next);
     }

@@ -346,15 +346,15 @@ TEST(CpuVsGpu, FlapTurnsOnTheDeviceAsOnTheCpu) {
     const Motion& m = c.motions[std::size_t(sg.motion[i])];
     ASSERT_TRUE(m.turns);
     const double p[3] = {sg.x_ref[i], sg.y_ref[i], sg.z_ref[i]};
+    const physics::RigidMotion rm = rigid_motion(ms, m.axis_point);
     double x[3], u[3];
-    physics::place_turned(p, m.axis_point.data(), m.axis_dir.data(), ms.angle, ms.angular_velocity,
-                          ms.displacement.data(), ms.velocity.data(), x, u);
+    physics::place_rigid(rm, p, x, u);
     EXPECT_NEAR(sg.x[i], x[0], 1e-9);
     EXPECT_NEAR(sg.z[i], x[2], 1e-9);
     EXPECT_NEAR(sg.vx[i], u[0], 1e-6);
     EXPECT_NEAR(sg.vz[i], u[2], 1e-6);
     double n[3];
-    physics::turn_vector(m.axis_dir.data(), ms.angle, c.particles.normal[sg.id[i]].data(), n);
+    physics::turn_normal(rm, c.particles.normal[sg.id[i]].data(), n);
     dn = std::max({dn, std::abs(sg.nx[i] - n[0]), std::abs(sg.nz[i] - n[2])});
     ++moving;
   }
@@ -490,6 +490,54 @@ TEST(CpuVsGpu, CircularMotionOnTheDeviceFollowsItsCircle) {
     }
     EXPECT_GT(moving, 0u);
   }
+}
+
+// A chain mixing translations and turns about different axes, with an <mvcir> in it
+// (DualSPHysics's semantics, bodies/motion.hpp; tests/data/solver/case/mixed_chain_2d.xml):
+// 0.1 s of <mvrect>, 0.15 s of <mvrot>, 0.1 s of <mvcir>, 0.15 s of <mvrotace> about another
+// axis continuing the mvcir's rate, a wait, and again. On the device and on the CPU, at each
+// backend's own time, the paddle's particles and velocities are where physics::place_rigid
+// puts them for sample_motion's exact motion (the device through its tables: the cubic
+// Hermite of the rotation vector, within 1e-9 m), and the motion does turn and translate.
+TEST(CpuVsGpu, MixedChainOnTheDeviceAsOnTheCpu) {
+  WT_REQUIRE_CUDA();
+  const Case c =
+      read_case(std::string(WAVETANK_SOURCE_DIR) + "/tests/data/solver/case/mixed_chain_2d.xml");
+  ASSERT_EQ(c.motions.at(0).type, Motion::Type::chain);
+  ASSERT_TRUE(c.motions[0].turns);
+  CudaSimulation gpu(c);
+  Simulation cpu(c, SimulationOptions{2});
+  auto check = [&](const ParticleState& s, double now, const char* who) {
+    const Motion& m = c.motions[0];
+    const MotionSample ms = sample_motion(m, now);
+    const physics::RigidMotion rm = rigid_motion(ms, m.axis_point);
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.motion[i] < 0) continue;
+      const double p[3] = {s.x_ref[i], s.y_ref[i], s.z_ref[i]};
+      double x[3], u[3];
+      physics::place_rigid(rm, p, x, u);
+      EXPECT_NEAR(s.x[i], x[0], 1e-9) << who << " t = " << now;
+      EXPECT_NEAR(s.y[i], x[1], 1e-12) << who << " t = " << now;
+      EXPECT_NEAR(s.z[i], x[2], 1e-9) << who << " t = " << now;
+      EXPECT_NEAR(s.vx[i], u[0], 1e-5) << who << " t = " << now;
+      EXPECT_NEAR(s.vz[i], u[2], 1e-5) << who << " t = " << now;
+      ++moving;
+    }
+    EXPECT_GT(moving, 20u) << who;
+    return ms;
+  };
+  bool turned = false, moved = false;
+  for (double t : {0.08, 0.2, 0.33, 0.45, 0.6}) {
+    gpu.advance(1000000, t);
+    check(gpu.state(), gpu.time(), "gpu");
+    while (cpu.time() < t) cpu.step();
+    const MotionSample ms = check(cpu.state(), cpu.time(), "cpu");
+    turned = turned || std::abs(turn_angle(ms, {0.0, 1.0, 0.0})) > 0.05;
+    moved = moved || std::abs(ms.displacement[0]) > 2e-3;
+  }
+  EXPECT_TRUE(turned);
+  EXPECT_TRUE(moved);
 }
 
 TEST(CpuVsGpu, CellSortIsAStableSortByCell) {

@@ -174,7 +174,11 @@ struct Motion {
     /// (omega_rot, rot_accel, rot_*); the boundary keeps its orientation.
     circular,
     circular_ace,
-    circular_sinusoidal
+    circular_sinusoidal,
+    /// <mvrotadvfile>: three angles from a file about `axis_point` (euler_* below);
+    /// <mvpathfile>: the same and a translation from the file (movecenter true).
+    rot_adv_file,
+    path_file
   } type = Type::none;
   std::uint32_t mkbound = 0;  ///< which boundary mk moves
   double start = 0.0;         ///< [s]
@@ -187,6 +191,11 @@ struct Motion {
   std::vector<double> file_time;        ///< [s]
   std::vector<Vec3> file_displacement;  ///< [m]
   std::string file;                     ///< the motion file's path as resolved (file type)
+  /// file / rot_file of an <objreal> (mvrectfile, mvfile, mvrotfile): DualSPHysics's
+  /// JMotionObj::ProcesTime reads the file at file_time[0] + tau and moves by the change from
+  /// its first row (DfLastPos = DfPos[0]); false (a piston's usefiledata): the values as
+  /// they are, at tau.
+  bool file_from_first_row = false;
   // piston_wave: DualSPHysics <wavepaddles><piston>, driven by wavetheory's Madsen.
   int wave_order = 2;
   double depth = 0.0;        ///< [m]
@@ -207,18 +216,32 @@ struct Motion {
   // previous movement of a chain ended with. rot_ace (<mvrotace>): angle w0 tau +
   // rot_accel tau^2 / 2, w0 = omega_rot likewise (initial_given). rot_file (<mvrotfile>):
   // file_time and file_angle, interpolated linearly.
-  Vec3 lin_velocity{};             ///< [m/s]
-  Vec3 lin_accel{};                ///< [m/s^2]
-  double rot_accel = 0.0;          ///< [rad/s^2]
-  bool initial_given = true;       ///< rect_ace / rot_ace: <velini> was given
+  Vec3 lin_velocity{};        ///< [m/s]
+  Vec3 lin_accel{};           ///< [m/s^2]
+  double rot_accel = 0.0;     ///< [rad/s^2]
+  bool initial_given = true;  ///< rect_ace / rot_ace / circular_ace: <velini> was given
+  /// rect_sinusoidal / rot_sinusoidal / circular_sinusoidal: <phase> was given; without it a
+  /// movement of a chain continues its predecessor's phase (DualSPHysics's PhasePrev).
+  bool phase_given = true;
   std::vector<double> file_angle;  ///< rot_file: angle at each file_time [rad]
+  /// rot_adv_file / path_file (DualSPHysics's JMotionMovRotAdvFile, JMotionMovPathFile): at
+  /// file time file_time[0] + tau the angles a (linear between rows) give the rotation
+  /// M(a) M(a_0)^-1 about axis_point (the <center>), M(a) = R_e0(a1) R_e1(a2) R_e2(a3) for the
+  /// axes e0 e1 e2 of `euler_axes` (<intrinsic> false, DualSPHysics's default) or
+  /// R_e2(a3) R_e1(a2) R_e0(a1) (true); path_file adds the translation file_displacement(t) -
+  /// file_displacement[0] after it.
+  std::vector<Vec3> file_angles3;  ///< [rad]
+  std::string euler_axes = "XYZ";
+  bool euler_intrinsic = false;
   // circular*: the reference point [m] and the axis (a point [m], unit direction) it turns
   // about, right-handed (DualSPHysics JMotionMovCir: ref, axisp1 -> axisp2).
   Vec3 cir_ref{}, cir_point{}, cir_dir{0.0, 0.0, 1.0};
   /// chain: the movements in the order they run from <begin mov>; each runs for its duration
   /// (<= 0: until the end), from where the previous left the boundary, then hands over to
   /// segments[next[k]] (-1: none, the boundary stays where it is). Their start is 0 (tau of
-  /// the chain) and their turns/axis those of the chain.
+  /// the chain); each turns about its own axis (case axes), translations and turns in any
+  /// order (a rigid motion, bodies/motion.hpp). The chain's axis_point is the centre of its
+  /// samples (its first turn's axis point) and `turns` says whether any movement turns.
   std::vector<Motion> segments;
   std::vector<int> next;
   /// <begin finish>: the motion stops at this time [s] (held where it is), if set.
