@@ -361,20 +361,26 @@ TEST(MotionRigid, QuarterTurnAfterATranslationByHand) {
   EXPECT_NEAR(n[2], -1.0, 1e-12);
 }
 
-// Translations and turns about three different axes (z, a tilted one, the diagonal), with an
-// mvcir in the loop (its ref keeps going round on each run) and an mvrotace that continues the
-// mvcir's rate: twice round the loop, against the emulation.
-TEST(MotionRigid, MixedChainWithACircleInALoopIsDualSPHysicsOwn) {
-  const Case c = with_motion(R"(<begin mov="1" start="0.2" />
+// The mixed loop of the tests below: a translation, a turn about z, an mvcir about a tilted
+// axis, an mvrotace about the diagonal whose next is `next`.
+std::string mixed_loop(const std::string& next) {
+  return R"(<begin mov="1" start="0.2" />
       <mvrect id="1" duration="0.3" next="2"><vel x="0.4" y="-0.1" z="0.2" /></mvrect>
       <mvrot id="2" duration="0.5" anglesunits="degrees" next="3"><vel ang="60" />
         <axisp1 x="0.2" y="0.1" z="0" /><axisp2 x="0.2" y="0.1" z="1" /></mvrot>
       <mvcir id="3" duration="0.4" anglesunits="degrees" next="4"><vel ang="-90" />
         <ref x="1" y="0.5" z="0.3" />
         <axisp1 x="0.5" y="0.5" z="0.3" /><axisp2 x="0.6" y="1.5" z="0.5" /></mvcir>
-      <mvrotace id="4" duration="0.5" anglesunits="radians" next="5"><ace ang="0.5" />
-        <axisp1 x="0" y="0" z="0" /><axisp2 x="1" y="1" z="1" /></mvrotace>
-      <wait id="5" duration="0.2" next="1" />)");
+      <mvrotace id="4" duration="0.5" anglesunits="radians" next=")" +
+         next + R"("><ace ang="0.5" />
+        <axisp1 x="0" y="0" z="0" /><axisp2 x="1" y="1" z="1" /></mvrotace>)";
+}
+
+// Translations and turns about three different axes (z, a tilted one, the diagonal), with an
+// mvcir in the loop (its ref keeps going round on each run) and an mvrotace that continues the
+// mvcir's rate: twice round the loop, against the emulation.
+TEST(MotionRigid, MixedChainWithACircleInALoopIsDualSPHysicsOwn) {
+  const Case c = with_motion(mixed_loop("5") + R"(<wait id="5" duration="0.2" next="1" />)");
   const Motion& m = c.motions.at(0);
   ASSERT_EQ(m.type, Motion::Type::chain);
   const double dt = 1e-3;
@@ -590,15 +596,7 @@ TEST(MotionRigid, BadAngleFileSettingsAreRefused) {
 // its angle, the translation's fourth derivative is small); and a motion turning about a
 // moving axis (exp(t a) exp(t b), the case for J_l^-1) within the h^4 bound.
 TEST(MotionRigid, TableInterpolationIsWithinItsBound) {
-  const Case c = with_motion(R"(<begin mov="1" start="0.2" />
-      <mvrect id="1" duration="0.3" next="2"><vel x="0.4" y="-0.1" z="0.2" /></mvrect>
-      <mvrot id="2" duration="0.5" anglesunits="degrees" next="3"><vel ang="60" />
-        <axisp1 x="0.2" y="0.1" z="0" /><axisp2 x="0.2" y="0.1" z="1" /></mvrot>
-      <mvcir id="3" duration="0.4" anglesunits="degrees" next="4"><vel ang="-90" />
-        <ref x="1" y="0.5" z="0.3" />
-        <axisp1 x="0.5" y="0.5" z="0.3" /><axisp2 x="0.6" y="1.5" z="0.5" /></mvcir>
-      <mvrotace id="4" duration="0.5" anglesunits="radians" next="1"><ace ang="0.5" />
-        <axisp1 x="0" y="0" z="0" /><axisp2 x="1" y="1" z="1" /></mvrotace>)");
+  const Case c = with_motion(mixed_loop("1"));
   const Motion& m = c.motions.at(0);
   const double h = 2e-3;
   const physics::V3 centre{m.axis_point[0], m.axis_point[1], m.axis_point[2]};
