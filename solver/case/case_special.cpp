@@ -636,7 +636,21 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
     if (motion_of(ctx.out, std::uint32_t(ref)))
       src.fail(obj, "ref", "this mkbound already has a motion");
     const pugi::xml_node begin = src.child(obj, "begin");
+    // DualSPHysics starts one event per <begin> and runs them together (JMotionObj::AddEvent);
+    // only one is modelled here.
+    if (const pugi::xml_node again = begin.next_sibling("begin"))
+      src.fail(again,
+               "a second <begin> (movements of one object at the same time) is not supported: "
+               "chain the movements with next= under one <begin>");
     const int mov = src.integer(begin, "mov", ctx.vars);
+    // A movement's next= [-]: the id it hands over to, or -1 for none (no attribute, or 0 as
+    // DualSPHysics's JMotionObj::LinkMovs reads it).
+    auto next_id = [&](pugi::xml_node c) {
+      if (!c.attribute("next")) return -1;
+      const int nx = src.integer(c, "next", ctx.vars);
+      if (nx < 0) src.fail(c, "next", "expected a movement id (0: none)");
+      return nx == 0 ? -1 : nx;
+    };
     // The movements by id, and the chain that <begin mov> starts (following next=).
     std::map<int, pugi::xml_node> by_id;
     for (pugi::xml_node c : obj.children()) {
@@ -652,8 +666,8 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
       index[id] = int(order.size());
       order.push_back(id);
       const pugi::xml_node c = by_id.at(id);
-      if (!c.attribute("next")) break;
-      const int nx = src.integer(c, "next", ctx.vars);
+      const int nx = next_id(c);
+      if (nx < 0) break;
       if (!by_id.count(nx)) src.fail(c, "next", fmt::format("no movement with id {}", nx));
       id = nx;
     }
@@ -667,7 +681,8 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
     for (int id : order) {
       const pugi::xml_node c = by_id.at(id);
       segs.push_back(read_movement(ctx, c));
-      next.push_back(c.attribute("next") ? index.at(src.integer(c, "next", ctx.vars)) : -1);
+      const int nx = next_id(c);
+      next.push_back(nx < 0 ? -1 : index.at(nx));
     }
     Motion m;
     if (segs.size() == 1 && next[0] < 0) {

@@ -6,6 +6,7 @@
 // malformed or unsupported chain refused naming the element.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -152,11 +153,33 @@ TEST(MotionChain, BadChainsAreRefusedNamingTheElement) {
            "a second movement with id 1"},
           {R"(<begin mov="1" start="1" finish="0.5" /><mvnull id="1" />)", "must be after start"},
           {R"(<begin mov="3" start="0" /><mvnull id="1" />)", "no movement with id 3"},
+          // Two events at once (DualSPHysics runs them together): refused, not the first alone.
+          {R"(<begin mov="1" start="0" /><begin mov="2" start="0.5" />
+          <mvrect id="1" duration="1"><vel x="1" y="0" z="0" /></mvrect>
+          <mvrect id="2" duration="1"><vel x="0" y="0" z="1" /></mvrect>)",
+           "a second <begin>"},
+          {R"(<begin mov="1" start="0" />
+          <mvrect id="1" duration="1" next="-2"><vel x="1" y="0" z="0" /></mvrect>)",
+           "expected a movement id (0: none)"},
           {R"(<begin mov="1" start="0" /><mvrot id="1" duration="1" anglesunits="grads"><vel ang="90" />
           <axisp1 x="0" y="0" z="0" /><axisp2 x="0" y="1" z="0" /></mvrot>)",
            "expected degrees or radians"},
       },
       [](const std::string& o) { return with_motion(o); });
+}
+
+// next="0" is no next, as DualSPHysics reads it (JMotionObj::LinkMovs links only a non-zero
+// NextId): 1 m/s for 1 s, then held at x = 1 m, although a movement of id 0 exists.
+TEST(MotionChain, NextZeroEndsTheChain) {
+  const Case c = with_motion(R"(<begin mov="1" start="0" />
+      <mvrect id="1" duration="1" next="0"><vel x="1" y="0" z="0" /></mvrect>
+      <mvrect id="0" duration="1"><vel x="0" y="0" z="5" /></mvrect>)");
+  ASSERT_EQ(c.motions.size(), 1u);
+  for (double t : {0.5, 1.5, 3.0}) {
+    const MotionSample s = sample_motion(c.motions[0], t);
+    EXPECT_NEAR(s.displacement[0], std::min(t, 1.0), 1e-12) << "t = " << t;
+    EXPECT_NEAR(s.displacement[2], 0.0, 1e-15) << "t = " << t;
+  }
 }
 
 // A movement the chain never reaches is read past with a warning naming it.
