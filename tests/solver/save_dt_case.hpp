@@ -1,15 +1,13 @@
 // Test helper shared by the savedt tests (tests/solver/cpu/test_save_dt.cpp and
 // tests/solver/gpu/test_backend_save_dt.cpp): a small 2D still tank with <savedt>, and a CSV's
-// rows as numbers.
+// rows as numbers (csv_rows.hpp).
 #pragma once
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "csv_rows.hpp"
 #include "wavetank/solver/case_builder.hpp"
 
 namespace wavetank::solver::test {
@@ -24,22 +22,6 @@ inline Case save_dt_tank(const SaveDtConfig& sd) {
   c.parameters.time_out = 0.01;
   c.save_dt = sd;
   return c;
-}
-
-/// A CSV's rows as numbers (header skipped).
-inline std::vector<std::vector<double>> csv_rows(const std::filesystem::path& file) {
-  std::ifstream f(file);
-  std::string line;
-  std::getline(f, line);
-  std::vector<std::vector<double>> out;
-  while (std::getline(f, line)) {
-    std::vector<double> r;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');)
-      r.push_back(std::strtod(cell.c_str(), nullptr));
-    out.push_back(r);
-  }
-  return out;
 }
 
 }  // namespace wavetank::solver::test

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "../csv_rows.hpp"
 #include "../split_run.hpp"
 #include "backend.hpp"
 #include "wavetank/analysis/reflection.hpp"
@@ -32,21 +33,7 @@ namespace {
 const std::filesystem::path kCase =
     std::filesystem::path(WAVETANK_SOURCE_DIR) / "data/awas/closed_flume_awas_dp0.02.xml";
 
-/// The numeric rows of a CSV with one header line.
-std::vector<std::vector<double>> rows(const std::filesystem::path& p) {
-  std::ifstream f(p);
-  std::string line;
-  std::getline(f, line);
-  std::vector<std::vector<double>> r;
-  while (std::getline(f, line)) {
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    r.push_back(v);
-  }
-  return r;
-}
+using wavetank::solver::test::csv_rows;
 
 class AwasTest : public ::testing::TestWithParam<std::string> {
  protected:
@@ -97,7 +84,7 @@ std::filesystem::path run_flume(const std::string& backend, bool awas) {
 
 TEST_P(AwasTest, PistonAbsorbsWhatTheFarWallSendsBack) {
   const auto on = run_flume(GetParam(), true), off = run_flume(GetParam(), false);
-  const auto g_on = rows(on / "gauges.csv"), g_off = rows(off / "gauges.csv");
+  const auto g_on = csv_rows(on / "gauges.csv"), g_off = csv_rows(off / "gauges.csv");
   const double kr_on = paddle_kr(g_on, 4.4, 6.8), kr_off = paddle_kr(g_off, 4.4, 6.8);
   EXPECT_GT(kr_off, 0.7) << "without absorption the paddle is a wall";
   EXPECT_LT(kr_on, kr_off / 3.0) << "AWAS on: K_R " << kr_on << ", off: " << kr_off;
@@ -112,7 +99,7 @@ TEST_P(AwasTest, PistonAbsorbsWhatTheFarWallSendsBack) {
   mean /= n;
   EXPECT_NEAR(mean, g_on.front()[3], 0.002) << "the water level in front of the paddle drifted";
   // The controller's record: t, x_gauge, eta, eta_target, correction, ...
-  const auto a = rows(on / "awas.csv");
+  const auto a = csv_rows(on / "awas.csv");
   ASSERT_GT(a.size(), 550u);  // every 12 ms for 7 s
   double worst = 0.0;
   for (const auto& v : a) worst = std::max(worst, std::abs(v[4]));
@@ -140,7 +127,7 @@ TEST(AwasResume, ContinuesTheCorrectionExactly) {
   using wavetank::solver::test::slurp;
   EXPECT_EQ(slurp(base / "split/awas.csv"), slurp(base / "whole/awas.csv"));
   EXPECT_EQ(slurp(base / "split/gauges.csv"), slurp(base / "whole/gauges.csv"));
-  EXPECT_GT(rows(base / "whole/awas.csv").size(), 60u);
+  EXPECT_GT(csv_rows(base / "whole/awas.csv").size(), 60u);
 }
 
 TEST(AwasInput, SwlAwayFromTheStillWaterIsRefusedAtTheStart) {
