@@ -12,6 +12,7 @@
 // interaction_fast.cu compiles this file a second time with WT_FAST_PAIRS defined and nvcc's
 // --use_fast_math (approximate division, reciprocal and square root, denormals flushed to
 // zero): only the interaction kernel, as launch_interact_fast (CudaOptions::fast_math).
+#include <cmath>
 #include <type_traits>
 
 #include "cuda/device_data.cuh"
@@ -65,13 +66,32 @@ struct InteractArgs {
   bool force;
 };
 
+// The fluid pair rule of a pass, a type so that the kernel is compiled for it: FixedRule's
+// density-diffusion variant, mDBC switch and hydrostatic form are constants of the loop (the
+// pass is bound by instruction issue, and add_fluid_pair's switch per pair costs instructions
+// and registers: bench/RESULTS.md); RuntimeRule keeps the switch (the laminar + SPS pass).
+struct RuntimeRule {
+  __device__ static void add(const physics::PairConstants& k, const physics::PairView& q,
+                             physics::PairSums& s) {
+    physics::add_fluid_pair(k, q, s);
+  }
+};
+template <physics::DiffusionMode M, bool Mdbc, bool Series>
+struct FixedRule {
+  __device__ static void add(const physics::PairConstants& k, const physics::PairView& q,
+                             physics::PairSums& s) {
+    physics::accumulate(physics::fluid_pair_terms<M, Mdbc, Series>(k, q), s);
+  }
+};
+
 // `lanes` threads share one particle i (lanes divides 32): lane l takes the candidates
 // begin + l, begin + l + lanes, ... of every range, and the group's partial sums are added by
 // warp shuffles. Small 2D cases need it to fill the GPU (one thread per particle gives a few
 // warps per SM); the lanes of a group also read consecutive neighbours (coalesced).
 // Sps: ViscoTreatment 2's laminar + SPS terms and strain rates (Work::tau, sps_strain), an
 // instance of its own so that the artificial-viscosity pass carries none of its registers.
-template <int D, class Kernel, bool Sps>
+// Rule: the fluid pairs' terms (FixedRule or RuntimeRule, above).
+template <int D, class Kernel, bool Sps, class Rule>
 __global__ void interact_kernel(InteractArgs a) {
   if (!a.force && !a.ctl->active) return;  // uniform over the grid
   const int lanes = a.lanes;
@@ -119,7 +139,7 @@ __global__ void interact_kernel(InteractArgs a) {
       q.pi = pi4.w;
       q.pj = pj4.w;
       q.mj = q.bj ? (p.mass_by_id ? __ldg(&p.mass_by_id[a.f.id[j]]) : mb) : mf;
-      q.fac = kernel.f(sqrtf(q.r2));
+      q.fac = kernel.f_inside(sqrtf(q.r2));  // r2 < support2 was tested above
       q.dvx = vi4.x - vj4.x;
       q.dvy = D == 3 ? vi4.y - vj4.y : 0.f;
       q.dvz = vi4.z - vj4.z;
@@ -182,7 +202,7 @@ __global__ void interact_kernel(InteractArgs a) {
         for (std::uint32_t j = b + lane; j < e; j += step) {
           physics::PairView q;
           if (!view(j, sy, q)) continue;
-          physics::add_fluid_pair(p.pair, q, s);
+          Rule::add(p.pair, q, s);
           if constexpr (Sps) {
             const physics::LaminarSpsTerms t =
                 physics::laminar_sps_terms(p.pair, q, tau_i, a.w.tau[j]);
@@ -415,24 +435,55 @@ void launch_interact(const Params& p, const Grid& g, Fields f, Work w, Control* 
   if (p.n == 0) return;
   const InteractArgs args{p, g, f, w, ctl, pass, lanes, trim, force};
   const int grid = int((std::int64_t(p.n) * lanes + block - 1) / block);
-  auto launch = [&](auto sps) {
+  auto launch = [&](auto sps, auto rule) {
     constexpr bool S = decltype(sps)::value;
+    using R = decltype(rule);
     if (p.two_d) {
       if (p.wendland)
-        interact_kernel<2, physics::WendlandC2<2, float>, S><<<grid, block, 0, s>>>(args);
+        interact_kernel<2, physics::WendlandC2<2, float>, S, R><<<grid, block, 0, s>>>(args);
       else
-        interact_kernel<2, physics::CubicSpline<2, float>, S><<<grid, block, 0, s>>>(args);
+        interact_kernel<2, physics::CubicSpline<2, float>, S, R><<<grid, block, 0, s>>>(args);
     } else {
       if (p.wendland)
-        interact_kernel<3, physics::WendlandC2<3, float>, S><<<grid, block, 0, s>>>(args);
+        interact_kernel<3, physics::WendlandC2<3, float>, S, R><<<grid, block, 0, s>>>(args);
       else
-        interact_kernel<3, physics::CubicSpline<3, float>, S><<<grid, block, 0, s>>>(args);
+        interact_kernel<3, physics::CubicSpline<3, float>, S, R><<<grid, block, 0, s>>>(args);
     }
   };
-  if (w.tau)
-    launch(std::true_type{});
-  else
-    launch(std::false_type{});
+  using physics::DiffusionMode;
+  // Fourtakas's hydrostatic term in its series form for every pair where it is exact to float
+  // precision over the whole support (|dz| < 2h: |ddtgz| 2h below kSeriesLimit, with a margin),
+  // as the CPU's list loop does (cpu/interaction.cpp); pow otherwise.
+  const bool series = std::fabs(double(p.pair.diff.ddtgz)) * 2.0 * p.h * 1.001 <
+                      physics::DensityDiffusionEval<float>::kSeriesLimit;
+  if (w.tau) {
+    launch(std::true_type{}, RuntimeRule{});
+  } else {
+    const std::false_type av;
+    switch (p.pair.ddt) {
+      case DiffusionMode::none:
+        launch(av, FixedRule<DiffusionMode::none, false, false>{});
+        break;
+      case DiffusionMode::molteni:
+        if (p.pair.mdbc)
+          launch(av, FixedRule<DiffusionMode::molteni, true, false>{});
+        else
+          launch(av, FixedRule<DiffusionMode::molteni, false, false>{});
+        break;
+      case DiffusionMode::fourtakas:
+        if (series)
+          launch(av, FixedRule<DiffusionMode::fourtakas, false, true>{});
+        else
+          launch(av, FixedRule<DiffusionMode::fourtakas, false, false>{});
+        break;
+      case DiffusionMode::fourtakas_full:
+        if (series)
+          launch(av, FixedRule<DiffusionMode::fourtakas_full, false, true>{});
+        else
+          launch(av, FixedRule<DiffusionMode::fourtakas_full, false, false>{});
+        break;
+    }
+  }
   WT_CUDA_LAUNCH("interact_kernel");
 }
 
