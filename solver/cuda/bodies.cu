@@ -7,7 +7,10 @@
 //    double over its particles in a fixed order (each thread a fixed stride of the id list,
 //    then a shared-memory tree): no float atomics, the same sums on every replay; thread 0
 //    then takes the body's predictor (pass 0, from t) or corrector (pass 1, at t + dt/2) step
-//    with dt from the device's control block, as FloatingBodies does (FtPause included);
+//    with dt from the device's control block, as FloatingBodies does (FtPause included), or
+//    a Verlet step's (pass 2: FloatingBodies::verlet_step, the corrector's update from t on
+//    the loads of the step's one pass, as DualSPHysics's ComputeStep_Ver runs
+//    RunFloating(dt, false));
 //  - place: x_p = c + R r_p, v_p = V + omega x R r_p, mDBC normals n_p = R n_p0.
 // Mooring lines: their loads (BodyData::moor, written by the host node of cuda/moorings.cu)
 // are added to the fluid's and the weight, as in FloatingBodies::accelerations.
@@ -50,7 +53,8 @@ __global__ void body_kernel(BodyArgs a) {
   if (!a.ctl->active) return;
   BodyDev& B = a.b.body[blockIdx.x];
   __shared__ double sh[6][kBodyBlock];
-  const V3 c = B.s.centre;  // the stage's centre: t (pass 0) or t + dt/2 (pass 1)
+  // The stage's centre: t (pass 0 and Verlet's 2) or t + dt/2 (pass 1).
+  const V3 c = B.s.centre;
   const double mp = B.particle_mass;
   V3 f{}, m{};
   for (int e = B.first + int(threadIdx.x); e < B.first + B.count; e += kBodyBlock) {
@@ -76,9 +80,9 @@ __global__ void body_kernel(BodyArgs a) {
   if (t != 0) return;
   B.force = {sh[0][0], sh[1][0], sh[2][0]};
   B.moment = {sh[3][0], sh[4][0], sh[5][0]};
-  // FloatingBodies::predictor / corrector.
+  // FloatingBodies::predictor / corrector / verlet_step.
   const double dt = a.ctl->dt;
-  if (a.pass == 0) B.s0 = B.s;
+  if (a.pass != 1) B.s0 = B.s;
   const double ts = a.pass == 0 ? a.ctl->t : a.ctl->t + 0.5 * dt;
   if (ts < a.b.ft_pause) {
     physics::RigidState s = B.s0;
@@ -87,12 +91,13 @@ __global__ void body_kernel(BodyArgs a) {
     return;
   }
   const V3 weight = physics::scale(B.mass, V3{a.b.gx, a.b.gy, a.b.gz});
-  // The lines' load (cuda/moorings.cuh): at t in the predictor, in the corrector the mean of
-  // t and t + dt, added as FloatingBodies::accelerations adds it.
+  // The lines' load (cuda/moorings.cuh): at t in the predictor, in the corrector (and Verlet's
+  // step) the mean of t and t + dt, added as FloatingBodies::accelerations adds it.
+  const int stage = a.pass == 0 ? 0 : 1;
   V3 fm{}, mm{};
   if (a.b.moor) {
-    fm = a.b.moor[blockIdx.x].force[a.pass];
-    mm = a.b.moor[blockIdx.x].moment[a.pass];
+    fm = a.b.moor[blockIdx.x].force[stage];
+    mm = a.b.moor[blockIdx.x].moment[stage];
   }
   V3 acc, alpha;
   physics::rigid_accelerations(B.mass, B.inertia, B.dof, a.pass == 0 ? B.s0 : B.s,

@@ -31,11 +31,6 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
         c.source +
         ": <floatings>: floating bodies are switched off on the CUDA backend "
         "(CudaOptions::floating_bodies false); run this case on the CPU backend");
-  // The CUDA Verlet step has no body stage yet (the CPU's: Simulation::floating_bodies_verlet).
-  if (!c.floatings.empty() && c.parameters.step == StepAlgorithm::verlet)
-    throw std::invalid_argument(
-        "parameter StepAlgorithm: 1 (Verlet) with floating bodies runs on the CPU backend "
-        "(--device cpu); on the CUDA backend use StepAlgorithm 2");
   std::string why;
   const int ndev = cuda_device_count(&why);
   if (ndev == 0) throw std::runtime_error("CUDA backend: no usable CUDA device (" + why + ")");

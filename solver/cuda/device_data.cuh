@@ -311,7 +311,8 @@ void launch_finish_step(const Params& p, Control* ctl, const Bounds* b, cudaStre
 void launch_exclude(const Params& p, Fields f, Control* ctl, const Bounds* b, const Faults& fl,
                     cudaStream_t s);
 /// Floating bodies (bodies.cu): slots after the sort; per stage (pass 0: predictor at t,
-/// 1: corrector at t + dt/2) the force reduction, the body's step and its particles.
+/// 1: corrector at t + dt/2, 2: a Verlet step's update from t) the force reduction, the body's
+/// step and its particles.
 void launch_body_slots(const Params& p, const BodyData& b, Fields f, const Control* ctl, bool force,
                        cudaStream_t s);
 void launch_bodies(const Params& p, const BodyData& b, Fields f, Work w, const Control* ctl,

@@ -159,7 +159,7 @@ struct CudaSimulation::Impl {
     mark("interaction (1)", s);
     launch_predictor(p, g, to, w, st, mt, d_ctl, s);  // 7a., 1. boundaries at t + dt/2
     launch_bodies(p, bd, to, w, d_ctl, 0, s);         // 5. bodies at t + dt/2
-    moor.fork(bd, d_ctl, d_bounds, s);                //    lines t -> t + dt on the host
+    moor.fork(bd, d_ctl, d_bounds, false, s);         //    lines t -> t + dt on the host
     mark("predictor, bodies, move", s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack (2)", s);
@@ -188,15 +188,19 @@ struct CudaSimulation::Impl {
     mark("begin, move", s);
     launch_sort(p, g, from, to, w, sort, s);  // 2. cells
     mark("sort", s);
+    launch_body_slots(p, bd, to, d_ctl, false, s);
     launch_pack(p, g, to, w, d_ctl, false, s);
     mark("pack", s);
     launch_mdbc(p, g, to, w, st, d_ctl, mdbc_lanes, o.trim_ranges, false, s);  // 3. mDBC
     mark("mdbc", s);
     interact(to, 0, false, s);  // 4. the one pass
     mark("interaction", s);
+    moor.fork(bd, d_ctl, d_bounds, true, s);  //    lines t -> t + dt from the step-start pose
     // 7., periodic y into the period, 6. damping, 1. boundaries at t + dt
     launch_verlet(p, g, to, w, st, mt, d_ctl, s);
-    mark("verlet, damping, move", s);
+    moor.join(s);                              //    the lines' loads
+    launch_bodies(p, bd, to, w, d_ctl, 2, s);  // 5. bodies at t + dt (the pass's loads)
+    mark("verlet, bodies, damping, move", s);
     launch_finish_step(p, d_ctl, d_bounds, s);          // 7c. dt, t, the Verlet counter
     launch_exclude(p, to, d_ctl, d_bounds, faults, s);  // exclusion, its records
     mark("finish, exclusion", s);

@@ -8,13 +8,15 @@ namespace wavetank::solver::cuda {
 namespace {
 
 /// t, dt, active and (s0, s) of every body: after the predictor's body update s is the
-/// half-step state, s0 the step's start (bodies.cu).
-__global__ void pack_kernel(const BodyDev* body, int nb, const Control* ctl, MooringStepIn* in,
-                            physics::RigidState* states) {
+/// half-step state, s0 the step's start (bodies.cu). A Verlet step has no predictor: its bodies
+/// have not moved yet, and s is the step's start for both (FloatingBodies::verlet_step, whose
+/// corrector takes st_ = st0_).
+__global__ void pack_kernel(const BodyDev* body, int nb, const Control* ctl, bool verlet,
+                            MooringStepIn* in, physics::RigidState* states) {
   const int k = int(threadIdx.x);
-  if (k == 0) *in = MooringStepIn{ctl->t, ctl->dt, ctl->active, 0};
+  if (k == 0) *in = MooringStepIn{ctl->t, ctl->dt, ctl->active, verlet ? 1 : 0};
   for (int b = k; b < nb; b += int(blockDim.x)) {
-    states[2 * b] = body[b].s0;
+    states[2 * b] = verlet ? body[b].s : body[b].s0;
     states[2 * b + 1] = body[b].s;
   }
 }
@@ -73,10 +75,11 @@ const MooringLoad* MooringLink::init(FloatingBodies& mirror) {
   return d_loads_;
 }
 
-void MooringLink::fork(const BodyData& bd, const Control* ctl, Bounds* bounds, cudaStream_t s) {
+void MooringLink::fork(const BodyData& bd, const Control* ctl, Bounds* bounds, bool verlet,
+                       cudaStream_t s) {
   if (!on()) return;
   const std::size_t n = std::size_t(nb_);
-  pack_kernel<<<1, 32, 0, s>>>(bd.body, nb_, ctl, d_in_, d_states_);
+  pack_kernel<<<1, 32, 0, s>>>(bd.body, nb_, ctl, verlet, d_in_, d_states_);
   WT_CUDA_LAUNCH("mooring pack_kernel");
   // The side stream joins the step (and its capture) here, and rejoins it in join().
   WT_CUDA(cudaEventRecord(forked_, s));

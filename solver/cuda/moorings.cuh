@@ -1,7 +1,8 @@
 // Private to the CUDA backend: the mooring lines in the captured step (cuda/moorings.cu). The
 // lines stay on the host (MooringHost, the CPU's MooringSystem); each step, inside the one
 // graph of the step and without a host synchronisation:
-//   fork (after the predictor's body update, on the step's stream): a one-block kernel packs
+//   fork (after the predictor's body update, on the step's stream; Verlet: after the step's
+//     one pass): a one-block kernel packs
 //     t, dt, the step-start and the half-step state of every body; a side stream copies them
 //     to pinned memory, runs the host node (MooringHost::node: the lines from t to t + dt,
 //     CPU-side, while the device runs the corrector's interaction pass), copies the new loads
@@ -34,8 +35,9 @@ class MooringLink {
   bool on() const { return host_.bound(); }
 
   /// The step's mooring work, captured with it (see above). bounds: the batch's (the step
-  /// limit is lowered on a failure).
-  void fork(const BodyData& bd, const Control* ctl, Bounds* bounds, cudaStream_t s);
+  /// limit is lowered on a failure). verlet: a Verlet step, forked after its one pass, before
+  /// its bodies move (the lines from the step-start pose, as FloatingBodies::verlet_step).
+  void fork(const BodyData& bd, const Control* ctl, Bounds* bounds, bool verlet, cudaStream_t s);
   void join(cudaStream_t s);
 
   /// After a synchronisation: rethrows the lines' failure in a host node, if any.

@@ -7,12 +7,13 @@
 
 namespace wavetank::solver::cuda {
 
-/// Device -> host node, after the predictor's body update: the step's control values.
+/// Device -> host node, after the predictor's body update (Verlet: after the step's one pass):
+/// the step's control values.
 struct MooringStepIn {
   double t;    ///< the step's start [s]
   double dt;   ///< the step [s]
   int active;  ///< the step runs (Control::active)
-  int pad;
+  int verlet;  ///< 1: a Verlet step (FloatingBodies::verlet_step's times and poses)
 };
 
 /// Host node -> device, per floating body (zero for a body without lines): the lines' force

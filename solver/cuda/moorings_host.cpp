@@ -60,8 +60,9 @@ void MooringHost::step() noexcept {
   try {
     const double dt = in_->dt;
     // Simulation::step calls FloatingBodies::corrector(t_c - dt/2, dt) at the corrector's time
-    // t_c = t + dt/2: the same rounding gives the lines the CPU's times.
-    const double t = (in_->t + 0.5 * dt) - 0.5 * dt;
+    // t_c = t + dt/2: the same rounding gives the lines the CPU's times. A Verlet step calls
+    // FloatingBodies::verlet_step(t, dt).
+    const double t = in_->verlet != 0 ? in_->t : (in_->t + 0.5 * dt) - 0.5 * dt;
     // FloatingBodies::corrector's poses: the step-start centre and orientation, the half-step
     // (predictor) velocity and angular velocity.
     for (std::size_t k = 0; k < which_.size(); ++k) {

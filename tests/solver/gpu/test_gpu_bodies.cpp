@@ -18,6 +18,7 @@
 //  within 1e-6
 //    relative: dt comes from float reductions), its heave within 1e-5 m (1e-3 dp) of the CPU
 //    run's over 0.03 s;
+//  - Verlet (StepAlgorithm 1): one and 20 steps against the CPU, the same tolerances;
 //  - a case with <floatings> is refused when CudaOptions::floating_bodies is off. (Cases
 //    with <moorings> run: test_gpu_moorings.cpp.)
 #include <algorithm>
@@ -116,6 +117,27 @@ TEST(GpuBodies, FirstPassForcesOnBodyParticlesMatchTheCpu) {
 TEST(GpuBodies, OneAndTwentyStepsMatchTheCpu) {
   WT_REQUIRE_CUDA();
   const Case c = moving_box();
+  Simulation cpu(c, SimulationOptions{2});
+  CudaSimulation gpu(c, with_bodies());
+  const double dtc = cpu.step(), dtg = gpu.step();
+  EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
+  compare_bodies(cpu, gpu, c, 1, 1e-4);
+  for (int k = 1; k < 20; ++k) {
+    cpu.step();
+    gpu.step();
+  }
+  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
+  compare_bodies(cpu, gpu, c, 20, 1e-3);
+}
+
+// Verlet (StepAlgorithm 1) with VerletSteps 3, so that Euler steps come among the 20: the
+// device's body update from the step's one pass (bodies.cu's stage 2) against the CPU's
+// FloatingBodies::verlet_step, within the symplectic test's tolerances.
+TEST(GpuBodies, VerletOneAndTwentyStepsMatchTheCpu) {
+  WT_REQUIRE_CUDA();
+  Case c = moving_box();
+  c.parameters.step = StepAlgorithm::verlet;
+  c.parameters.verlet_steps = 3;
   Simulation cpu(c, SimulationOptions{2});
   CudaSimulation gpu(c, with_bodies());
   const double dtc = cpu.step(), dtg = gpu.step();

@@ -16,6 +16,7 @@
 //    dT < 31 tol N = 0.7 tol T; the internal damping adds BA / l_s dv < 0.2 tol N. The lines'
 //    load on the body (BodyLoads::mooring_force, the corrector's mean of two tensions) within
 //    the same tol T;
+//  - Verlet (StepAlgorithm 1): one and 20 steps against the CPU, the same tolerances;
 //  - a checkpoint with the line restores bitwise (body, tensions and their peaks, nodes);
 //    a checkpoint of the format before the lines (version 2) is refused, naming the version;
 //  - run_case on the CUDA backend writes mooring.csv with the CPU run's header and rows over 0.03 s
@@ -116,6 +117,26 @@ TEST(GpuMoorings, OneAndTwentyStepsMatchTheCpu) {
   CudaSimulation gpu(c, with_bodies());
   // Both start from the same lines (the CPU simulation's, copied at construction).
   EXPECT_NEAR(tension(gpu.bodies()).fairlead, tension(cpu.bodies()).fairlead, 0.0);
+  const double dtc = cpu.step(), dtg = gpu.step();
+  EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
+  compare(cpu, gpu, c, 1, 1e-4);
+  for (int k = 1; k < 20; ++k) {
+    cpu.step();
+    gpu.step();
+  }
+  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
+  compare(cpu, gpu, c, 20, 1e-3);
+}
+
+// Verlet (StepAlgorithm 1, VerletSteps 3): the lines forked after the step's one pass, from
+// the step-start pose and velocity (FloatingBodies::verlet_step), against the CPU's.
+TEST(GpuMoorings, VerletOneAndTwentyStepsMatchTheCpu) {
+  WT_REQUIRE_CUDA();
+  Case c = moored_box();
+  c.parameters.step = StepAlgorithm::verlet;
+  c.parameters.verlet_steps = 3;
+  Simulation cpu(c, SimulationOptions{2});
+  CudaSimulation gpu(c, with_bodies());
   const double dtc = cpu.step(), dtg = gpu.step();
   EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
   compare(cpu, gpu, c, 1, 1e-4);
