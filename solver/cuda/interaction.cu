@@ -122,8 +122,13 @@ __global__ void interact_kernel(InteractArgs a) {
     const float irhoi = 1.f / rhoi;
     const CellCoords cc = cell_of_index(a.g, a.w.cell[i]);
     const float mf = float(p.massfluid), mb = float(p.massbound);
-    // sy: the periodic image's shift of j's range [m] (0 unless periodic in y).
-    auto view = [&](std::uint32_t j, float sy, physics::PairView& q) {
+    const bool nopen = a.pass == 1 && a.w.nopen;  // NoPenetration: the corrector's pass
+    // A boundary neighbour's kind is read (once) where something depends on it: a floating
+    // body's particle mass, the walls' slip state, NoPenetration, Shifting's fixed walls.
+    const bool kind_needed = p.mass_by_id || a.w.wall || nopen || shift_pass;
+    // sy: the periodic image's shift of j's range [m] (0 unless periodic in y); kj: j's kind
+    // (kFluid for a fluid neighbour, kFixed for a boundary one whose kind is not needed).
+    auto view = [&](std::uint32_t j, float sy, physics::PairView& q, std::uint8_t& kj) {
       const float4 pj4 = __ldg(&a.w.pos[j]);
       q.dx = pi4.x - pj4.x;
       q.dy = D == 3 ? pi4.y - (pj4.y + sy) : 0.f;
@@ -138,7 +143,9 @@ __global__ void interact_kernel(InteractArgs a) {
       q.irhoj = 1.f / q.rhoj;
       q.pi = pi4.w;
       q.pj = pj4.w;
-      q.mj = q.bj ? (p.mass_by_id ? __ldg(&p.mass_by_id[a.f.id[j]]) : mb) : mf;
+      kj = q.bj ? (kind_needed ? __ldg(&a.f.kind[j]) : std::uint8_t(kFixed)) : std::uint8_t(kFluid);
+      // mass_by_id holds mb for every boundary particle but the floating ones.
+      q.mj = q.bj ? (kj == kFloating && p.mass_by_id ? __ldg(&p.mass_by_id[a.f.id[j]]) : mb) : mf;
       q.fac = kernel.f_inside(sqrtf(q.r2));  // r2 < support2 was tested above
       q.dvx = vi4.x - vj4.x;
       q.dvy = D == 3 ? vi4.y - vj4.y : 0.f;
@@ -151,7 +158,7 @@ __global__ void interact_kernel(InteractArgs a) {
         // a dry wall weighs nothing; floating bodies keep their own velocity.
         // A floating neighbour keeps the velocity and mass set above: its wall entry is not
         // loaded at all (the pass is bound by these loads).
-        if (__ldg(&a.f.kind[j]) != kFloating) {
+        if (kj != kFloating) {
           const float4 wj = __ldg(&a.w.wall[j]);
           const physics::SlipNeighbour sn = physics::slip_neighbour(
               false, vj4.x, vj4.y, vj4.z, q.mj, wj.x, wj.y, wj.z, wj.w != 0.f);
@@ -181,7 +188,8 @@ __global__ void interact_kernel(InteractArgs a) {
           for (std::uint32_t j = b + lane; j < e; j += step) {
             if (__ldg(&a.w.vel[j]).w < 0.f) continue;  // fluid neighbours only
             physics::PairView q;
-            if (!view(j, sy, q)) continue;
+            std::uint8_t kj;
+            if (!view(j, sy, q, kj)) continue;
             if (!p.mdbc) physics::add_boundary_pair(p.pair, q, s);
             if (fi) physics::add_body_pair(p.pair, q, s);
             if (Sps && fi) {
@@ -195,13 +203,13 @@ __global__ void interact_kernel(InteractArgs a) {
         });
       }
     } else {
-      const bool nopen = a.pass == 1 && a.w.nopen;  // NoPenetration: the corrector's pass
       const float dpf = float(p.dp);
       const physics::SymTensor tau_i = Sps ? a.w.tau[i] : physics::SymTensor{};
       ranges([&](std::uint32_t b, std::uint32_t e, float sy) {
         for (std::uint32_t j = b + lane; j < e; j += step) {
           physics::PairView q;
-          if (!view(j, sy, q)) continue;
+          std::uint8_t kj;
+          if (!view(j, sy, q, kj)) continue;
           Rule::add(p.pair, q, s);
           if constexpr (Sps) {
             const physics::LaminarSpsTerms t =
@@ -211,7 +219,7 @@ __global__ void interact_kernel(InteractArgs a) {
             s.acz += t.az;
             physics::add_strain(strain, t.strain);
           }
-          if (nopen && q.bj && __ldg(&a.f.kind[j]) != kFloating) {
+          if (nopen && q.bj && kj != kFloating) {
             const float4 nj = __ldg(&a.w.wall_n[j]);
             physics::no_penetration_add(q.dx, q.dy, q.dz, q.r2, nj.x, nj.y, nj.z, q.dvx, q.dvy,
                                         q.dvz, dpf, np);
@@ -219,8 +227,8 @@ __global__ void interact_kernel(InteractArgs a) {
           // Shifting (physics/shifting.hpp; CPU: cpu/interaction.cpp): the neighbour's mass
           // as the pair terms see it (a dry SlipMode 2/3 wall weighs nothing).
           if (shift_pass)
-            physics::shift_add_neighbour(sh, p.shift.mode, q.bj, __ldg(&a.f.kind[j]) == kFixed,
-                                         q.dx, q.dy, q.dz, q.fac, q.mj, q.rhoj);
+            physics::shift_add_neighbour(sh, p.shift.mode, q.bj, kj == kFixed, q.dx, q.dy, q.dz,
+                                         q.fac, q.mj, q.rhoj);
         }
       });
     }
