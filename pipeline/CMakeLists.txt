@@ -18,6 +18,7 @@ wavetank_module(pipeline
   src/sections_waves.cpp
   src/sections_irregular.cpp
   src/sections_buoy.cpp
+  src/buoy_records.cpp
   src/provenance.cpp
   src/pipeline.cpp
 )

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -145,12 +146,13 @@ class TableReader {
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const toml::table& table() const { return t_; }
 
- private:
   static std::string fmt(double v) {
     std::ostringstream os;
     os << v;
     return os.str();
   }
+
+ private:
   const toml::table& t_;
   std::string file_, path_;
   std::filesystem::path base_;
@@ -206,13 +208,90 @@ Experiment read_experiment(const TableReader& r) {
   return e;
 }
 
-BuoyRun read_buoy_run(const TableReader& r) {
+/// The range of a buoy record's particle spacing dp [m].
+constexpr double kDpMin = 1e-5, kDpMax = 1.0;
+
+/// [[wave.moored_buoy.sph_run]] / [[wave.free_buoy.sph_run]]: further SPH records of the buoy.
+std::vector<BuoySphRun> read_buoy_sph_runs(const TableReader& r, bool moored) {
+  std::vector<BuoySphRun> out;
+  const toml::node* runs = r.get("sph_run");
+  if (!runs) return out;
+  const std::string tables = "[[" + r.full("sph_run") + "]] tables";
+  const toml::array* a = runs->as_array();
+  if (!a || a->empty()) r.fail(runs, "sph_run", "expected one or more " + tables);
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& n = *a->get(i);
+    if (!n.is_table()) r.fail(&n, "sph_run", "expected " + tables);
+    const TableReader rr(*n.as_table(), r.file(), r.full("sph_run[" + std::to_string(i) + "]"),
+                         r.base());
+    if (!moored && rr.has("sph_mooring"))
+      rr.fail(rr.get("sph_mooring"), "sph_mooring",
+              "a free buoy has no line (sph_mooring is the moored buoy's)");
+    if (moored)
+      rr.only({"label", "dp", "sph_bodies", "mk", "sph_mooring", "sph_gauges", "sph_about"});
+    else
+      rr.only({"label", "dp", "sph_bodies", "mk", "sph_gauges", "sph_about"});
+    BuoySphRun s;
+    s.label = rr.string("label", "the record's row and legend entry, e.g. \"dp 0.004\"");
+    if (s.label.empty()) rr.fail(rr.get("label"), "label", "expected a non-empty label");
+    s.dp = rr.opt_number("dp", kDpMin, kDpMax, "the run's particle spacing dp [m]");
+    s.sph_bodies = rr.existing_path("sph_bodies", "bodies.csv or FloatingInfo CSV");
+    s.mk = rr.integer("mk", 0, 1 << 20, "the buoy's mkbound");
+    if (moored)
+      s.sph_mooring = rr.opt_existing_path("sph_mooring", "mooring.csv or MoorDynPlus_tension.csv");
+    s.sph_gauges = rr.opt_existing_path("sph_gauges", "the run's gauges.csv");
+    if (auto v = rr.opt_string("sph_about", "a description of the SPH run")) s.sph_about = *v;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+BuoyRun read_buoy_run(const TableReader& r, bool moored) {
   r.only({"sph_bodies", "mk", "sph_mooring", "experiment", "experiment_offset", "published",
           "published_peak", "published_excursion", "agreement_factor", "published_peak_below",
-          "synthetic", "experiment_synthetic", "sph_about"});
+          "synthetic", "experiment_synthetic", "sph_about", "sph_gauges", "sph_dp", "sph_label",
+          "sph_run"});
   BuoyRun b;
   b.sph_bodies = r.opt_existing_path("sph_bodies", "bodies.csv or FloatingInfo CSV");
   if (!b.sph_bodies.empty()) b.mk = r.integer("mk", 0, 1 << 20, "the buoy's mkbound");
+  for (const char* k : {"sph_gauges", "sph_dp", "sph_label"})
+    if (r.has(k) && b.sph_bodies.empty())
+      r.fail(r.get(k), k, std::string(k) + " describes the SPH record: it needs sph_bodies");
+  b.sph_gauges = r.opt_existing_path("sph_gauges", "the SPH run's gauges.csv");
+  b.sph_dp = r.opt_number("sph_dp", kDpMin, kDpMax, "the SPH run's particle spacing dp [m]");
+  b.sph_label = r.opt_string("sph_label", "the SPH record's row and legend entry").value_or("");
+  if (r.has("sph_label") && b.sph_label.empty())
+    r.fail(r.get("sph_label"), "sph_label", "expected a non-empty label");
+  b.more_sph = read_buoy_sph_runs(r, moored);
+  if (!b.more_sph.empty() && b.sph_bodies.empty())
+    r.fail(r.get("sph_run"), "sph_run",
+           "a further SPH record stands beside the first: give the first's sph_bodies and mk");
+  // Each record is a row (and a summary entry) of its own, and the convergence change is
+  // between two resolutions: labels and dp values are each given once.
+  const toml::array* runs = r.has("sph_run") ? r.get("sph_run")->as_array() : nullptr;
+  std::vector<std::pair<std::string, const toml::node*>> labels;
+  std::vector<std::pair<double, const toml::node*>> dps;
+  if (!b.sph_bodies.empty())
+    labels.push_back({b.sph_label.empty() ? "SPH" : b.sph_label, r.get("sph_label")});
+  if (b.sph_dp) dps.push_back({*b.sph_dp, r.get("sph_dp")});
+  for (std::size_t i = 0; i < b.more_sph.size(); ++i) {
+    const toml::table& t = *runs->get(i)->as_table();
+    const std::string at = "sph_run[" + std::to_string(i) + "].";
+    for (const auto& [l, n] : labels)
+      if (l == b.more_sph[i].label)
+        r.fail(t.get("label"), at + "label",
+               "duplicate label '" + l + "' (each SPH record of the buoy is a row of its own" +
+                   (n ? ")" : "; the first record's is \"SPH\" unless sph_label says)"));
+    labels.push_back({b.more_sph[i].label, t.get("label")});
+    if (!b.more_sph[i].dp) continue;
+    for (const auto& [d, n] : dps)
+      if (std::abs(d - *b.more_sph[i].dp) <= 1e-12 * d)
+        r.fail(t.get("dp"), at + "dp",
+               "a second record with dp = " + TableReader::fmt(d) +
+                   " m: give dp to one record per resolution (the convergence change is "
+                   "between the two finest)");
+    dps.push_back({*b.more_sph[i].dp, t.get("dp")});
+  }
   b.sph_mooring = r.opt_existing_path("sph_mooring", "mooring.csv or MoorDynPlus_tension.csv");
   b.experiment = r.opt_existing_path("experiment", "a trajectory CSV with surge and heave");
   b.experiment_offset = r.opt_number("experiment_offset", -1e4, 1e4, "clock offset [s]");
@@ -316,8 +395,8 @@ Wave read_wave(const TableReader& r) {
   w.window = r.opt_window("window");
   if (r.has("sph")) w.sph = read_sph(r.sub("sph", true));
   if (r.has("experiment")) w.experiment = read_experiment(r.sub("experiment", true));
-  if (r.has("free_buoy")) w.free_buoy = read_buoy_run(r.sub("free_buoy", true));
-  if (r.has("moored_buoy")) w.moored_buoy = read_buoy_run(r.sub("moored_buoy", true));
+  if (r.has("free_buoy")) w.free_buoy = read_buoy_run(r.sub("free_buoy", true), false);
+  if (r.has("moored_buoy")) w.moored_buoy = read_buoy_run(r.sub("moored_buoy", true), true);
   w.sph3d_gauges = r.opt_existing_path("sph3d_gauges", "a 3D run's gauges.csv");
   if (auto v = r.opt_string("sph3d_about", "a description of the 3D SPH run")) {
     if (w.sph3d_gauges.empty())
@@ -468,6 +547,15 @@ Campaign read_tables(const toml::table& root, const std::string& name,
       wr.fail(nullptr, "experiment.reflection_columns",
               "expected one column per flume.reflection_gauges entry (" +
                   std::to_string(c.flume.reflection_gauges.size()) + ")");
+    for (const auto& [kind, b] :
+         {std::pair{"free_buoy", &w.free_buoy}, std::pair{"moored_buoy", &w.moored_buoy}}) {
+      if (!*b || !c.flume.reflection_gauges.empty()) continue;
+      bool gauges = !(*b)->sph_gauges.empty();
+      for (const auto& m : (*b)->more_sph) gauges = gauges || !m.sph_gauges.empty();
+      if (gauges)
+        wr.fail(nullptr, std::string(kind) + ".sph_gauges",
+                "a K_R from gauges needs their positions: give flume.reflection_gauges");
+    }
     c.waves.push_back(std::move(w));
   }
 

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavetank/analysis/reflection.hpp"
 #include "wavetank/analysis/report.hpp"
 #include "wavetank/analysis/series.hpp"
 #include "wavetank/pipeline/align.hpp"
@@ -224,5 +225,22 @@ void compare_all(Context& ctx, const std::string& section, const std::string& un
                  nlohmann::json& js);
 /// Signal restricted to [t0, t1].
 analysis::Signal clip(const analysis::Signal& s, double t0, double t1);
+/// Healy's K_R of gauge records (by x [m]) as the reflection section computes it: the gauges of
+/// flume.reflection_gauges that cover the window, over the comparison window (to the records'
+/// own end when `to_record_end`, unless the campaign gives the window), from one period after
+/// a wave reflected at x = `length` [m] is back at the first gauge when the records allow
+/// (length 0: no such wait).
+struct HealyOverWindow {
+  double t0 = 0.0, t1 = 0.0;                         ///< the window [s]
+  std::vector<analysis::Gauge> gauges;               ///< the records used, clipped to it
+  std::optional<analysis::ReflectionResult> result;  ///< empty: fewer than 3 gauges cover it
+  std::vector<std::string> notes;                    ///< "LABEL: why", for the report
+};
+HealyOverWindow healy_over_window(const Context& ctx, const WaveState& w, const std::string& label,
+                                  const std::map<double, analysis::Signal>& recs, double length,
+                                  bool to_record_end);
+/// The largest value of `r` in each wave period [p0, p0 + period) from p0 = t0 [s] on, for the
+/// periods that end within the record (the study's peak tension per period) [unit of r].
+std::vector<double> peaks_per_period(const analysis::Signal& r, double t0, double period);
 
 }  // namespace wavetank::pipeline

@@ -94,7 +94,19 @@ nlohmann::json summary_units() {
           {"celerity", "m/s"},
           {"crest_time", "s"},
           {"theory_crest_time", "s"},
-          {"x", "m"}};
+          {"x", "m"},
+          {"dp", "m"},
+          {"surge_min", "m"},
+          {"surge_max", "m"},
+          {"heave_amplitude", "m"},
+          {"pitch_amplitude_deg", "deg"},
+          {"drift", "m"},
+          {"tension_peak", "N"},
+          {"tension_peak_sampled", "N"},
+          {"dp_finer", "m"},
+          {"dp_coarser", "m"},
+          {"change", "as the metric"},
+          {"relative_change", "-"}};
 }
 
 struct Planned {

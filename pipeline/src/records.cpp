@@ -1,6 +1,7 @@
 // Readers of the buoy records (records.hpp).
 #include "wavetank/pipeline/records.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -52,6 +53,13 @@ std::string bare(const std::string& h) {
 
 }  // namespace
 
+double pitch_from_quaternion(double w, double x, double y, double z) {
+  // The z-y-x Tait-Bryan angles of a Hamilton quaternion (e.g. Diebel 2006, "Representing
+  // attitude: Euler angles, unit quaternions, and rotation vectors", the (3, 2, 1) sequence):
+  // the pitch is asin(2 (w y - x z)); the argument is clamped against rounding past +-1.
+  return std::asin(std::clamp(2.0 * (w * y - x * z), -1.0, 1.0));
+}
+
 BodyMotion read_body_motion(const std::filesystem::path& file, int mk) {
   const analysis::TimeSeries ts = analysis::read_series(file.string());
   BodyMotion m;
@@ -74,6 +82,14 @@ BodyMotion read_body_motion(const std::filesystem::path& file, int mk) {
   m.z0 = z->values.front();
   m.surge = relative(ts.time, x->values, m.x0);
   m.heave = relative(ts.time, z->values, m.z0);
+  const analysis::Channel* q[4] = {find(ts, "qw" + tag), find(ts, "qx" + tag), find(ts, "qy" + tag),
+                                   find(ts, "qz" + tag)};
+  if (q[0] && q[1] && q[2] && q[3]) {
+    m.pitch.t = ts.time;
+    for (std::size_t i = 0; i < ts.time.size(); ++i)
+      m.pitch.x.push_back(pitch_from_quaternion(q[0]->values[i], q[1]->values[i], q[2]->values[i],
+                                                q[3]->values[i]));
+  }
   m.notes = ts.notes;
   return m;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "buoy_records.hpp"
 #include "context.hpp"
 #include "wavetank/analysis/decay.hpp"
 #include "wavetank/wavetheory/sphere.hpp"
@@ -76,6 +77,24 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     exp = *w.exp.buoy;
   }
   if (!sph && !exp) throw std::runtime_error("neither SPH bodies nor an experiment trajectory");
+  const std::string who = std::string(moored ? "moored" : "free") + " buoy";
+  // The further SPH records ([[wave.*_buoy.sph_run]]): in the figures beside the first (the
+  // SPH colour, other dashes) and in the table of SPH records, not in the pairwise metrics.
+  std::vector<BuoyRecord> more;
+  for (std::size_t i = 0; run && i < run->more_sph.size(); ++i) {
+    const BuoySphRun& m = run->more_sph[i];
+    const std::string role =
+        who + " SPH record " + std::to_string(i + 2) + ", wave " + w.wave->name;
+    ctx.hash_input(role + " bodies", m.sph_bodies);
+    BuoyRecord r{named(Role::sph, {}, run->synthetic, m.label).label, m.dp,
+                 read_body_motion(m.sph_bodies, m.mk), std::nullopt, m.sph_gauges};
+    if (!m.sph_mooring.empty()) {
+      ctx.hash_input(role + " mooring tension", m.sph_mooring);
+      r.tension = read_mooring_tension(m.sph_mooring);
+    }
+    if (!m.sph_gauges.empty()) ctx.hash_input(role + " gauges", m.sph_gauges);
+    more.push_back(std::move(r));
+  }
   if (sph) t1 = std::max(t1, sph->heave.t.back());
   if (exp) t1 = std::max(t1, exp->heave.t.back());
   // The theory where the SPH buoy is: its start, which a case may place away from the
@@ -107,9 +126,11 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     surge.push_back(named(exp_role, exp->surge, syn_exp));
     heave.push_back(named(exp_role, exp->heave, syn_exp));
   }
+  // With further records, the first one's legend carries its own label (its key stays sph).
+  const std::string sph_name = run && !run->sph_label.empty() ? "SPH, " + run->sph_label : "";
   if (sph) {
-    surge.push_back(named(Role::sph, sph->surge, syn_sph));
-    heave.push_back(named(Role::sph, sph->heave, syn_sph));
+    surge.push_back(named(Role::sph, sph->surge, syn_sph, sph_name));
+    heave.push_back(named(Role::sph, sph->heave, syn_sph, sph_name));
   }
   const std::string kind = moored ? "Moored buoy" : "Free buoy";
   std::string text = kind + " at x = " + num(xb) + " m, wave " + w.wave->name + ". ";
@@ -134,6 +155,9 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
         "on surge, heave differs by the side-wall reflection. ";
   if (sph) text += "SPH: " + sph->source + ". ";
   if (sph && !run->sph_about.empty()) text += "SPH run: " + run->sph_about + ". ";
+  for (std::size_t i = 0; run && i < run->more_sph.size(); ++i)
+    text += "SPH, " + run->more_sph[i].label + ": " + more[i].motion.source +
+            (run->more_sph[i].sph_about.empty() ? "" : ", " + run->more_sph[i].sph_about) + ". ";
   if (exp) text += "Experiment: " + exp->source + ". ";
   ctx.report.add_section(kind + ", wave " + w.wave->name, text);
   // Window: the overlap after the front reaches the buoy plus the ramp and one period.
@@ -151,6 +175,15 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     fig.xlabel = "t [s]";
     fig.ylabel = q + " [m]";
     for (const auto& r : recs) fig.add(curve(r));
+    // Dashed, dot-dashed, dotted: the dashes the first record's solid line leaves.
+    static constexpr int more_dashes[] = {2, 4, 5};
+    for (std::size_t i = 0; i < more.size(); ++i) {
+      const auto& m = more[i].motion;
+      analysis::Curve c = curve(
+          named(Role::sph, k == 0 ? m.surge : m.heave, syn_sph, "SPH, " + run->more_sph[i].label));
+      c.dash = more_dashes[i % std::size(more_dashes)];
+      fig.add(c);
+    }
     ctx.report.add_figure(fig);
     if (a1 > a0 + 2.0 * T)
       compare_all(ctx, kind + " " + q + ", wave " + w.wave->name, "m", recs, a0, a1, T, js[q]);
@@ -180,9 +213,11 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
   if (limit > 0.0) js["published_excursion"] = limit;
   if (!notes.empty()) ctx.report.add_list(notes);
 
+  std::optional<MooringTension> main_tension;
   if (moored && run && !run->sph_mooring.empty()) {
     ctx.hash_input("mooring tension, wave " + w.wave->name, run->sph_mooring);
-    const MooringTension mt = read_mooring_tension(run->sph_mooring);
+    main_tension = read_mooring_tension(run->sph_mooring);
+    const MooringTension& mt = *main_tension;
     analysis::Figure fig;
     fig.name = "tension_wave" + figure_id(w.wave->name);
     fig.title = "Mooring line tension, wave " + w.wave->name + (syn_sph ? " (synthetic)" : "");
@@ -242,17 +277,8 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
       }
       // Peaks per wave period from the window's start: of the interval peaks (the line's
       // own time step) and of the samples alone, as the study read them (every 0.02 s).
-      auto per_period = [&](const analysis::Signal& r) {
-        std::vector<double> per;
-        for (double p0 = a0; p0 + T <= r.t.back() + 1e-9; p0 += T) {
-          double m = -1e300;
-          for (std::size_t k = 0; k < r.t.size(); ++k)
-            if (r.t[k] >= p0 && r.t[k] < p0 + T) m = std::max(m, r.x[k]);
-          if (m > -1e300) per.push_back(m);
-        }
-        return per;
-      };
-      const std::vector<double> per = per_period(pv), per_s = per_period(mt.tension[i]);
+      const std::vector<double> per = peaks_per_period(pv, a0, T),
+                                per_s = peaks_per_period(mt.tension[i], a0, T);
       std::vector<std::string> row{mt.names[i], num(mx, 3), has_peaks ? num(pk, 3) : "n/a",
                                    num(analysis::mean(v), 3), std::to_string(per.size())};
       auto& jt = js["tension"][key];
@@ -306,9 +332,34 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     ctx.report.add_table(t);
     if (!verdicts.empty()) ctx.report.add_list(verdicts);
   }
+
+  // The table of the SPH records, the first one's then the further ones', and the change
+  // between the two finest resolutions.
+  std::vector<BuoyRecord> records;
+  if (sph) {
+    if (!run->sph_gauges.empty())
+      ctx.hash_input(who + " SPH gauges, wave " + w.wave->name, run->sph_gauges);
+    records.push_back({named(Role::sph, {}, syn_sph, run->sph_label).label, run->sph_dp, *sph,
+                       main_tension, run->sph_gauges});
+  }
+  records.insert(records.end(), std::make_move_iterator(more.begin()),
+                 std::make_move_iterator(more.end()));
+  buoy_records_table(ctx, w, moored, syn_sph, records, {a0, a1, T}, js);
 }
 
 }  // namespace
+
+std::vector<double> peaks_per_period(const analysis::Signal& r, double t0, double period) {
+  std::vector<double> per;
+  if (r.t.empty()) return per;
+  for (double p0 = t0; p0 + period <= r.t.back() + 1e-9; p0 += period) {
+    double m = -1e300;
+    for (std::size_t k = 0; k < r.t.size(); ++k)
+      if (r.t[k] >= p0 && r.t[k] < p0 + period) m = std::max(m, r.x[k]);
+    if (m > -1e300) per.push_back(m);
+  }
+  return per;
+}
 
 void section_free_buoy(Context& ctx, WaveState& w) {
   buoy_section(ctx, w, w.wave->free_buoy ? &*w.wave->free_buoy : nullptr, false);

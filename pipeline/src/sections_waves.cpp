@@ -190,13 +190,56 @@ void section_orbital(Context& ctx, WaveState& w) {
   }
 }
 
-void section_reflection(Context& ctx, WaveState& w) {
+HealyOverWindow healy_over_window(const Context& ctx, const WaveState& w, const std::string& label,
+                                  const std::map<double, analysis::Signal>& recs, double length,
+                                  bool to_record_end) {
   const auto& f = ctx.campaign->flume;
   const WaveTheory& th = *w.theory;
+  const double T = th.paddle.period;
   const auto [t0, t1] = comparison_window(ctx, w);
+  HealyOverWindow h;
+  // The reflected wave from x = length is back at the first gauge after about
+  // (2 length - x_min) / c_g plus the ramp; measure after it when the record allows.
+  double xmin = f.gauge_x;
+  for (double x : f.reflection_gauges) xmin = std::min(xmin, x);
+  const double back = length > 0.0 ? (2.0 * length - xmin) / th.stokes.wave.group_celerity +
+                                         th.paddle.ramp_periods * T
+                                   : 0.0;
+  double a0 = t0, a1 = t1;
+  double rec_end = 1e300;
+  for (const auto& [x, s] : recs) rec_end = std::min(rec_end, s.t.back());
+  // A record of its own length (not the one the comparison window ends with): from the
+  // window's start to its end, unless the campaign gave the window.
+  if (to_record_end && !w.wave->window) a1 = rec_end;
+  if (back > 0.0 && rec_end > back + 4.0 * T) {
+    a0 = std::max(t0, back + T);
+    a1 = std::min(rec_end, a0 + 10.0 * T);
+  } else if (back > 0.0) {
+    a1 = std::min(a1, rec_end);
+    h.notes.push_back(label + ": the record ends at " + num(rec_end, 3) +
+                      " s, before a wave "
+                      "reflected at x = " +
+                      num(length) + " m is back at the gauges (about " + num(back, 3) +
+                      " s at the group velocity): K_R here measures the local "
+                      "disturbance, not the absorber (profile fine: 12 s)");
+  }
+  h.t0 = a0, h.t1 = a1;
+  for (double x : f.reflection_gauges)
+    if (const auto* s = near(recs, x); s && covers(*s, a0, a1))
+      h.gauges.push_back({x, clip(*s, a0, a1)});
+  if (h.gauges.size() < 3) {
+    h.notes.push_back(label + ": " + std::to_string(h.gauges.size()) +
+                      " gauge records cover the window; Healy needs 3 or more");
+    return h;
+  }
   analysis::ReflectionOptions ro;
   ro.depth = f.depth;
-  ro.period = th.paddle.period;
+  ro.period = T;
+  h.result = analysis::healy(h.gauges, ro);
+  return h;
+}
+
+void section_reflection(Context& ctx, WaveState& w) {
   analysis::Table t;
   t.caption = "Reflection, wave " + w.wave->name + " (Healy 1953, envelope fit)";
   t.header = {"flume",   "gauges", "window [s]", "K_R [-]", "K_R raw max/min [-]",
@@ -208,45 +251,16 @@ void section_reflection(Context& ctx, WaveState& w) {
   fig.ylabel = "H [m]";
   std::vector<std::string> notes;
   auto& js = ctx.summary["waves"][w.wave->name]["reflection"];
-  // The reflected wave from x = length is back at the first gauge after about
-  // (2 length - x_min) / c_g plus the ramp; measure after it when the record allows.
-  double xmin = f.gauge_x;
-  for (double x : f.reflection_gauges) xmin = std::min(xmin, x);
-  const double T = th.paddle.period;
+  const auto& f = ctx.campaign->flume;
   auto one = [&](const std::string& label, const std::string& key, Role role, bool synthetic,
                  const std::map<double, analysis::Signal>& recs, double length, int dash = 0,
                  bool to_record_end = false) {
-    const double back = length > 0.0 ? (2.0 * length - xmin) / th.stokes.wave.group_celerity +
-                                           th.paddle.ramp_periods * T
-                                     : 0.0;
-    double a0 = t0, a1 = t1;
-    double rec_end = 1e300;
-    for (const auto& [x, s] : recs) rec_end = std::min(rec_end, s.t.back());
-    // A record of its own length (not the one the comparison window ends with): from the
-    // window's start to its end, unless the campaign gave the window.
-    if (to_record_end && !w.wave->window) a1 = rec_end;
-    if (back > 0.0 && rec_end > back + 4.0 * T) {
-      a0 = std::max(t0, back + T);
-      a1 = std::min(rec_end, a0 + 10.0 * T);
-    } else if (back > 0.0) {
-      a1 = std::min(a1, rec_end);
-      notes.push_back(label + ": the record ends at " + num(rec_end, 3) +
-                      " s, before a wave "
-                      "reflected at x = " +
-                      num(length) + " m is back at the gauges (about " + num(back, 3) +
-                      " s at the group velocity): K_R here measures the local "
-                      "disturbance, not the absorber (profile fine: 12 s)");
-    }
-    std::vector<analysis::Gauge> g;
-    for (double x : f.reflection_gauges)
-      if (const auto* s = near(recs, x); s && covers(*s, a0, a1))
-        g.push_back({x, clip(*s, a0, a1)});
-    if (g.size() < 3) {
-      notes.push_back(label + ": " + std::to_string(g.size()) +
-                      " gauge records cover the window; Healy needs 3 or more");
-      return;
-    }
-    const auto r = analysis::healy(g, ro);
+    const HealyOverWindow h = healy_over_window(ctx, w, label, recs, length, to_record_end);
+    notes.insert(notes.end(), h.notes.begin(), h.notes.end());
+    if (!h.result) return;
+    const auto& r = *h.result;
+    const double a0 = h.t0, a1 = h.t1;
+    const auto& g = h.gauges;
     t.rows.push_back({label, std::to_string(g.size()), num(a0, 3) + " to " + num(a1, 3),
                       num(r.kr, 3), num(r.kr_raw, 3), num(r.incident_height, 3),
                       num(r.reflected_height, 3)});

@@ -3,7 +3,7 @@
 # campaign on inputs written by the test (known offsets, amplitudes, reflection, decay period),
 # with its report opened in headless Chromium.
 wavetank_test(test_pipeline_units unit test_campaign.cpp test_align_records.cpp
-  test_sweep_slurm.cpp test_other_waves.cpp
+  test_sweep_slurm.cpp test_other_waves.cpp test_buoy_records.cpp
   LIBS wavetank::pipeline wavetank::analysis wavetank::wavetheory nlohmann_json::nlohmann_json)
 if(ZLIB_FOUND)
   wavetank_test(test_pipeline_e2e unit test_end_to_end.cpp

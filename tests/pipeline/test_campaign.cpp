@@ -14,16 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kMinimal = R"(title = "t"
-[flume]
-depth = 0.13
-gauge_x = 1.035
-probe_z = -0.05
-[[wave]]
-name = "C"
-period = 0.9
-stroke = 0.03
-)";
+const char* kMinimal = pl::test::kMinimalCampaign;
 
 std::string error_of(const std::string& text) { return pl::test::campaign_error(text); }
 

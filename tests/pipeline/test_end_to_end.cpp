@@ -225,6 +225,7 @@ sph3d_about = "a synthetic 3D record"
   sph_bodies = "moored_bodies.csv"
   mk = 61
   sph_mooring = "mooring.csv"
+  sph_gauges = "sph3d_gauges.csv"
   published_peak = 1.08
   agreement_factor = 1.2
   published_excursion = 0.01
@@ -369,7 +370,31 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   EXPECT_LT(mb["max_excursion"]["sph"].get<double>(), 0.0128);
   EXPECT_FALSE(mb["excursion_within_published"]["sph"].get<bool>());
   EXPECT_NEAR(mb["published_excursion"].get<double>(), 0.01, 1e-12);
+  // The table of SPH records, its one row: surge within 0.3 H / 2 (sampled every 0.02 s, within
+  // (1 - cos(pi 0.02 s / T)) of it), the heave's first harmonic 0.9 H / 2 once the ramp has
+  // passed, no pitch (the orientation stays (1, 0, 0, 0)), the line's peaks per period as its
+  // tension table has them, the 3D gauges' K_R as the reflection section has it.
+  ASSERT_EQ(mb["sph_runs"].size(), 1u);
+  const auto& row = mb["sph_runs"][0];
+  EXPECT_EQ(row["label"].get<std::string>(), "SPH (synthetic)");
+  EXPECT_TRUE(row["synthetic"].get<bool>());
+  EXPECT_TRUE(row["dp"].is_null());
+  EXPECT_NEAR(row["surge_max"].get<double>(), 0.3 * 0.5 * kH, 2e-5);
+  EXPECT_NEAR(row["surge_min"].get<double>(), -0.3 * 0.5 * kH, 2e-5);
+  EXPECT_NEAR(row["heave_amplitude"].get<double>(), 0.9 * 0.5 * kH, 1e-6);
+  EXPECT_NEAR(row["pitch_amplitude_deg"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(row["tension_peak"].get<double>(), 1.5 * (0.02 + kTension), 0.03);
+  EXPECT_NEAR(row["tension_peak"].get<double>(), ten["peak_per_period"]["mean"].get<double>(),
+              1e-12);
+  EXPECT_NEAR(row["tension_peak_sampled"].get<double>(),
+              ten["peak_per_period"]["mean_of_samples"].get<double>(), 1e-12);
+  EXPECT_NEAR(row["kr"].get<double>(), kKr3, 0.02);
+  EXPECT_NEAR(row["kr"].get<double>(), refl["numerical_sph3d"]["kr"].get<double>(), 1e-12);
+  EXPECT_FALSE(mb.contains("convergence"));
   const std::string page = slurp(d / "out" / "index.html");
+  EXPECT_NE(page.find("Moored buoy, wave C: its SPH records"), std::string::npos);
+  // One record without dp: no change between resolutions, and no line asking for one.
+  EXPECT_EQ(page.find("between resolutions"), std::string::npos);
   EXPECT_NE(page.find("beyond the study's 1 cm"), std::string::npos);
   EXPECT_NE(page.find("does not agree within a factor 1.2"), std::string::npos);
   // The interval peaks are drawn beside the samples, only where they stand above them.

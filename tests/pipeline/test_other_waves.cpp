@@ -126,15 +126,7 @@ TEST(PipelineOtherWaves, SeaStateAndSolitaryWaveSections) {
       o << td << " 0 " << sea(td - 3.0 < 0 ? 0.0 : td - 3.0, 1.1) << '\n';
     }
   }
-  std::ofstream(d / "campaign.toml") << kCampaign;
-  pl::PipelineOptions o;
-  o.out = d / "out";
-  o.tool_version = "test";
-  o.gnuplot = wavetank::analysis::default_gnuplot();
-  const auto r = pl::run_pipeline(pl::read_campaign(d / "campaign.toml"), o);
-  for (const auto& s : r.stages)
-    EXPECT_NE(s.state, pl::StageState::failed) << s.name << ": " << s.message;
-  const auto js = nlohmann::json::parse(std::ifstream(d / "out" / "summary.json"));
+  const auto js = pl::test::run_campaign(d, kCampaign);
 
   // The sea: Hm0 over the paddle's band 0.5-4 fp, the peak, H1/3 (about 0.95 Hm0 for a
   // narrow spectrum, Goda 2000; +-15 %), on both records.

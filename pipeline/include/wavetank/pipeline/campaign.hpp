@@ -81,6 +81,20 @@ struct Experiment {
   bool synthetic = false;  ///< the files are synthetic, not measured (said in the report)
 };
 
+/// A further SPH record of a buoy ([[wave.moored_buoy.sph_run]], [[wave.free_buoy.sph_run]]):
+/// the same buoy at another resolution or with another boundary, a row of the buoy's table of
+/// SPH records beside the first one.
+struct BuoySphRun {
+  std::string label;                  ///< its row and legend entry
+  std::optional<double> dp;           ///< particle spacing [m]; with it, part of the convergence
+  std::filesystem::path sph_bodies;   ///< bodies.csv (ours) or FloatingInfo (DualSPHysics)
+  int mk = 0;                         ///< mkbound of the buoy in sph_bodies
+  std::filesystem::path sph_mooring;  ///< moored buoy: mooring.csv or MoorDynPlus; empty: none
+  /// Its run's gauges.csv (eta(x=..) at flume.reflection_gauges), for its K_R; empty: none.
+  std::filesystem::path sph_gauges;
+  std::string sph_about;  ///< what the run is, for the report
+};
+
 /// One floating-body comparison: SPH bodies.csv (+ mooring.csv) against a tracked trajectory.
 struct BuoyRun {
   std::filesystem::path sph_bodies;         ///< bodies.csv (ours) or FloatingInfo (DualSPHysics)
@@ -103,6 +117,12 @@ struct BuoyRun {
   bool synthetic = false;             ///< both records are synthetic stand-ins
   bool experiment_synthetic = false;  ///< only the experiment's record is synthetic
   std::string sph_about;  ///< what the SPH run is (resolution, backend, caveats), for the report
+  /// The SPH run's gauges.csv (eta(x=..) at flume.reflection_gauges), for its K_R in the table
+  /// of SPH records; empty: none.
+  std::filesystem::path sph_gauges;
+  std::optional<double> sph_dp;  ///< the SPH run's particle spacing [m]: part of the convergence
+  std::string sph_label;         ///< the SPH record's row and legend entry; empty: "SPH"
+  std::vector<BuoySphRun> more_sph;  ///< [[wave.*_buoy.sph_run]]: further SPH records
 };
 
 /// What a wave of the campaign is: a regular wave (Madsen's piston, the study's), an

@@ -13,16 +13,25 @@ namespace wavetank::pipeline {
 
 /// Surge and heave of one floating body about its initial (or rest) position.
 struct BodyMotion {
-  std::string source;         ///< file (and mk) it came from
-  analysis::Signal surge;     ///< x - x(t0) [m]
-  analysis::Signal heave;     ///< z - z(t0) [m]
+  std::string source;      ///< file (and mk) it came from
+  analysis::Signal surge;  ///< x - x(t0) [m]
+  analysis::Signal heave;  ///< z - z(t0) [m]
+  /// Rotation about y from the file's orientation (pitch_from_quaternion) [rad]; empty when
+  /// the file has none (a FloatingInfo file, a tracked trajectory).
+  analysis::Signal pitch;
   double x0 = 0.0, z0 = 0.0;  ///< the reference position [m]
   std::vector<std::string> notes;
 };
 
-/// From bodies.csv (`x(mkM) [m]`, `z(mkM) [m]`, ...) or a DualSPHysics FloatingInfo file
-/// (`Center.x`, `Center.z`); `mk` picks the body in bodies.csv. Throws std::runtime_error naming
-/// the file and the columns it has when the body is not there.
+/// The pitch [rad] of a unit quaternion (w, x, y, z) of a rotation from the rest pose (our
+/// bodies.csv's qw..qz, Hamilton's convention): the middle angle of the z-y-x (yaw, pitch,
+/// roll) Tait-Bryan sequence, asin(2 (w y - x z)) in [-pi/2, pi/2]. For a rotation about y
+/// alone by theta, q = (cos theta/2, 0, sin theta/2, 0) and the pitch is theta.
+double pitch_from_quaternion(double w, double x, double y, double z);
+
+/// From bodies.csv (`x(mkM) [m]`, `z(mkM) [m]`, `qw(mkM) [-]`..`qz` when present, ...) or a
+/// DualSPHysics FloatingInfo file (`Center.x`, `Center.z`); `mk` picks the body in bodies.csv.
+/// Throws std::runtime_error naming the file and the columns it has when the body is not there.
 BodyMotion read_body_motion(const std::filesystem::path& file, int mk);
 
 /// Tension records of mooring lines [N].
