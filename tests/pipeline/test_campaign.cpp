@@ -52,6 +52,23 @@ TEST(PipelineCampaign, ReadsTheBundledNanociemCampaign) {
     EXPECT_NE(w.moored_buoy->sph_bodies.string().find("nopen"), std::string::npos) << w.name;
     EXPECT_TRUE(std::filesystem::exists(w.moored_buoy->sph_bodies)) << w.moored_buoy->sph_bodies;
     EXPECT_TRUE(std::filesystem::exists(w.moored_buoy->sph_mooring)) << w.moored_buoy->sph_mooring;
+    // Its first record at dp 0.0065 with its gauges, and beside it the DBC record at the same
+    // dp: shown in the table of SPH records, without a dp (not part of the convergence).
+    EXPECT_EQ(w.moored_buoy->sph_label, "mDBC, dp 0.0065") << w.name;
+    ASSERT_TRUE(w.moored_buoy->sph_dp.has_value()) << w.name;
+    EXPECT_NEAR(*w.moored_buoy->sph_dp, 0.0065, 1e-15) << w.name;
+    EXPECT_EQ(w.moored_buoy->sph_gauges, w.sph3d_gauges) << w.name;
+    ASSERT_EQ(w.moored_buoy->more_sph.size(), 1u) << w.name;
+    const auto& dbc = w.moored_buoy->more_sph[0];
+    EXPECT_EQ(dbc.label, "DBC, dp 0.0065") << w.name;
+    EXPECT_FALSE(dbc.dp.has_value()) << w.name;
+    EXPECT_EQ(dbc.mk, 15) << w.name;
+    EXPECT_NE(dbc.sph_bodies.string().find("moored_wave" + w.name + "_dp0.0065_dbc_gpu"),
+              std::string::npos)
+        << dbc.sph_bodies;
+    EXPECT_TRUE(fs::exists(dbc.sph_bodies)) << dbc.sph_bodies;
+    EXPECT_TRUE(fs::exists(dbc.sph_mooring)) << dbc.sph_mooring;
+    EXPECT_NE(dbc.sph_about.find("DBC instead of the seed's mDBC"), std::string::npos) << w.name;
   }
   EXPECT_NEAR(c.buoy.moored_x, 0.925, 1e-12);  // over the anchor, REFERENCE.md sec. 6.5
   // The 3D flume's gauges for its reflection, every wave: our mDBC runs of the moored buoy.
