@@ -560,7 +560,9 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
       if (const pugi::xml_node ph = mv.child("phase"))
         m.rot_phase = src.number(ph, "v", ctx.vars) * f;
     }
-  } else if (kind == "mvrectfile" || kind == "mvfile") {
+  } else if (kind == "mvrectfile" || kind == "mvfile" || kind == "mvpredef") {
+    // mvfile and mvpredef: the older names (DualSPHysics's JMotion::ReadXml reads all three
+    // into MovAddRectilinearFile).
     m.type = Motion::Type::file;
     m.file_from_first_row = true;
     const pugi::xml_node f = src.child(mv, "file");
@@ -617,7 +619,7 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
   } else {
     src.fail(mv,
              "motion type not supported (mvnull, wait, mvrect, mvrectace, mvrectsinu, "
-             "mvrectfile, mvfile, mvrot, mvrotace, mvrotsinu, mvrotfile, mvrotadvfile, "
+             "mvrectfile, mvfile, mvpredef, mvrot, mvrotace, mvrotsinu, mvrotfile, mvrotadvfile, "
              "mvpathfile, mvcir, mvcirace, mvcirsinu)");
   }
   return m;

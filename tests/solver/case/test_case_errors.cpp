@@ -246,10 +246,10 @@ TEST(CaseErrors, PistonWithoutMotionAndUnsupportedMotions) {
   CaseText m = base();
   m.casedef_extra =
       "<motion><objreal ref=\"0\"><begin mov=\"1\" start=\"0\" />\n"
-      "<mvpredef id=\"1\" duration=\"1\"><center x=\"0\" y=\"0\" z=\"0\" /></mvpredef>"
+      "<mvspiral id=\"1\" duration=\"1\"><center x=\"0\" y=\"0\" z=\"0\" /></mvspiral>"
       "</objreal></motion>";
   s = m.str();
-  expect_error(s, {line_of(s, "<mvpredef "), "<mvpredef>", "motion type not supported"});
+  expect_error(s, {line_of(s, "<mvspiral "), "<mvspiral>", "motion type not supported"});
   CaseText n = base();
   n.casedef_extra =
       "<motion><objreal ref=\"0\"><begin mov=\"1\" start=\"0\" />\n"

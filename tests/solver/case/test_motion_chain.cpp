@@ -146,6 +146,30 @@ TEST(MotionChain, FilesStartAtTheirFirstRow) {
   EXPECT_NEAR(b.angular_velocity[1], 20.0 * kPi / 180.0, 1e-12);
 }
 
+// mvpredef and mvfile are DualSPHysics's older names of mvrectfile (JMotion::ReadXml reads the
+// three alike): the same file, the same hand-computed motion as above.
+TEST(MotionChain, MvpredefAndMvfileAreMvrectfile) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "mvpredef";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "path.csv") << "t x z\n0.5 0.1 0\n1.5 0.3 0.2\n";
+  for (const char* name : {"mvpredef", "mvfile"}) {
+    CaseText t = paddle_tank();
+    t.casedef_extra = std::string(R"(<motion><objreal ref="10"><begin mov="1" start="0" /><)") +
+                      name +
+                      R"( id="1" duration="1"><file name="path.csv" fields="3" fieldtime="0"
+        fieldx="1" fieldz="2" /></)" +
+                      name + "></objreal></motion>";
+    const Case c = read_case_text(t.str(), (dir / "case.xml").string(), dir);
+    const Motion& m = c.motions.at(0);
+    EXPECT_EQ(m.type, Motion::Type::file) << name;
+    const MotionSample a = sample_motion(m, 0.5);
+    EXPECT_NEAR(a.displacement[0], 0.1, 1e-12) << name;
+    EXPECT_NEAR(a.displacement[2], 0.1, 1e-12) << name;
+    EXPECT_NEAR(a.velocity[0], 0.2, 1e-12) << name;
+    EXPECT_NEAR(a.velocity[2], 0.2, 1e-12) << name;
+  }
+}
+
 TEST(MotionChain, BadChainsAreRefusedNamingTheElement) {
   expect_refusals(
       {
