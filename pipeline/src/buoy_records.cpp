@@ -27,11 +27,12 @@ struct Metric {
   bool moored, free;  ///< which buoy's table has it
 };
 
-constexpr std::array<Metric, 8> kMetrics{{
+constexpr std::array<Metric, 9> kMetrics{{
     {"surge_min", 0, "cm", 100.0, 1e-3, true, true},  // 1 mm
     {"surge_max", 0, "cm", 100.0, 1e-3, true, true},
     {"heave_amplitude", 1, "cm", 100.0, 1e-3, true, true},
     {"pitch_amplitude_deg", 2, "deg", 1.0, 0.5, true, true},
+    {"tilt_max_deg", 7, "deg", 1.0, 0.5, true, true},
     {"drift", 3, "cm", 100.0, 1e-3, false, true},
     {"tension_peak", 4, "N", 1.0, 0.01, true, false},
     {"tension_peak_sampled", 5, "N", 1.0, 0.01, true, false},
@@ -43,7 +44,8 @@ const char* const kColumns[] = {"surge min .. max [cm]",
                                 "drift [cm]",
                                 "peak tension per period [N]",
                                 "as sampled [N]",
-                                "K_R [-]"};
+                                "K_R [-]",
+                                "largest tilt [deg]"};
 
 using Values = std::array<std::optional<double>, kMetrics.size()>;
 
@@ -78,8 +80,16 @@ Values measure(const Context& ctx, const WaveState& w, const BuoyRecord& r, bool
   if (r.motion.pitch.t.empty()) {
     notes.push_back(r.label + ": " + r.motion.source +
                     " has no orientation (qw..qz) columns: no pitch");
-  } else if (auto a = amplitude(r.motion.pitch, win)) {
-    set("pitch_amplitude_deg", *a * 180.0 / std::numbers::pi);
+  } else {
+    if (auto a = amplitude(r.motion.pitch, win))
+      set("pitch_amplitude_deg", *a * 180.0 / std::numbers::pi);
+    // The largest tilt over the same window: a buoy that turns about more than the flume's y
+    // axis (a yaw, a roll) shows it here and not in the pitch.
+    const analysis::Signal& tl = r.motion.tilt;
+    std::optional<double> top;
+    for (std::size_t i = 0; i < tl.t.size(); ++i)
+      if (tl.t[i] >= win.a0 && tl.t[i] <= win.a1) top = std::max(top.value_or(0.0), tl.x[i]);
+    if (top) set("tilt_max_deg", *top * 180.0 / std::numbers::pi);
   }
   if (!v[index_of("heave_amplitude")])
     notes.push_back(r.label + ": the record covers less than two periods of t = " + num(win.a0, 3) +
@@ -146,7 +156,10 @@ void buoy_records_table(Context& ctx, const WaveState& w, bool moored, bool synt
       ": its SPH records. Surge: the least and largest x - x(0) over the record; heave and "
       "pitch (the z-y-x Tait-Bryan pitch of the body's orientation): the first-harmonic "
       "amplitude at 1/T over t = " +
-      num(win.a0, 3) + " to " + num(win.a1, 3) + " s (as the metrics' amplitude ratio)" +
+      num(win.a0, 3) + " to " + num(win.a1, 3) +
+      " s (as the metrics' amplitude ratio); largest tilt: of the body's z axis from the "
+      "vertical over the same window, whatever its axis (a turning buoy's pitch is only the "
+      "part of its turn about y)" +
       (moored ? "; peak tension: the mean of the fairlead's peak of each period from t = " +
                     num(win.a0, 3) +
                     " s, of the interval peaks and of the samples alone (as the tension table)"

@@ -100,6 +100,7 @@ nlohmann::json summary_units() {
           {"surge_max", "m"},
           {"heave_amplitude", "m"},
           {"pitch_amplitude_deg", "deg"},
+          {"tilt_max_deg", "deg"},
           {"drift", "m"},
           {"tension_peak", "N"},
           {"tension_peak_sampled", "N"},

@@ -60,6 +60,10 @@ double pitch_from_quaternion(double w, double x, double y, double z) {
   return std::asin(std::clamp(2.0 * (w * y - x * z), -1.0, 1.0));
 }
 
+double tilt_from_quaternion(double, double x, double y, double) {
+  return std::acos(std::clamp(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0));
+}
+
 BodyMotion read_body_motion(const std::filesystem::path& file, int mk) {
   const analysis::TimeSeries ts = analysis::read_series(file.string());
   BodyMotion m;
@@ -85,10 +89,13 @@ BodyMotion read_body_motion(const std::filesystem::path& file, int mk) {
   const analysis::Channel* q[4] = {find(ts, "qw" + tag), find(ts, "qx" + tag), find(ts, "qy" + tag),
                                    find(ts, "qz" + tag)};
   if (q[0] && q[1] && q[2] && q[3]) {
-    m.pitch.t = ts.time;
-    for (std::size_t i = 0; i < ts.time.size(); ++i)
-      m.pitch.x.push_back(pitch_from_quaternion(q[0]->values[i], q[1]->values[i], q[2]->values[i],
-                                                q[3]->values[i]));
+    m.pitch.t = m.tilt.t = ts.time;
+    for (std::size_t i = 0; i < ts.time.size(); ++i) {
+      const double w = q[0]->values[i], x = q[1]->values[i], y = q[2]->values[i],
+                   z = q[3]->values[i];
+      m.pitch.x.push_back(pitch_from_quaternion(w, x, y, z));
+      m.tilt.x.push_back(tilt_from_quaternion(w, x, y, z));
+    }
   }
   m.notes = ts.notes;
   return m;

@@ -26,6 +26,7 @@
 #include "campaign_text.hpp"
 #include "wavetank/analysis/report.hpp"
 #include "wavetank/pipeline/campaign.hpp"
+#include "wavetank/pipeline/records.hpp"
 
 namespace pl = wavetank::pipeline;
 namespace fs = std::filesystem;
@@ -226,6 +227,9 @@ TEST(PipelineBuoyRecords, TableAndChangeBetweenTheTwoFinest) {
     // A sinusoid at 1/T is a first harmonic of any window: exact.
     EXPECT_NEAR(j["heave_amplitude"].get<double>(), e.heave, 1e-9);
     EXPECT_NEAR(j["pitch_amplitude_deg"].get<double>(), e.pitch * 180 / kPi, 1e-7);
+    // A rotation about y alone: the tilt is |p|, whose largest sample is within 1.1e-7 of P
+    // (the nearest sample to a crest is 0.06 ms off it: 1 - cos(w 6e-5) < 1.1e-7).
+    EXPECT_NEAR(j["tilt_max_deg"].get<double>(), e.pitch * 180 / kPi, 2e-7 * e.pitch * 180 / kPi);
     EXPECT_NEAR(j["tension_peak"].get<double>(), kBase + e.snap, 1e-9);
     EXPECT_NEAR(j["tension_peak_sampled"].get<double>(), kBase + 0.3 * e.snap, 1e-9);
     if (i < 2)
@@ -286,6 +290,23 @@ TEST(PipelineBuoyRecords, TableAndChangeBetweenTheTwoFinest) {
   EXPECT_EQ(js["units"]["pitch_amplitude_deg"].get<std::string>(), "deg");
   EXPECT_EQ(js["units"]["tension_peak_sampled"].get<std::string>(), "N");
   if (!HasFailure()) fs::remove_all(d);
+}
+
+// The tilt against rotations built here: yaw psi then pitch theta (q = q_z(psi) q_y(theta),
+// multiplied out by hand: (c1 c2, -s1 s2, c1 s2, s1 c2) with c1 = cos psi/2, s2 = sin theta/2,
+// ...) tilts the z axis by theta whatever psi; a roll phi about x tilts it by phi while its
+// z-y-x pitch is 0.
+TEST(PipelineBuoyRecords, TiltIsTheZAxisAngleWhateverTheTurnsAxis) {
+  const double psi = 83.0 * kPi / 180.0, theta = 40.0 * kPi / 180.0, phi = 25.0 * kPi / 180.0;
+  const double c1 = std::cos(psi / 2), s1 = std::sin(psi / 2), c2 = std::cos(theta / 2),
+               s2 = std::sin(theta / 2);
+  EXPECT_NEAR(pl::tilt_from_quaternion(c1 * c2, -s1 * s2, c1 * s2, s1 * c2), theta, 1e-12);
+  EXPECT_NEAR(pl::pitch_from_quaternion(c1 * c2, -s1 * s2, c1 * s2, s1 * c2), theta, 1e-12);
+  const double cr = std::cos(phi / 2), sr = std::sin(phi / 2);
+  EXPECT_NEAR(pl::tilt_from_quaternion(cr, sr, 0.0, 0.0), phi, 1e-12);
+  EXPECT_NEAR(pl::pitch_from_quaternion(cr, sr, 0.0, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(pl::tilt_from_quaternion(1.0, 0.0, 0.0, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(pl::tilt_from_quaternion(0.0, 1.0, 0.0, 0.0), kPi, 1e-12);  // upside down
 }
 
 TEST(PipelineBuoyRecords, SphRunMistakesAreNamed) {

@@ -19,6 +19,9 @@ struct BodyMotion {
   /// Rotation about y from the file's orientation (pitch_from_quaternion) [rad]; empty when
   /// the file has none (a FloatingInfo file, a tracked trajectory).
   analysis::Signal pitch;
+  /// The tilt of the body's z axis from the vertical (tilt_from_quaternion) [rad]; empty with
+  /// the pitch.
+  analysis::Signal tilt;
   double x0 = 0.0, z0 = 0.0;  ///< the reference position [m]
   std::vector<std::string> notes;
 };
@@ -28,6 +31,12 @@ struct BodyMotion {
 /// roll) Tait-Bryan sequence, asin(2 (w y - x z)) in [-pi/2, pi/2]. For a rotation about y
 /// alone by theta, q = (cos theta/2, 0, sin theta/2, 0) and the pitch is theta.
 double pitch_from_quaternion(double w, double x, double y, double z);
+
+/// The tilt [rad] of a unit quaternion's rotation: the angle between the rotated z axis and
+/// the vertical, acos(1 - 2 (x^2 + y^2)) in [0, pi] (the z component of R e_z). Unlike the
+/// pitch it is whatever the axis of the tilt and the yaw: a sphere rolling about x has a tilt
+/// and no pitch.
+double tilt_from_quaternion(double w, double x, double y, double z);
 
 /// From bodies.csv (`x(mkM) [m]`, `z(mkM) [m]`, `qw(mkM) [-]`..`qz` when present, ...) or a
 /// DualSPHysics FloatingInfo file (`Center.x`, `Center.z`); `mk` picks the body in bodies.csv.
