@@ -82,6 +82,24 @@ inline std::unique_ptr<TestBackend> make_backend(const std::string& name, const 
 }
 
 /// run_case on the CUDA backend with options `co`.
+/// Steps case c on the CPU (2 threads) and the CUDA backend (options o) side by side:
+/// compare(cpu, gpu, steps, tol) after one step (tol 1e-4) and after 20 (tol 1e-3); the first
+/// dt and the time after 20 steps agree within 1e-6 relative (dt from float reductions).
+template <class Compare>
+void one_and_twenty_steps(const Case& c, const CudaOptions& o, Compare&& compare) {
+  Simulation cpu(c, SimulationOptions{2});
+  CudaSimulation gpu(c, o);
+  const double dtc = cpu.step(), dtg = gpu.step();
+  EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
+  compare(cpu, gpu, 1, 1e-4);
+  for (int k = 1; k < 20; ++k) {
+    cpu.step();
+    gpu.step();
+  }
+  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
+  compare(cpu, gpu, 20, 1e-3);
+}
+
 inline RunResult run_cuda(const Case& c, const RunOptions& o, const CudaOptions& co) {
   CudaSimulation sim(c, co);
   return run_case(c, o, sim);

@@ -117,17 +117,9 @@ TEST(GpuBodies, FirstPassForcesOnBodyParticlesMatchTheCpu) {
 TEST(GpuBodies, OneAndTwentyStepsMatchTheCpu) {
   WT_REQUIRE_CUDA();
   const Case c = moving_box();
-  Simulation cpu(c, SimulationOptions{2});
-  CudaSimulation gpu(c, with_bodies());
-  const double dtc = cpu.step(), dtg = gpu.step();
-  EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
-  compare_bodies(cpu, gpu, c, 1, 1e-4);
-  for (int k = 1; k < 20; ++k) {
-    cpu.step();
-    gpu.step();
-  }
-  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
-  compare_bodies(cpu, gpu, c, 20, 1e-3);
+  one_and_twenty_steps(c, with_bodies(), [&](const auto& cpu, const auto& gpu, int n, double tol) {
+    compare_bodies(cpu, gpu, c, n, tol);
+  });
 }
 
 // Verlet (StepAlgorithm 1) with VerletSteps 3, so that Euler steps come among the 20: the
@@ -138,17 +130,9 @@ TEST(GpuBodies, VerletOneAndTwentyStepsMatchTheCpu) {
   Case c = moving_box();
   c.parameters.step = StepAlgorithm::verlet;
   c.parameters.verlet_steps = 3;
-  Simulation cpu(c, SimulationOptions{2});
-  CudaSimulation gpu(c, with_bodies());
-  const double dtc = cpu.step(), dtg = gpu.step();
-  EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
-  compare_bodies(cpu, gpu, c, 1, 1e-4);
-  for (int k = 1; k < 20; ++k) {
-    cpu.step();
-    gpu.step();
-  }
-  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
-  compare_bodies(cpu, gpu, c, 20, 1e-3);
+  one_and_twenty_steps(c, with_bodies(), [&](const auto& cpu, const auto& gpu, int n, double tol) {
+    compare_bodies(cpu, gpu, c, n, tol);
+  });
 }
 
 TEST(GpuBodies, FloatingBoxAtItsDraftBalancesItsWeightAndStaysAtRest) {

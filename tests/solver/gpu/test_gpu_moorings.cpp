@@ -113,19 +113,15 @@ std::vector<std::string> lines_of(const fs::path& p) {
 TEST(GpuMoorings, OneAndTwentyStepsMatchTheCpu) {
   WT_REQUIRE_CUDA();
   const Case c = moored_box();
-  Simulation cpu(c, SimulationOptions{2});
-  CudaSimulation gpu(c, with_bodies());
-  // Both start from the same lines (the CPU simulation's, copied at construction).
-  EXPECT_NEAR(tension(gpu.bodies()).fairlead, tension(cpu.bodies()).fairlead, 0.0);
-  const double dtc = cpu.step(), dtg = gpu.step();
-  EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
-  compare(cpu, gpu, c, 1, 1e-4);
-  for (int k = 1; k < 20; ++k) {
-    cpu.step();
-    gpu.step();
+  {
+    // Both start from the same lines (the CPU simulation's, copied at construction).
+    Simulation cpu(c, SimulationOptions{2});
+    CudaSimulation gpu(c, with_bodies());
+    EXPECT_NEAR(tension(gpu.bodies()).fairlead, tension(cpu.bodies()).fairlead, 0.0);
   }
-  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
-  compare(cpu, gpu, c, 20, 1e-3);
+  one_and_twenty_steps(c, with_bodies(), [&](const auto& cpu, const auto& gpu, int n, double tol) {
+    compare(cpu, gpu, c, n, tol);
+  });
 }
 
 // Verlet (StepAlgorithm 1, VerletSteps 3): the lines forked after the step's one pass, from
@@ -135,17 +131,9 @@ TEST(GpuMoorings, VerletOneAndTwentyStepsMatchTheCpu) {
   Case c = moored_box();
   c.parameters.step = StepAlgorithm::verlet;
   c.parameters.verlet_steps = 3;
-  Simulation cpu(c, SimulationOptions{2});
-  CudaSimulation gpu(c, with_bodies());
-  const double dtc = cpu.step(), dtg = gpu.step();
-  EXPECT_NEAR(dtg, dtc, 1e-6 * dtc);
-  compare(cpu, gpu, c, 1, 1e-4);
-  for (int k = 1; k < 20; ++k) {
-    cpu.step();
-    gpu.step();
-  }
-  EXPECT_NEAR(gpu.time(), cpu.time(), 1e-6 * cpu.time());
-  compare(cpu, gpu, c, 20, 1e-3);
+  one_and_twenty_steps(c, with_bodies(), [&](const auto& cpu, const auto& gpu, int n, double tol) {
+    compare(cpu, gpu, c, n, tol);
+  });
 }
 
 TEST(GpuMoorings, RestoredRunContinuesBitwise) {
