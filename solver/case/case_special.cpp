@@ -487,6 +487,7 @@ Motion read_movement(ReaderContext& ctx, pugi::xml_node mv) {
   m.duration = dur > 0 ? dur : -1.0;
   if (kind == "mvnull" || kind == "wait") {
     m.type = Motion::Type::none;
+    if (kind == "mvnull") m.duration = -1.0;  // to the run's end (DualSPHysics reads none)
   } else if (kind == "mvrect") {
     m.type = Motion::Type::rect;
     m.lin_velocity = src.vec3(src.child(mv, "vel"), ctx.vars);
@@ -646,8 +647,11 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
                "chain the movements with next= under one <begin>");
     const int mov = src.integer(begin, "mov", ctx.vars);
     // A movement's next= [-]: the id it hands over to, or -1 for none (no attribute, or 0 as
-    // DualSPHysics's JMotionObj::LinkMovs reads it).
+    // DualSPHysics's JMotionObj::LinkMovs reads it). DualSPHysics's JMotion::ReadXml reads no
+    // next= and no duration for an <mvnull> (MovAddNull): the boundary stays where the chain
+    // has brought it, for the rest of the run; both are said in a warning where written.
     auto next_id = [&](pugi::xml_node c) {
+      if (std::string(c.name()) == "mvnull") return -1;
       if (!c.attribute("next")) return -1;
       const int nx = src.integer(c, "next", ctx.vars);
       if (nx < 0) src.fail(c, "next", "expected a movement id (0: none)");
@@ -673,6 +677,12 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
       if (!by_id.count(nx)) src.fail(c, "next", fmt::format("no movement with id {}", nx));
       id = nx;
     }
+    for (const auto& [id, c] : by_id)
+      for (const char* a : {"next", "duration"})
+        if (std::string(c.name()) == "mvnull" && c.attribute(a))
+          ctx.out.warnings.push_back(src.where(c) + ": <mvnull> " + a +
+                                     "= is not read, as in DualSPHysics (JMotion::ReadXml): the "
+                                     "boundary stays where the chain left it to the run's end");
     for (const auto& [id, c] : by_id)
       if (!index.count(id))
         ctx.out.warnings.push_back(src.where(c) + ": movement id " + std::to_string(id) +

@@ -253,9 +253,9 @@ TEST(CaseErrors, PistonWithoutMotionAndUnsupportedMotions) {
   CaseText n = base();
   n.casedef_extra =
       "<motion><objreal ref=\"0\"><begin mov=\"1\" start=\"0\" />\n"
-      "<mvnull id=\"1\" next=\"2\" /></objreal></motion>";
+      "<wait id=\"1\" duration=\"1\" next=\"2\" /></objreal></motion>";
   s = n.str();
-  expect_error(s, {line_of(s, "<mvnull"), "<mvnull> attribute 'next'", "no movement with id 2"});
+  expect_error(s, {line_of(s, "<wait"), "<wait> attribute 'next'", "no movement with id 2"});
 }
 
 TEST(CaseErrors, GeometryErrors) {

@@ -206,6 +206,35 @@ TEST(MotionChain, NextZeroEndsTheChain) {
   }
 }
 
+// DualSPHysics reads no next= and no duration for an <mvnull> (JMotion::ReadXml,
+// MovAddNull): a chain that reaches one ends there. 1 m/s along x for 1 s, then the mvnull:
+// held at x = 1 m at 1.5 s and 5 s, although the mvnull's next= names a movement that would
+// move it on (which is not reached: its warning), and a next= to a missing id is no error.
+TEST(MotionChain, MvnullEndsTheChainAsInDualSPHysics) {
+  const Case c = with_motion(R"(<begin mov="1" start="0" />
+      <mvrect id="1" duration="1" next="2"><vel x="1" y="0" z="0" /></mvrect>
+      <mvnull id="2" duration="0.5" next="3" />
+      <mvrect id="3" duration="1"><vel x="0" y="0" z="1" /></mvrect>)");
+  const Motion& m = c.motions.at(0);
+  for (double t : {1.5, 5.0}) {
+    const MotionSample s = sample_motion(m, t);
+    EXPECT_NEAR(s.displacement[0], 1.0, 1e-12) << "t = " << t;
+    EXPECT_NEAR(s.displacement[2], 0.0, 1e-15) << "t = " << t;
+    EXPECT_NEAR(s.velocity[0], 0.0, 1e-15) << "t = " << t;
+  }
+  bool next_said = false, duration_said = false, unreached = false;
+  for (const std::string& w : c.warnings) {
+    next_said |= w.find("<mvnull> next=") != std::string::npos;
+    duration_said |= w.find("<mvnull> duration=") != std::string::npos;
+    unreached |= w.find("movement id 3") != std::string::npos;
+  }
+  EXPECT_TRUE(next_said);
+  EXPECT_TRUE(duration_said);
+  EXPECT_TRUE(unreached);
+  const Case d = with_motion(R"(<begin mov="1" start="0" /><mvnull id="1" next="9" />)");
+  EXPECT_NEAR(sample_motion(d.motions.at(0), 2.0).displacement[0], 0.0, 1e-15);
+}
+
 // A movement the chain never reaches is read past with a warning naming it.
 TEST(MotionChain, UnreachedMovementIsNamedInAWarning) {
   const Case c = with_motion(R"(<begin mov="1" start="0" /><mvnull id="1" />
