@@ -4,7 +4,8 @@
 # rebuilds what changed), then runs CASE to TMAX into build-gpu/chain/NAME, resuming from its
 # checkpoint when one is there, and stops it with SIGINT at LIMIT s so that the checkpoint and
 # the outputs so far are written. The run's CSV files and run_status.json come back packed in
-# $OUT/chain_NAME.tgz (the checkpoint and the mooring lines' folder stay on the machine).
+# $OUT/chain_NAME.tgz (OUT: the device call's, else build-gpu/chain_out; the checkpoint and
+# the mooring lines' folder stay on the machine).
 #
 #   bash bench/chain_run.sh CASE NAME [TMAX_S] [LIMIT_S]     (defaults: 12 s, 540 s)
 #
@@ -14,7 +15,7 @@
 set -u
 [ $# -ge 2 ] || { sed -n 2,13p "$0"; exit 2; }
 case_xml=$1 name=$2 tmax=${3:-12} limit=${4:-540}
-OUT=${OUT:-/tmp/chain_out}
+OUT=${OUT:-build-gpu/chain_out}  # the device call sets OUT; elsewhere inside the ignored build folder
 mkdir -p "$OUT"
 export WT_DEPS=$PWD/.devdeps/usr
 export LD_LIBRARY_PATH=$WT_DEPS/lib/x86_64-linux-gnu:${LD_LIBRARY_PATH:-}
