@@ -188,6 +188,9 @@ CudaSimulation::CudaSimulation(const Case& c, CudaOptions options)
       if (c.particles.kind[id] != ParticleKind::fluid) rank[id] = p.n_bound++;
     p.bound_rank = m.upload(rank);
     w.bound_slot = m.alloc<std::uint32_t>(std::size_t(std::max(p.n_bound, 1)));
+    w.mdbc_sums = p.mdbc ? m.alloc<float>(std::size_t(physics::MdbcFloatSums<3>::kWithVelocity) *
+                                          std::size_t(std::max(p.n_bound, 1)))
+                         : nullptr;
   }
   m.sort.temp_bytes = sort_temp_bytes(m.sort, n, g.ncells);
   m.sort.temp = m.alloc<unsigned char>(m.sort.temp_bytes);

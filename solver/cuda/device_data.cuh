@@ -65,6 +65,10 @@ struct Work {
   /// mDBC SlipMode 2 and 3 (null otherwise), written by the mDBC pass for the boundary
   /// particles: (tangential velocity the viscosity sees [m/s], 1 wet / 0 switched off).
   float4* wall;
+  /// mDBC (null otherwise): the ghost-node sums of each boundary particle (physics::
+  /// MdbcFloatSums::s, sum r of the k-th boundary particle at [r n_bound + k]), from the sums
+  /// kernel to the solve kernel.
+  float* mdbc_sums;
   /// NoPenetration (null otherwise): the mDBC normal of each boundary particle [m] (written
   /// with `wall`), and per fluid particle the corrector pass's mean correction of each
   /// component (x, y, z [m/s], 0 where nothing corrected it; w unused), which the corrector

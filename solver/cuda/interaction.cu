@@ -314,95 +314,117 @@ struct MdbcArgs {
   bool force;
 };
 
-// mDBC ghost nodes (physics/mdbc.hpp; CPU: cpu/mdbc.cpp): `lanes` threads per boundary
-// particle (a power of two dividing 32), each summing every lanes-th candidate of each range,
-// the group's sums added by warp shuffles (all threads of a warp take part, so no thread
-// returns before them). The threads run over the boundary particles alone (Work::bound_slot,
-// about 1 in 8 of the 2D flume's: one thread per particle left most warps idle), and read the
-// neighbours' packed copies (one 16-byte load of position and one of density, instead of
-// four arrays): the pass runs after launch_pack, so it also rewrites the packed pressure and
-// density of the particle whose density it sets. The sums stay in double; the neighbour
-// distances have the float precision of the interaction pass (positions relative to the grid
-// origin).
+// mDBC ghost nodes (physics/mdbc.hpp; CPU: cpu/mdbc.cpp), in two kernels: the sums, then
+// their solve. mdbc_sums_kernel: `lanes` threads per boundary particle (a power of two
+// dividing 32), each summing every lanes-th candidate of each range, the group's sums added by
+// warp shuffles (all threads of a warp take part, so no thread returns before them). The
+// threads run over the boundary particles alone (Work::bound_slot, about 1 in 8 of the 2D
+// flume's: one thread per particle left most warps idle), and read the neighbours' packed
+// copies (one 16-byte load of position and one of density, instead of four arrays). The sums
+// are physics::MdbcFloatSums: float, relative to the ghost node and to rest density, each
+// distinct sum once (17 in 3D, 20 with the slip velocity), so a group's reduction shuffles 20 words
+// instead of 46 and the cards whose double rate is 1/32 or 1/64 of float's (sm_75, 86, 89) do no
+// double arithmetic per candidate; the neighbour distances have the float precision of the
+// interaction pass (positions relative to the grid origin). The group's first lane stores
+// them in Work::mdbc_sums. The double solve (Gauss-Jordan on a 4 x 4 system, indexed by its
+// pivots, so in local memory) is a kernel of its own: in the same kernel its registers (186)
+// set the whole loop's occupancy.
 template <int D, class Kernel>
-__global__ void mdbc_kernel(MdbcArgs a) {
+__global__ void mdbc_sums_kernel(MdbcArgs a) {
   if (!a.force && !a.ctl->active) return;  // uniform over the grid
   const int lanes = a.lanes;
   const std::int64_t t = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x;
   const int k = int(t / lanes);
   const std::uint32_t lane = std::uint32_t(t % lanes);
   const bool on = k < a.p.n_bound;
-  const int i = on ? int(a.w.bound_slot[k]) : 0;
   const Kernel kernel(float(a.p.h));
-  physics::MdbcSums<D> sums;
-  double nx = 0.0, ny = 0.0, nz = 0.0;
-  // SlipMode 2 and 3 on fixed and moving walls and on floating particles with a normal
-  // (physics::mdbc_slip_applies, as on the CPU): the ghost's velocity sums too.
-  bool slip = false;
+  physics::MdbcFloatSums<D> sums;
   if (on) {
+    const int i = int(a.w.bound_slot[k]);
     const std::uint32_t id = a.f.id[i];
-    nx = a.st.nx[id];
-    ny = a.st.ny[id];
-    nz = a.st.nz[id];
-    slip = physics::mdbc_slip_applies(a.p.slip != physics::MdbcSlip::vel0, a.f.kind[i] == kFloating,
-                                      nx, ny, nz);
+    const double nx = a.st.nx[id], ny = a.st.ny[id], nz = a.st.nz[id];
+    // SlipMode 2 and 3 on fixed and moving walls and on floating particles with a normal
+    // (physics::mdbc_slip_applies, as on the CPU): the ghost's velocity sums too.
+    const bool slip = physics::mdbc_slip_applies(a.p.slip != physics::MdbcSlip::vel0,
+                                                 a.f.kind[i] == kFloating, nx, ny, nz);
     const double ax = a.f.x[i] + nx, ay = a.f.y[i] + ny, az = a.f.z[i] + nz;
     const CellCoords cc = cell_coords(a.g, a.p.two_d, ax, ay, az);
     // The ghost node relative to the grid origin, as the packed positions are.
-    const double gx = ax - a.g.ox, gy = ay - a.g.oy, gz = az - a.g.oz;
-    const double support2 = 4.0 * double(kernel.h) * double(kernel.h);
-    const double mf = a.p.massfluid;
+    const float gx = float(ax - a.g.ox), gy = float(ay - a.g.oy), gz = float(az - a.g.oz);
+    const float support2 = 4.f * kernel.h * kernel.h;
+    const float mf = float(a.p.massfluid), rho0 = float(a.p.rho0);
     auto ranges = [&](auto&& fn) {
       // The rows and cells within the support of the ghost node, with the interaction pass's
       // margin over float rounding (in 3D the automatic grid's whole block holds about twice
       // the candidates of the trimmed rows: 121 against 58 h^3).
       const float radius = 2.f * kernel.h * (1.f + 1e-4f) + 1e-3f * float(a.g.size);
       if (a.trim)
-        for_each_range_near(a.g, a.w.start, cc, float(gx), float(gy), float(gz), radius, D == 2,
-                            fn);
+        for_each_range_near(a.g, a.w.start, cc, gx, gy, gz, radius, D == 2, fn);
       else
         for_each_range(a.g, a.w.start, cc, fn);
     };
     ranges([&](std::uint32_t b, std::uint32_t e, float sy) {
       for (std::uint32_t j = b + lane; j < e; j += std::uint32_t(lanes)) {
-        // A boundary neighbour (negative packed density) is skipped. Other groups rewrite
-        // boundary entries during this pass, but only from one negative value to another,
-        // so the test cannot change; fluid entries, the only ones read further, stay put.
+        // A boundary neighbour (negative packed density) is skipped: the fluid's entries,
+        // the only ones read further, are not written during the pass.
         const float rhoj = __ldg(&a.w.vel[j].w);
         if (rhoj < 0.f) continue;
         const float4 pj = __ldg(&a.w.pos[j]);
-        const double rx = gx - double(pj.x), rz = gz - double(pj.z);
-        const double ry = D == 3 ? gy - (double(pj.y) + double(sy)) : 0.0;
-        const double r2 = rx * rx + ry * ry + rz * rz;
+        const float rx = gx - pj.x, rz = gz - pj.z;
+        const float ry = D == 3 ? gy - (pj.y + sy) : 0.f;
+        const float r2 = rx * rx + ry * ry + rz * rz;
         if (r2 >= support2) continue;
-        const double r = sqrt(r2);
-        const double w = double(kernel.w(float(r)));
-        const double fk = double(kernel.f(float(r)));
-        const double vol = mf / double(rhoj);
-        sums.add(rx, ry, rz, w, fk, vol, mf);
+        const float r = sqrtf(r2);
+        const float w = kernel.w_inside(r);
+        const float vol = mf / rhoj;
+        sums.add(rx, ry, rz, w, kernel.f_inside(r), vol, rhoj - rho0);
         if (slip) {
           const float4 vj = __ldg(&a.w.vel[j]);
-          sums.add_velocity(vol * w, double(vj.x), D == 3 ? double(vj.y) : 0.0, double(vj.z));
+          sums.add_velocity(vol * w, vj.x, D == 3 ? vj.y : 0.f, vj.z);
         }
       }
     });
   }
-  constexpr int N = physics::MdbcSums<D>::N;
-  for (int o = lanes / 2; o > 0; o >>= 1) {
-    for (int r = 0; r < N; ++r) {
-      sums.b[r] += __shfl_xor_sync(0xffffffffu, sums.b[r], o);
-      for (int c = 0; c < N; ++c) sums.a[r][c] += __shfl_xor_sync(0xffffffffu, sums.a[r][c], o);
-    }
-    if (a.p.slip != physics::MdbcSlip::vel0)
-      for (int c = 0; c < 3; ++c) sums.v[c] += __shfl_xor_sync(0xffffffffu, sums.v[c], o);
-  }
+  using Sums = physics::MdbcFloatSums<D>;
+  const int n_sums = a.p.slip != physics::MdbcSlip::vel0 ? Sums::kWithVelocity : Sums::kSums;
+  for (int o = lanes / 2; o > 0; o >>= 1)
+#pragma unroll
+    for (int r = 0; r < Sums::kWithVelocity; ++r)
+      if (r < n_sums) sums.s[r] += __shfl_xor_sync(0xffffffffu, sums.s[r], o);
   if (!on || lane != 0) return;
+    // Sum r of boundary particle k at [r n_bound + k]: the solve's threads read it coalesced.
+#pragma unroll
+  for (int r = 0; r < Sums::kWithVelocity; ++r)  // constant bounds: the sums stay in registers
+    if (r < n_sums) a.w.mdbc_sums[std::size_t(r) * a.p.n_bound + k] = sums.s[r];
+}
+
+// The ghost-node system of each boundary particle solved (physics::MdbcSums::slip_state or
+// ::density, in double), one thread per boundary particle: its density, and under SlipMode 2
+// and 3 the velocity its wall shows the fluid (Work::wall). It rewrites the packed pressure
+// and density of the particle (the pass runs after launch_pack).
+template <int D>
+__global__ void mdbc_solve_kernel(MdbcArgs a) {
+  if (!a.force && !a.ctl->active) return;  // uniform over the grid
+  const int k = int(blockIdx.x) * blockDim.x + int(threadIdx.x);
+  if (k >= a.p.n_bound) return;
+  const int i = int(a.w.bound_slot[k]);
+  const std::uint32_t id = a.f.id[i];
+  const double nx = a.st.nx[id], ny = a.st.ny[id], nz = a.st.nz[id];
+  const bool slip = physics::mdbc_slip_applies(a.p.slip != physics::MdbcSlip::vel0,
+                                               a.f.kind[i] == kFloating, nx, ny, nz);
+  using Sums = physics::MdbcFloatSums<D>;
+  const int n_sums = a.p.slip != physics::MdbcSlip::vel0 ? Sums::kWithVelocity : Sums::kSums;
+  Sums sums;
+#pragma unroll
+  for (int r = 0; r < Sums::kWithVelocity; ++r)
+    if (r < n_sums) sums.s[r] = a.w.mdbc_sums[std::size_t(r) * a.p.n_bound + k];
+  const physics::MdbcSums<D> total = sums.to_sums(a.p.rho0);
   if (a.w.wall_n) a.w.wall_n[i] = make_float4(float(nx), float(ny), float(nz), 0.f);
   double rho = 0.0;
   if (slip) {
     const physics::WallSlipState ws =
-        sums.slip_state(a.p.slip, nx, ny, nz, double(a.f.vx[i]), double(a.f.vy[i]),
-                        double(a.f.vz[i]), a.p.gx, a.p.gy, a.p.gz, a.p.rho0, a.p.c0, a.p.dp);
+        total.slip_state(a.p.slip, nx, ny, nz, double(a.f.vx[i]), double(a.f.vy[i]),
+                         double(a.f.vz[i]), a.p.gx, a.p.gy, a.p.gz, a.p.rho0, a.p.c0, a.p.dp);
     // A floating particle shows the fluid its own velocity and mass (physics::slip_neighbour).
     a.w.wall[i] = a.f.kind[i] == kFloating
                       ? make_float4(a.f.vx[i], a.f.vy[i], a.f.vz[i], 1.f)
@@ -410,7 +432,7 @@ __global__ void mdbc_kernel(MdbcArgs a) {
     rho = ws.rho;
   } else {
     if (a.w.wall) a.w.wall[i] = make_float4(a.f.vx[i], a.f.vy[i], a.f.vz[i], 1.f);
-    if (!sums.density(nx, ny, nz, a.p.rho0, rho)) return;
+    if (!total.density(nx, ny, nz, a.p.rho0, rho)) return;
   }
   const float rf = float(rho);
   a.f.rho[i] = rf;
@@ -503,16 +525,21 @@ void launch_mdbc(const Params& p, const Grid& g, Fields f, Work w, Static st, co
   const int grid = int((std::int64_t(p.n_bound) * lanes + 127) / 128);
   if (p.two_d) {
     if (p.wendland)
-      mdbc_kernel<2, physics::WendlandC2<2, float>><<<grid, 128, 0, s>>>(args);
+      mdbc_sums_kernel<2, physics::WendlandC2<2, float>><<<grid, 128, 0, s>>>(args);
     else
-      mdbc_kernel<2, physics::CubicSpline<2, float>><<<grid, 128, 0, s>>>(args);
+      mdbc_sums_kernel<2, physics::CubicSpline<2, float>><<<grid, 128, 0, s>>>(args);
   } else {
     if (p.wendland)
-      mdbc_kernel<3, physics::WendlandC2<3, float>><<<grid, 128, 0, s>>>(args);
+      mdbc_sums_kernel<3, physics::WendlandC2<3, float>><<<grid, 128, 0, s>>>(args);
     else
-      mdbc_kernel<3, physics::CubicSpline<3, float>><<<grid, 128, 0, s>>>(args);
+      mdbc_sums_kernel<3, physics::CubicSpline<3, float>><<<grid, 128, 0, s>>>(args);
   }
-  WT_CUDA_LAUNCH("mdbc_kernel");
+  WT_CUDA_LAUNCH("mdbc_sums_kernel");
+  if (p.two_d)
+    mdbc_solve_kernel<2><<<blocks(p.n_bound, 128), 128, 0, s>>>(args);
+  else
+    mdbc_solve_kernel<3><<<blocks(p.n_bound, 128), 128, 0, s>>>(args);
+  WT_CUDA_LAUNCH("mdbc_solve_kernel");
 }
 #endif
 

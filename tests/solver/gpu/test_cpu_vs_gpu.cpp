@@ -662,8 +662,9 @@ TEST(CpuVsGpu, PhaseProfileRunsThePlainSteps) {
 }
 
 // mDBC with several threads per boundary particle (CudaOptions::mdbc_lanes) sums the same
-// ghost-node terms in another order (double sums): after the first pass the boundary
-// densities agree with one thread per particle to within float rounding of ~1000 kg/m^3.
+// ghost-node terms in another order (float sums, physics::MdbcFloatSums): after the first
+// pass the boundary densities agree with one thread per particle to within float rounding of
+// ~1000 kg/m^3.
 TEST(CpuVsGpu, MdbcLanesSumTheSameGhostNodes) {
   WT_REQUIRE_CUDA();
   FlumeSpec f;

@@ -267,6 +267,73 @@ struct MdbcSums {
   }
 };
 
+/// The sums of MdbcSums<D> accumulated in float, each distinct sum once: the CUDA kernel's
+/// form (cuda/interaction.cu, mdbc_sums_kernel). The 3D block sum V_j (x_j - x_g) gradW_j =
+/// -sum V_j F r r^T is symmetric, so it takes 6 sums instead of 9 (2D: 3 instead of 4), 17 in
+/// all in 3D (2D: 11) against MdbcSums's 20 doubles. The terms are relative to the ghost node
+/// (|r| < 2h), so float holds each to 6e-8 of its size, and the sums of a few hundred terms to
+/// about 1e-6. The right-hand side is summed as its departure from rest density: with m_j =
+/// V_j rho_j, b = rho0 (first column of a) + sum V_j (rho_j - rho0) (W, gradW), and rho_j -
+/// rho0 (a few kg/m^3 in a flume) is exact in float, so the density's error is about 1e-6 of
+/// rho - rho0 instead of 1e-6 of rho (1e-3 kg/m^3, where a layer's hydrostatic step rho0 g dp /
+/// c0^2 is a few tenths of a kg/m^3). to_sums() rebuilds b in double and the system is solved in
+/// double (tests: MdbcFloatSums.*, against the exact extrapolation of linear fields).
+template <int D>
+struct MdbcFloatSums {
+  static constexpr int kBlock = D * (D + 1) / 2;  ///< distinct entries of the symmetric block
+  /// The layout of s: sum V W, sum V r W (D), sum V F r (D), sum V F r_c r_k (c <= k,
+  /// kBlock), sum V (rho - rho0) W, sum V (rho - rho0) F r (D); then sum V W v (3), summed
+  /// only where the wall slips. Vectors in (x, z[, y]) order.
+  static constexpr int kSums = 2 + 3 * D + kBlock;
+  static constexpr int kWithVelocity = kSums + 3;
+  float s[kWithVelocity] = {};
+
+  /// Adds fluid particle j: r = x_g - x_j [m], w = W(r) [1/m^D], f = F(r) [1/m^(D+2)], vol =
+  /// m_j / rho_j [m^3], drho = rho_j - rho0 [kg/m^3].
+  WAVETANK_HD void add(float rx, float ry, float rz, float w, float f, float vol, float drho) {
+    const float r[3] = {rx, rz, ry};  // (x, z[, y]) order
+    const float vw = vol * w, vf = vol * f, df = vol * drho * f;
+    s[0] += vw;
+    int k = 1 + 2 * D;
+    for (int c = 0; c < D; ++c) {
+      s[1 + c] += vw * r[c];
+      s[1 + D + c] += vf * r[c];
+      for (int d = c; d < D; ++d) s[k++] += vf * r[c] * r[d];
+      s[2 + 2 * D + kBlock + c] += df * r[c];
+    }
+    s[1 + 2 * D + kBlock] += vw * drho;
+  }
+
+  /// Adds fluid particle j's velocity (vx, vy, vz) [m/s] with weight vol * w [m^3/m^D].
+  WAVETANK_HD void add_velocity(float vw, float vx, float vy, float vz) {
+    s[kSums] += vw * vx;
+    s[kSums + 1] += vw * vy;
+    s[kSums + 2] += vw * vz;
+  }
+
+  /// The sums as MdbcSums<D> (double) for its solve, with rest density rho0 [kg/m^3]: a[0][0]
+  /// = sum V W, a[0][c] = -sum V r_c W (x_j - x_g = -r), a[c][0] = sum V F r_c, a[c][k] = -sum
+  /// V F r_c r_k, b[r] = rho0 a[r][0] + sum V (rho - rho0) (W, F r).
+  WAVETANK_HD MdbcSums<D> to_sums(double rho0) const {
+    MdbcSums<D> out;
+    out.a[0][0] = double(s[0]);
+    int k = 1 + 2 * D;
+    for (int c = 0; c < D; ++c) {
+      out.a[0][c + 1] = -double(s[1 + c]);
+      out.a[c + 1][0] = double(s[1 + D + c]);
+      for (int d = c; d < D; ++d) {
+        out.a[c + 1][d + 1] = -double(s[k]);
+        out.a[d + 1][c + 1] = -double(s[k]);
+        ++k;
+      }
+      out.b[c + 1] = rho0 * out.a[c + 1][0] + double(s[2 + 2 * D + kBlock + c]);
+    }
+    out.b[0] = rho0 * out.a[0][0] + double(s[1 + 2 * D + kBlock]);
+    for (int c = 0; c < 3; ++c) out.v[c] = double(s[kSums + c]);
+    return out;
+  }
+};
+
 /// The no-penetration correction's running sums for one fluid particle (NoPenetration), one
 /// per Cartesian component, each with its own count (DualSPHysics v5.4's nopenshiftp1 and
 /// nopencount, JSphCpu::InteractionForcesFluid).
