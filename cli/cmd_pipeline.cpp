@@ -141,7 +141,7 @@ void run_pipeline_cmd(const PipelineCmd& o) {
   po.wavetank = std::filesystem::read_symlink("/proc/self/exe", ec);
   po.on_progress = print_progress;
   // Ctrl-C (SIGINT) or SIGTERM: every local run writes its checkpoint and stops; the next
-  // invocation resumes them (a second signal kills at once).
+  // invocation resumes them (a second signal, 2 s or more after the first, kills at once).
   if (po.executor == "local") wavetank::solver::install_stop_handlers();
   const pl::PipelineResult r = pl::run_pipeline(c, po);
   if (r.submitted) {

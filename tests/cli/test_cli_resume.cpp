@@ -146,6 +146,32 @@ TEST(RunFaults, SigintThenResumeEqualsAnUninterruptedRunOnTheGpu) {
   sigint_then_resume("cuda", "3");
 }
 
+// `timeout -s INT LIMIT wavetank run ...` delivers SIGINT twice (GNU timeout signals the
+// command, then its own process group, the command included), microseconds apart: the run
+// takes both as one request and stops with its checkpoint, as after one (exit 130); the
+// second must not kill it. Sent here as timeout does, to the run and then again.
+TEST(RunFaults, TheSameSignalTwiceAtOnceStopsTheRunOnce) {
+  const fs::path d = fresh("twice");
+  std::vector<std::string> argv_s = {WAVETANK_EXE, "run",    kCase,     "-o",
+                                     d.string(),   "--tmax", "2",       "--no-snapshots",
+                                     "--threads",  "1",      "--gauge", "0.5"};
+  const pid_t pid = spawn_quiet(argv_s);
+  ASSERT_GT(pid, 0);
+  wait_for_file(d / "run_status.json");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  // Long enough for the first to be delivered and its handler run, as on a free core.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGINT);  // may find the run already gone
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGINT) << "the run ended before the signal came";
+  EXPECT_TRUE(fs::exists(d / "checkpoint.bin"));
+  EXPECT_NE(slurp(d / "run_status.json").find("\"status\": \"interrupted\""), std::string::npos);
+  fs::remove_all(d);
+}
+
 // A run killed outright (SIGKILL: no handler, nothing flushed) leaves run_status.json saying
 // "running" with how far it got at its last periodic checkpoint (here every 30 ms of wall
 // time), not the t = 0 of its start.

@@ -16,8 +16,10 @@ int stop_requested() noexcept;
 /// Clears a pending request (before a new run).
 void clear_stop() noexcept;
 /// Clears a pending request and makes SIGINT and SIGTERM call request_stop (the process's
-/// handlers; SA_RESETHAND, so that a second signal kills at once). For the programs that run
-/// a case: the CLI's `run`, the GPU benchmark's `--run`.
+/// handlers). A repeat within 2 s of the first is the same request (GNU `timeout` signals the
+/// command and then its process group, so the command gets the signal twice); a signal after
+/// that ends the process at once by the signal's default action. For the programs that run a
+/// case: the CLI's `run`, the GPU benchmark's `--run`.
 void install_stop_handlers();
 
 /// Thrown by run_case after it stopped on request, with its checkpoint and outputs written.
