@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "buoy_records.hpp"
+#include "buoy_theory.hpp"
 #include "context.hpp"
 #include "wavetank/analysis/decay.hpp"
 #include "wavetank/wavetheory/sphere.hpp"
@@ -30,27 +31,41 @@ analysis::Signal from_release(const analysis::Signal& s) {
           std::vector<double>(s.x.begin() + static_cast<long>(k), s.x.end())};
 }
 
-/// Theory surge and heave of a small floating body that follows the water at the surface:
-/// heave = eta (Stokes 2nd order), surge = the linear horizontal particle excursion
-/// -(H/2)/tanh(kd) sin(kx - wt) plus the mean drift (Stokes drift at z = 0 and the closed
-/// flume's return current, Dean & Dalrymple 1991 eqs. 11.41, 11.47), switched on with the
-/// paddle's ramp at the front's arrival.
+}  // namespace
+
+/// Theory surge and heave of a small floating body that follows the water at the surface
+/// (buoy_theory.hpp): the mean drift u_d (Stokes drift at z = 0 and the closed flume's return
+/// current, Dean & Dalrymple 1991 eqs. 11.41, 11.47) carries it from x; heave = eta (Stokes 2nd
+/// order) and surge = the linear horizontal particle excursion -(H/2)/tanh(kd) sin(k x_d - wt)
+/// at its drifted mean position x_d = x + D, plus D. The wave is switched on with the paddle's
+/// ramp r at the front's arrival; the drift grows as r^2 (it is of second order), so D = u_d
+/// int r^2 dtau: tau^3 / (3 ramp^2) within the ramp, tau - 2 ramp / 3 after it. Over a 12 s
+/// run D is a sizeable part of a wavelength (wave A: about 0.25 m of 0.65 m), so heave at the
+/// start's x alone would drift out of phase with the body.
 std::pair<analysis::Signal, analysis::Signal> theory_buoy(const WaveTheory& th, double x,
                                                           double t1) {
   const auto t = time_base(0.0, t1 + 0.01, 0.005);  // past t1: covers the window
-  analysis::Signal heave = theory_eta(th, x, t), surge{t, std::vector<double>(t.size())};
+  analysis::Signal heave{t, std::vector<double>(t.size())};
+  analysis::Signal surge{t, std::vector<double>(t.size())};
   const auto& lw = th.stokes.wave;
   const double front = x / lw.group_celerity, ramp = th.paddle.ramp_periods * th.paddle.period;
   const double drift = th.stokes.stokes_drift(0.0) + th.stokes.return_current();
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double tau = t[i] - front;
     const double r = tau <= 0.0 ? 0.0 : (tau < ramp ? tau / ramp : 1.0);
-    const double since = std::max(0.0, tau - 0.5 * ramp);
-    surge.x[i] = -r * 0.5 * th.height / std::tanh(lw.kd) * std::sin(lw.k * x - lw.omega * t[i]) +
-                 drift * since;
+    const double r2_time = tau <= 0.0   ? 0.0
+                           : tau < ramp ? tau * tau * tau / (3.0 * ramp * ramp)
+                                        : tau - 2.0 * ramp / 3.0;
+    const double d = drift * r2_time;  // D [m]
+    const double xd = x + d;
+    heave.x[i] = switch_on(th, x, t[i]) * th.stokes.eta(xd, t[i]);
+    surge.x[i] =
+        -r * 0.5 * th.height / std::tanh(lw.kd) * std::sin(lw.k * xd - lw.omega * t[i]) + d;
   }
   return {surge, heave};
 }
+
+namespace {
 
 void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
   const WaveTheory& th = *w.theory;
@@ -149,9 +164,9 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
         "Study: the moored buoy never moves more than " + num(limit * 100, 3) + " cm from rest. ";
   if (!moored)
     text +=
-        "Theory: a small body following the surface (heave = eta, surge = particle "
-        "excursion at z = 0 plus the Stokes drift less the closed flume's return "
-        "current). Seed: surge drifts forward each period; SPH and experiment agree "
+        "Theory: a small body following the surface, drifting with the Stokes drift less "
+        "the closed flume's return current (heave = eta and surge = the particle excursion "
+        "at z = 0, both where the drift has carried it, plus the drift). Seed: surge drifts forward each period; SPH and experiment agree "
         "on surge, heave differs by the side-wall reflection. ";
   if (sph) text += "SPH: " + sph->source + ". ";
   if (sph && !run->sph_about.empty()) text += "SPH run: " + run->sph_about + ". ";

@@ -3,8 +3,10 @@
 # campaign on inputs written by the test (known offsets, amplitudes, reflection, decay period),
 # with its report opened in headless Chromium.
 wavetank_test(test_pipeline_units unit test_campaign.cpp test_align_records.cpp
-  test_sweep_slurm.cpp test_other_waves.cpp test_buoy_records.cpp
+  test_sweep_slurm.cpp test_other_waves.cpp test_buoy_records.cpp test_buoy_theory.cpp
   LIBS wavetank::pipeline wavetank::analysis wavetank::wavetheory nlohmann_json::nlohmann_json)
+# test_buoy_theory.cpp checks a function of the report's sections (pipeline/src/buoy_theory.hpp).
+target_include_directories(test_pipeline_units PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src)
 if(ZLIB_FOUND)
   wavetank_test(test_pipeline_e2e unit test_end_to_end.cpp
     LIBS wavetank::pipeline wavetank::analysis wavetank::wavetheory nlohmann_json::nlohmann_json
