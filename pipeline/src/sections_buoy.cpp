@@ -166,7 +166,8 @@ void buoy_section(Context& ctx, WaveState& w, const BuoyRun* run, bool moored) {
     text +=
         "Theory: a small body following the surface, drifting with the Stokes drift less "
         "the closed flume's return current (heave = eta and surge = the particle excursion "
-        "at z = 0, both where the drift has carried it, plus the drift). Seed: surge drifts forward each period; SPH and experiment agree "
+        "at z = 0, both where the drift has carried it, plus the drift). Seed: surge drifts "
+        "forward each period; SPH and experiment agree "
         "on surge, heave differs by the side-wall reflection. ";
   if (sph) text += "SPH: " + sph->source + ". ";
   if (sph && !run->sph_about.empty()) text += "SPH run: " + run->sph_about + ". ";
