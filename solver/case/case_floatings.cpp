@@ -42,9 +42,14 @@ void read_floatings(ReaderContext& ctx, pugi::xml_node floatings) {
     FloatingSpec spec;
     spec.node = f;
     spec.def.where = src.where(f);
+    // A material for DEM (RigidAlgorithm 2) or Chrono contact, which the reader refuses: with
+    // RigidAlgorithm 0 or 1 DualSPHysics does not use it either (JSphCpu::LoadConfigParameters
+    // reads the materials for DEM only).
     if (f.attribute("property"))
-      src.fail(f, "property",
-               "materials are used by DEM or Chrono contact, which is not supported");
+      ctx.out.warnings.push_back(
+          src.where(f) + ": <floating> property=\"" + f.attribute("property").value() +
+          "\": read, not used (materials act in DEM and Chrono contact only, which are not "
+          "supported)");
     spec.rhopbody = src.opt_number(f, "rhopbody", ctx.vars);
     // GenCase (JSpaceFloating): exactly one of massbody, relativeweight, rhopbody.
     spec.relativeweight = src.opt_number(f, "relativeweight", ctx.vars);

@@ -93,6 +93,34 @@ void read_domain(ReaderContext& ctx, pugi::xml_node params, const Vec3& lo, cons
   p.domain_min = lo;
   p.domain_max = hi;
   const pugi::xml_node d = params.child("simulationdomain");
+  // IncZ (deprecated in DualSPHysics v5.0, which refuses it beside a <simulationdomain> that
+  // is not all default: JSph::LoadConfigParameters).
+  if (p.inc_z > 0.0) {
+    if (d && !is_comment(d))
+      for (const char* corner : {"posmin", "posmax"})
+        for (const char* axis : {"x", "y", "z"}) {
+          const pugi::xml_attribute a = d.child(corner).attribute(axis);
+          std::string v = a ? a.value() : "default";
+          v.erase(
+              std::remove_if(v.begin(), v.end(),
+                             [](char c) { return std::isspace(static_cast<unsigned char>(c)); }),
+              v.end());
+          if (v != "default")
+            src.fail(d.child(corner), axis,
+                     "IncZ in <parameters> cannot be combined with a <simulationdomain> that is "
+                     "not default (as DualSPHysics): give the domain's top in one of them");
+        }
+    p.domain_max[2] = hi[2] + p.inc_z * (hi[2] - lo[2]);
+    std::string where;
+    for (pugi::xml_node e : params.children("parameter"))
+      if (std::string(e.attribute("key").value()) == "IncZ") where = src.where(e) + ": ";
+    ctx.out.warnings.push_back(
+        where + "IncZ " + fmt::format("{}", p.inc_z) +
+        ": the domain's top raised by that fraction of the particles' height, to z = " +
+        fmt::format("{}", p.domain_max[2]) +
+        " m (deprecated in DualSPHysics; <simulationdomain><posmax z=\"default + " +
+        fmt::format("{}", 100.0 * p.inc_z) + "%\"/> says the same)");
+  }
   if (!d || is_comment(d)) return;
   for (int which = 0; which < 2; ++which) {
     const pugi::xml_node e = d.child(which == 0 ? "posmin" : "posmax");

@@ -141,6 +141,13 @@ Case read_case_text(const std::string& xml, const std::string& name,
       normals_node = e;
     } else if (k == "initials") {
       initials_node = e;
+    } else if (k == "properties") {
+      // Materials (a <propertyfile>, <property> definitions, <links> of mk to material) for
+      // DEM and Chrono contact, which are refused (RigidAlgorithm 2, 3, <chrono>): with the
+      // other rigid algorithms DualSPHysics does not use them either.
+      out.warnings.push_back(src.where(e) +
+                             ": <properties>: the materials are read, not used (they act in "
+                             "DEM and Chrono contact only, which are not supported)");
     } else {
       src.fail(e, "not supported in <casedef>");
     }

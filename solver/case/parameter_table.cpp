@@ -362,11 +362,11 @@ constexpr ParameterSpec kTable[] = {
     {.key = "IncZ",
      .type = T::real,
      .default_text = "0",
-     .unit = "%",
-     .doc = "older growth of the domain's top (use <simulationdomain>)",
+     .doc = "older growth of the domain's top, a fraction of the particles' height "
+            "(DualSPHysics v5.0: deprecated, <simulationdomain> posmax z=\"default + "
+            "100 IncZ %\"); not with <simulationdomain>",
      .lo = 0,
-     .hi = 0,
-     .refusal = "not supported (use 0 and <simulationdomain>)"},
+     .real_member = &Parameters::inc_z},
     {.key = "DomainFixed",
      .type = T::refused,
      .doc = "older domain keys (DomainFixedXmin ...)",

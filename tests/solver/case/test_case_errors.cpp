@@ -174,8 +174,6 @@ TEST(CaseErrors, FloatingErrorsNameTheElement) {
        "relativeweight must be > 0"},
       {"<floating mkbound=\"1\" relativeweight=\"heavy\" />", "<floating mkbound",
        "relativeweight"},
-      {"<floating mkbound=\"1\" property=\"pvc\"><massbody value=\"1\" /></floating>",
-       "<floating mkbound", "DEM or Chrono"},
       {"<floating mkbound=\"1\"><massbody value=\"1\" /><linearforce /></floating>", "<linearforce",
        "external forces"},
       {"<floating mkbound=\"1\"><massbody value=\"1\" /><colour /></floating>", "<colour",
@@ -373,6 +371,64 @@ TEST(CaseElements, FloatingRelativeWeightIsItsDensityOverRho0) {
     EXPECT_EQ(c.floatings[0].count, 9u);
     EXPECT_NEAR(c.floatings[0].mass, 45.0, 1e-9);
   }
+}
+
+// A floating's material (property="NAME") and <properties> (the materials' file and links)
+// serve DEM and Chrono contact only, which are refused (RigidAlgorithm 2, 3): with RigidAlgorithm
+// 0 or 1 DualSPHysics does not use them, so they are read with a warning each and the body is
+// the same as without them (DualSPHysics's others/Restart/CaseOpenFtMove writes both).
+TEST(CaseElements, FloatingMaterialsAreReadWithAWarningAndNotUsed) {
+  auto text = [](bool materials) {
+    CaseText t = base();
+    t.commands += R"(<setmkbound mk="1" /><drawbox><boxfill>solid</boxfill>
+      <point x="1" y="0" z="0" /><size x="0.2" y="0" z="0.2" /></drawbox>)";
+    t.casedef_extra = materials
+                          ? R"(<floatings><floating mkbound="1" rhopbody="500" property="pvc" />
+      </floatings><properties><propertyfile file="Floating_Materials.xml" path="materials" />
+      <links><link mkbound="0" property="steel" /></links></properties>)"
+                          : R"(<floatings><floating mkbound="1" rhopbody="500" /></floatings>)";
+    return t;
+  };
+  const Case a = text(false).read(), b = text(true).read();
+  ASSERT_EQ(b.floatings.size(), 1u);
+  EXPECT_EQ(b.floatings[0].count, a.floatings[0].count);
+  EXPECT_NEAR(b.floatings[0].mass, a.floatings[0].mass, 1e-12 * a.floatings[0].mass);
+  EXPECT_EQ(b.particles.size(), a.particles.size());
+  int said = 0;
+  for (const std::string& w : b.warnings)
+    if (w.find("not used") != std::string::npos &&
+        (w.find("property=\"pvc\"") != std::string::npos ||
+         w.find("<properties>") != std::string::npos))
+      ++said;
+  EXPECT_EQ(said, 2);
+  // With DEM the case is refused all the same, naming RigidAlgorithm.
+  CaseText dem = text(true);
+  dem.parameters += R"(<parameter key="RigidAlgorithm" value="2" />)";
+  expect_error(dem.str(), {"RigidAlgorithm", "DEM"});
+}
+
+// IncZ, the older growth of the domain's top (DualSPHysics v5.0's JSph::LoadConfigParameters,
+// deprecated there): the top rises by IncZ times the particles' height, as <simulationdomain>
+// posmax z="default + (100 IncZ)%" does; beside a <simulationdomain> that is not all default
+// it is an error, as in DualSPHysics.
+TEST(CaseElements, IncZRaisesTheDomainsTopAsSimulationDomainDoes) {
+  CaseText t = base();
+  t.commands += R"(<setmkfluid mk="0" /><drawbox><boxfill>solid</boxfill>
+      <point x="0" y="0" z="0" /><size x="1" y="0" z="0.4" /></drawbox>)";
+  CaseText inc = t, dom = t;
+  inc.parameters += R"(<parameter key="IncZ" value="0.5" />)";
+  dom.parameters += R"(<simulationdomain><posmin x="default" y="default" z="default" />
+      <posmax x="default" y="default" z="default + 50%" /></simulationdomain>)";
+  const Case a = inc.read(), b = dom.read(), plain = t.read();
+  const double height = plain.parameters.domain_max[2] - plain.parameters.domain_min[2];
+  ASSERT_GT(height, 0.3);
+  EXPECT_NEAR(a.parameters.domain_max[2], plain.parameters.domain_max[2] + 0.5 * height, 1e-12);
+  EXPECT_NEAR(a.parameters.domain_max[2], b.parameters.domain_max[2], 1e-12);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(a.parameters.domain_min[k], b.parameters.domain_min[k], 1e-12);
+  CaseText both = dom;
+  both.parameters += R"(<parameter key="IncZ" value="0.5" />)";
+  expect_error(both.str(), {"IncZ", "<simulationdomain>"});
 }
 
 // <exportvar> (GenCase passes variables on to DualSPHysics's execution section; here every

@@ -116,6 +116,10 @@ struct Parameters {
   double rho_out_max = 1300.0;  ///< [kg/m^3]
   Vec3 domain_min{};            ///< simulation domain lower corner [m]
   Vec3 domain_max{};            ///< simulation domain upper corner [m]
+  /// IncZ, the older growth of the domain's top: posmax z = the particles' top + inc_z times
+  /// their height (DualSPHysics v5.0 JSph::LoadConfigParameters: CfgDomainParticlesPrcMax.z,
+  /// deprecated there; not combined with <simulationdomain>) [-]
+  double inc_z = 0.0;
   /// Periodic boundaries per axis x, y, z. DualSPHysics makes an axis periodic when any of its
   /// keys XPeriodicIncY/XPeriodicIncZ, YPeriodicIncX/YPeriodicIncZ, ZPeriodicIncX/ZPeriodicIncY
   /// is present (JSph::LoadCaseConfig), whatever its value; periodic_increment[axis] is the
