@@ -164,8 +164,15 @@ void run_case_summary(const CaseOptions& o) {
       "  dt         {:.6g} s  (CFL {} * min(sqrt(h/g), h/c0); DtIni {:.6g} s, DtMin {:.6g} "
       "s)\n",
       dt.dt, c.constants.cflnumber, dt.dt_ini, dt.dt_min);
-  fmt::print("  motions {}, damping zones {}, gauges {}; TimeMax {} s, TimeOut {} s\n",
-             c.motions.size(), c.damping.size(), c.gauges.size(), p.time_max, p.time_out);
+  std::string outputs = fmt::format("TimeOut {} s", p.time_out);
+  if (!p.time_out_table.empty()) {
+    outputs = "outputs from <timeout>:";
+    for (const auto& e : p.time_out_table)
+      outputs += fmt::format(" every {} s from {} s;", e.interval, e.time);
+    outputs.pop_back();
+  }
+  fmt::print("  motions {}, damping zones {}, gauges {}; TimeMax {} s, {}\n", c.motions.size(),
+             c.damping.size(), c.gauges.size(), p.time_max, outputs);
   for (const auto& f : c.floatings)
     fmt::print(
         "  floating   mkbound {}: {} particles, mass {:.6g} kg{}, centre ({:.5g}, {:.5g}, {:.5g}) "

@@ -722,6 +722,36 @@ void read_motion(ReaderContext& ctx, pugi::xml_node motion) {
   }
 }
 
+namespace {
+
+/// <special><timeout>: <tout time="T" timeout="DT" /> entries, T >= 0 strictly increasing, DT
+/// > 0 (DualSPHysics's JDsOutputTime::ReadXml and AddTimeOut); active="false" leaves TimeOut.
+void read_timeout(ReaderContext& ctx, pugi::xml_node e) {
+  const XmlSource& src = ctx.src;
+  if (!src.boolean(e, "active", true)) return;
+  if (!ctx.out.parameters.time_out_table.empty()) src.fail(e, "a second <timeout>");
+  std::vector<TimeOutSegment> tab;
+  for (pugi::xml_node t : e.children()) {
+    if (is_comment(t)) continue;
+    if (std::string(t.name()) != "tout") src.fail(t, "expected <tout time=\"T\" timeout=\"DT\" />");
+    TimeOutSegment s;
+    s.time = src.number(t, "time", ctx.vars);
+    s.interval = src.number(t, "timeout", ctx.vars);
+    if (!(s.time >= 0.0)) src.fail(t, "time", "must be >= 0 [s]");
+    if (!(s.interval > 0.0)) src.fail(t, "timeout", "must be > 0 [s]");
+    if (!tab.empty() && !(s.time > tab.back().time))
+      src.fail(t, "time",
+               fmt::format("must be after the previous <tout>'s {} s (the entries go forward "
+                           "in time)",
+                           tab.back().time));
+    tab.push_back(s);
+  }
+  if (tab.empty()) src.fail(e, "needs at least one <tout time=\"T\" timeout=\"DT\" />");
+  ctx.out.parameters.time_out_table = std::move(tab);
+}
+
+}  // namespace
+
 pugi::xml_node read_special(ReaderContext& ctx, pugi::xml_node special) {
   const XmlSource& src = ctx.src;
   pugi::xml_node initialize;
@@ -749,6 +779,8 @@ pugi::xml_node read_special(ReaderContext& ctx, pugi::xml_node special) {
       ctx.moorings = s;  // read once the floating bodies are resolved
     } else if (name == "savedt") {
       read_savedt(ctx, s);
+    } else if (name == "timeout") {
+      read_timeout(ctx, s);
     } else if (name == "inout") {
       src.fail(s, "inlet/outlet conditions are not supported");
     } else if (name == "chrono") {
@@ -756,7 +788,7 @@ pugi::xml_node read_special(ReaderContext& ctx, pugi::xml_node special) {
     } else {
       src.fail(s,
                "special feature not supported (wavepaddles, damping, gauges, initialize, moorings, "
-               "savedt)");
+               "savedt, timeout)");
     }
   }
   return initialize;

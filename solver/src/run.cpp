@@ -26,6 +26,7 @@
 #include "wavetank/solver/mooring/mooring_system.hpp"
 #include "wavetank/solver/mooring/tension_csv.hpp"
 #include "wavetank/solver/mooring/vtk_lines.hpp"
+#include "wavetank/solver/output_times.hpp"
 #include "wavetank/solver/physics/eos.hpp"
 #include "wavetank/solver/stop.hpp"
 
@@ -359,8 +360,9 @@ RunResult run_case(const Case& c, const RunOptions& o, Backend& b) {
     if (o.snapshots) write_snapshot(o.out, b, sch.snapshot, pvd);
     ++sch.snapshot;
     ++res.outputs;
-    // The next output time: the first multiple of TimeOut after t (as JDsOutputTime).
-    sch.next_out = (std::floor(t / t_out + 1e-9) + 1.0) * t_out;
+    // The next output time: the first multiple of TimeOut after t, or of the <timeout> table
+    // (as JDsOutputTime).
+    sch.next_out = next_output_time(c.parameters, t);
   };
   auto control = [&] {
     awas.update(b);

@@ -407,6 +407,43 @@ TEST(CaseElements, FloatingMaterialsAreReadWithAWarningAndNotUsed) {
   expect_error(dem.str(), {"RigidAlgorithm", "DEM"});
 }
 
+// <special><timeout> (DualSPHysics's JDsOutputTime): its <tout> entries in order; an entry
+// that does not go forward in time, a timeout <= 0, a negative time, another element or no
+// entry at all is an error naming the element; active="false" leaves the plain TimeOut.
+TEST(CaseElements, TimeOutTableIsReadAndCheckedAsDualSPHysics) {
+  CaseText t = base();
+  t.commands += R"(<setmkfluid mk="0" /><drawbox><boxfill>solid</boxfill>
+      <point x="0" y="0" z="0" /><size x="1" y="0" z="0.4" /></drawbox>)";
+  CaseText ok = t;
+  ok.special = R"(<timeout><tout time="0.05" timeout="0.01" /><tout time="0.1" timeout="0.07" />
+      </timeout>)";
+  const Case c = ok.read();
+  ASSERT_EQ(c.parameters.time_out_table.size(), 2u);
+  EXPECT_NEAR(c.parameters.time_out_table[1].time, 0.1, 1e-15);
+  EXPECT_NEAR(c.parameters.time_out_table[1].interval, 0.07, 1e-15);
+  CaseText off = t;
+  off.special = R"(<timeout active="false"><tout time="0" timeout="0.5" /></timeout>)";
+  EXPECT_TRUE(off.read().parameters.time_out_table.empty());
+  const struct {
+    const char* special;
+    const char* needle;
+    const char* says;
+  } bad[] = {
+      {R"(<timeout><tout time="0.2" timeout="0.01" /><tout time="0.1" timeout="0.01" /></timeout>)",
+       "<tout time=\"0.1\"", "must be after the previous"},
+      {R"(<timeout><tout time="0" timeout="0" /></timeout>)", "<tout", "timeout"},
+      {R"(<timeout><tout time="-1" timeout="0.1" /></timeout>)", "<tout", "must be >= 0"},
+      {R"(<timeout><out time="0" timeout="0.1" /></timeout>)", "<out", "expected <tout"},
+      {R"(<timeout></timeout>)", "<timeout", "needs at least one"},
+  };
+  for (const auto& b : bad) {
+    CaseText e = t;
+    e.special = b.special;
+    const std::string s = e.str();
+    expect_error(s, {line_of(s, b.needle), b.says});
+  }
+}
+
 // IncZ, the older growth of the domain's top (DualSPHysics v5.0's JSph::LoadConfigParameters,
 // deprecated there): the top rises by IncZ times the particles' height, as <simulationdomain>
 // posmax z="default + (100 IncZ)%" does; beside a <simulationdomain> that is not all default

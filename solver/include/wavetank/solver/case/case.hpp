@@ -63,6 +63,13 @@ struct Constants {
   double massbound = 0.0;         ///< boundary particle mass [kg] (resolved)
 };
 
+/// One entry of <special><timeout> (DualSPHysics's JDsOutputTime): from `time` on, an output
+/// every `interval`.
+struct TimeOutSegment {
+  double time = 0.0;      ///< [s], >= 0, increasing from entry to entry
+  double interval = 0.0;  ///< [s], > 0
+};
+
 /// The run parameters (the <parameters> element), DualSPHysics codes mapped to enums. The keys,
 /// their defaults and ranges are declared in solver/case/parameter_table.cpp, from which the
 /// reader starts; tests/solver/case/test_parameter_table.cpp holds these defaults to it.
@@ -105,12 +112,16 @@ struct Parameters {
   /// ShiftTFS: the free-surface threshold of div r [-] (0: not used; 1.5 in 2D, 2.75 in 3D
   /// in DualSPHysics's examples), below the dimension.
   double shift_tfs = 0.0;
-  double coef_dt_min = 0.05;    ///< dtmin = coef_dt_min * h / c0 unless dt_min given [-]
-  double dt_ini = 0.0;          ///< initial dt [s] (0: h / c0 based)
-  double dt_min = 0.0;          ///< [s] (0: from coef_dt_min)
-  double dt_fixed = 0.0;        ///< [s] (0: variable dt)
-  double time_max = 1.0;        ///< [s]
-  double time_out = 0.01;       ///< output interval [s]
+  double coef_dt_min = 0.05;  ///< dtmin = coef_dt_min * h / c0 unless dt_min given [-]
+  double dt_ini = 0.0;        ///< initial dt [s] (0: h / c0 based)
+  double dt_min = 0.0;        ///< [s] (0: from coef_dt_min)
+  double dt_fixed = 0.0;      ///< [s] (0: variable dt)
+  double time_max = 1.0;      ///< [s]
+  double time_out = 0.01;     ///< output interval [s]
+  /// <special><timeout>: the output times as a table (output_times.hpp), which replaces
+  /// time_out for the outputs' schedule when not empty; time_out stays the default interval
+  /// of force and mesh gauges and of <savedt>.
+  std::vector<TimeOutSegment> time_out_table;
   double parts_out_max = 1.0;   ///< allowed fraction of fluid particles excluded [-]
   double rho_out_min = 700.0;   ///< [kg/m^3]
   double rho_out_max = 1300.0;  ///< [kg/m^3]
