@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/core.h>
 
@@ -87,6 +89,21 @@ class Interpreter {
   std::vector<Op> ops;
 
  private:
+  /// The codes of the palette so far of `kind` (void, bound or fluid) and mk (any when absent):
+  /// a later code cannot be in the lattice yet when the redraw runs.
+  CodeMask mask(const std::string& kind, std::optional<int> mk) const {
+    CodeMask m{};
+    if (kind == "void") {
+      m[0] = true;
+      return m;
+    }
+    for (std::size_t i = 1; i < g_.palette.size(); ++i)
+      if (g_.palette[i].fluid == (kind == "fluid") &&
+          (!mk || g_.palette[i].mk == static_cast<std::uint32_t>(*mk)))
+        m[i] = true;
+    return m;
+  }
+
   std::uint8_t code() {
     if (state_.is_void) return 0;
     for (std::size_t i = 1; i < g_.palette.size(); ++i)
@@ -178,25 +195,60 @@ class Interpreter {
       // GenCase's drawing matrix, here its translations only: each <move> adds to the shift of
       // the positions drawn after it (GenCase v5.0.229: two moves of 0.5 m shift a box 1 m).
       state_.offset = add(state_.offset, src_.vec3(c, vars_));
-    } else if (name == "redraw") {
+    } else if (name == "redraw" || name == "redrawbox") {
       // The nodes of one mk take the current one (GenCase v5.0.229: <redraw mkfluid="0"/> after
       // <setmkbound mk="3"/> makes that fluid a boundary; with <setmkvoid/> it removes them).
       // Without mkfluid or mkbound GenCase redraws every node of the definition, void ones
-      // too: refused, as it is hardly what a case wants.
+      // too (DualSPHysics's others/GenCaseRedraw/Redraw.xml starts so, filling the whole box
+      // with boundary before drawing into it). <redrawbox>: within its box (point, size).
       const bool f = static_cast<bool>(c.attribute("mkfluid"));
       const bool b = static_cast<bool>(c.attribute("mkbound"));
-      if (f == b)
-        src_.fail(c,
-                  "needs one of mkfluid or mkbound (a <redraw> of every node of the "
-                  "definition is not supported)");
-      const int mk = src_.integer(c, f ? "mkfluid" : "mkbound", vars_);
-      if (mk < 0) src_.fail(c, f ? "mkfluid" : "mkbound", "must be >= 0");
+      if (f && b) src_.fail(c, "give one of mkfluid or mkbound (or neither: every node)");
       if (!state_.has_mk)
-        src_.fail(c, "no <setmkbound>, <setmkfluid> or <setmkvoid> before this <redraw>");
-      for (std::size_t i = 1; i < g_.palette.size(); ++i)
-        if (g_.palette[i].fluid == f && g_.palette[i].mk == static_cast<std::uint32_t>(mk) &&
-            state_.draw_points)
-          ops.push_back({Redraw{static_cast<std::uint8_t>(i)}, code(), src_.where(c)});
+        src_.fail(
+            c, fmt::format("no <setmkbound>, <setmkfluid> or <setmkvoid> before this <{}>", name));
+      Redraw r;
+      if (!f && !b) {
+        r.from.fill(true);
+      } else {
+        const int mk = src_.integer(c, f ? "mkfluid" : "mkbound", vars_);
+        if (mk < 0) src_.fail(c, f ? "mkfluid" : "mkbound", "must be >= 0");
+        r.from = mask(f ? "fluid" : "bound", mk);
+      }
+      if (name == "redrawbox") {
+        r.boxed = true;
+        std::tie(r.lo, r.hi) = box(c);
+      }
+      if (state_.draw_points) ops.push_back({r, code(), src_.where(c)});
+    } else if (name == "redrawnear" || name == "redrawnearbox") {
+      // GenCase's growth of one kind of node next to another (lattice.hpp, RedrawNear):
+      // targettp / bordertp void, bound or fluid, each with an optional mk (targetmk,
+      // bordermk), `times` rounds (default 1).
+      if (!state_.has_mk)
+        src_.fail(
+            c, fmt::format("no <setmkbound>, <setmkfluid> or <setmkvoid> before this <{}>", name));
+      RedrawNear r;
+      r.times = c.attribute("times") ? src_.integer(c, "times", vars_) : 1;
+      if (r.times < 1 || r.times > 1000) src_.fail(c, "times", "expected 1 to 1000 rounds");
+      auto kind_mask = [&](const char* tp, const char* mk) {
+        const std::string kind = src_.text(c, tp);
+        if (kind != "void" && kind != "bound" && kind != "fluid")
+          src_.fail(c, tp, fmt::format("expected void, bound or fluid, got \"{}\"", kind));
+        std::optional<int> m;
+        if (c.attribute(mk)) {
+          if (kind == "void") src_.fail(c, mk, "a void node has no mk");
+          m = src_.integer(c, mk, vars_);
+          if (*m < 0) src_.fail(c, mk, "must be >= 0");
+        }
+        return mask(kind, m);
+      };
+      r.target = kind_mask("targettp", "targetmk");
+      r.border = kind_mask("bordertp", "bordermk");
+      if (name == "redrawnearbox") {
+        r.boxed = true;
+        std::tie(r.lo, r.hi) = box(c);
+      }
+      if (state_.draw_points) ops.push_back({r, code(), src_.where(c)});
     } else if (name == "matrixreset") {
       state_.offset = {0.0, 0.0, 0.0};
     } else if (name == "setactive") {

@@ -123,7 +123,13 @@ IBox Lattice::bounds(const Shape& shape) const {
                    b = points_box({s.lo, s.hi}, 0.0);
                  },
                  [&](const Point& s) { b = points_box({s.p}, 0.0); },
-                 [&](const Redraw&) { b = IBox{}; },
+                 // Void nodes anywhere may be redrawn: then the whole definition.
+                 [&](const Redraw& s) {
+                   b = s.boxed ? points_box({s.lo, s.hi}, 0.0) : s.from[0] ? definition_ : IBox{};
+                 },
+                 [&](const RedrawNear& s) {
+                   b = s.boxed ? points_box({s.lo, s.hi}, 0.0) : s.target[0] ? definition_ : IBox{};
+                 },
                  [&](const Polyhedron& s) {
                    std::vector<Vec3> pts;
                    for (const Triangle& t : s.faces) pts.insert(pts.end(), {t.a, t.b, t.c});
@@ -194,13 +200,60 @@ std::int64_t Lattice::draw(const Shape& shape, std::uint8_t code) {
                  [&](const FillBox& s) { filled = fill(s, code); },
                  [&](const Point& s) { draw_point(s, code); },
                  [&](const Polyhedron& s) { draw_polyhedron(s, code); },
-                 [&](const Redraw& s) {
-                   for (std::uint8_t& c : cells_)
-                     if (c == s.from) c = code;
-                 },
+                 [&](const Redraw& s) { redraw(s, code); },
+                 [&](const RedrawNear& s) { redraw_near(s, code); },
              },
              shape);
   return filled;
+}
+
+bool Lattice::strictly_inside(const IBox& span, const IVec& n) const {
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (two_d_ && i == 1) continue;
+    if (n[i] <= span.lo[i] || n[i] >= span.hi[i]) return false;
+  }
+  return true;
+}
+
+void Lattice::redraw(const Redraw& r, std::uint8_t code) {
+  if (cells_.empty()) return;
+  const IBox span = r.boxed ? box_span(r.lo, r.hi) : IBox{};
+  IVec n{};
+  for (n[2] = region_.lo[2]; n[2] <= region_.hi[2]; ++n[2])
+    for (n[1] = region_.lo[1]; n[1] <= region_.hi[1]; ++n[1])
+      for (n[0] = region_.lo[0]; n[0] <= region_.hi[0]; ++n[0]) {
+        std::uint8_t& c = cells_[index(n)];
+        if (r.from[c] && (!r.boxed || strictly_inside(span, n))) c = code;
+      }
+}
+
+void Lattice::redraw_near(const RedrawNear& r, std::uint8_t code) {
+  if (cells_.empty()) return;
+  const IBox span = r.boxed ? box_span(r.lo, r.hi) : IBox{};
+  const int dy = two_d_ ? 0 : 1;
+  std::vector<std::size_t> hit;
+  for (int round = 0; round < r.times; ++round) {
+    hit.clear();
+    IVec n{};
+    for (n[2] = region_.lo[2]; n[2] <= region_.hi[2]; ++n[2])
+      for (n[1] = region_.lo[1]; n[1] <= region_.hi[1]; ++n[1])
+        for (n[0] = region_.lo[0]; n[0] <= region_.hi[0]; ++n[0]) {
+          const std::size_t k = index(n);
+          if (!r.target[cells_[k]] || (r.boxed && !strictly_inside(span, n))) continue;
+          bool near = false;
+          IVec m{};
+          for (int a = -1; a <= 1 && !near; ++a)
+            for (int b = -dy; b <= dy && !near; ++b)
+              for (int c = -1; c <= 1 && !near; ++c) {
+                if (a == 0 && b == 0 && c == 0) continue;
+                m = {n[0] + a, n[1] + b, n[2] + c};
+                near = inside(m) && r.border[cells_[index(m)]];
+              }
+          if (near) hit.push_back(k);
+        }
+    if (hit.empty()) break;
+    for (std::size_t k : hit) cells_[k] = code;
+  }
 }
 
 IBox Lattice::box_span(const Vec3& lo, const Vec3& hi) const {

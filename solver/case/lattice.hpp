@@ -112,9 +112,25 @@ struct Polyhedron {
   bool surface = true;
   bool interior_void_only = false;  ///< the inside marks void nodes only (STL autofill)
 };
-/// Every node of code `from` takes the current code (<redraw mkbound="..."> or mkfluid).
+/// The codes a redraw acts on: from[c] for code c (0: void).
+using CodeMask = std::array<bool, 256>;
+/// GenCase's <redraw> and <redrawbox>: every node whose code is in `from` takes the current
+/// code; with a box, only the nodes strictly between the box's nearest nodes on each axis (y
+/// aside in 2D), as GenCase v5.0.229 selects them (tests/solver/case/data/gencase).
 struct Redraw {
-  std::uint8_t from = 0;
+  CodeMask from{};
+  bool boxed = false;
+  Vec3 lo{}, hi{};
+};
+/// GenCase's <redrawnear> and <redrawnearbox>: `times` rounds, each giving the current code to
+/// every node in `target` with a neighbour (the 8 around it in 2D, 26 in 3D) in `border` at the
+/// round's start, so a border of the current code grows a layer a round (GenCase v5.0.229);
+/// with a box, only its nodes as Redraw's are targets.
+struct RedrawNear {
+  CodeMask target{}, border{};
+  int times = 1;
+  bool boxed = false;
+  Vec3 lo{}, hi{};
 };
 /// One node: the nearest to the point (<drawpoint>).
 struct Point {
@@ -125,7 +141,7 @@ struct FillBox {
   Vec3 lo, hi;
 };
 using Shape = std::variant<SolidBox, BoxFaces, Triangle, TriangleStack, Segment, FilledPolygonXZ,
-                           Sphere, Cylinder, FillBox, Point, Polyhedron, Redraw>;
+                           Sphere, Cylinder, FillBox, Point, Polyhedron, Redraw, RedrawNear>;
 
 class Lattice {
  public:
@@ -194,6 +210,10 @@ class Lattice {
   void draw_sphere(const Sphere& s, std::uint8_t code);
   void draw_cylinder(const Cylinder& c, std::uint8_t code);
   void draw_point(const Point& p, std::uint8_t code);
+  void redraw(const Redraw& r, std::uint8_t code);
+  void redraw_near(const RedrawNear& r, std::uint8_t code);
+  /// Whether node n is strictly inside the span of the box [lo, hi] (y aside in 2D).
+  bool strictly_inside(const IBox& span, const IVec& n) const;
   void draw_polyhedron(const Polyhedron& p, std::uint8_t code);
   /// R(lo)..R(hi) per axis (the rule of lattice.hpp), unclipped.
   IBox box_span(const Vec3& lo, const Vec3& hi) const;
