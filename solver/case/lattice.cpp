@@ -231,28 +231,46 @@ void Lattice::redraw_near(const RedrawNear& r, std::uint8_t code) {
   if (cells_.empty()) return;
   const IBox span = r.boxed ? box_span(r.lo, r.hi) : IBox{};
   const int dy = two_d_ ? 0 : 1;
-  std::vector<std::size_t> hit;
-  for (int round = 0; round < r.times; ++round) {
-    hit.clear();
-    IVec n{};
-    for (n[2] = region_.lo[2]; n[2] <= region_.hi[2]; ++n[2])
-      for (n[1] = region_.lo[1]; n[1] <= region_.hi[1]; ++n[1])
-        for (n[0] = region_.lo[0]; n[0] <= region_.hi[0]; ++n[0]) {
-          const std::size_t k = index(n);
-          if (!r.target[cells_[k]] || (r.boxed && !strictly_inside(span, n))) continue;
-          bool near = false;
-          IVec m{};
-          for (int a = -1; a <= 1 && !near; ++a)
-            for (int b = -dy; b <= dy && !near; ++b)
-              for (int c = -1; c <= 1 && !near; ++c) {
-                if (a == 0 && b == 0 && c == 0) continue;
-                m = {n[0] + a, n[1] + b, n[2] + c};
-                near = inside(m) && r.border[cells_[index(m)]];
-              }
-          if (near) hit.push_back(k);
+  auto node_of = [&](std::size_t k) {
+    return IVec{region_.lo[0] + static_cast<int>(k % size_[0]),
+                region_.lo[1] + static_cast<int>((k / size_[0]) % size_[1]),
+                region_.lo[2] + static_cast<int>(k / (size_[0] * size_[1]))};
+  };
+  // Calls fn(k) for each neighbour k of node n inside the region.
+  auto neighbours = [&](const IVec& n, auto&& fn) {
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -dy; b <= dy; ++b)
+        for (int c = -1; c <= 1; ++c) {
+          if (a == 0 && b == 0 && c == 0) continue;
+          const IVec m{n[0] + a, n[1] + b, n[2] + c};
+          if (inside(m)) fn(index(m));
         }
-    if (hit.empty()) break;
+  };
+  auto takes = [&](std::size_t k) {
+    const std::uint8_t c = cells_[k];
+    if (!r.target[c] || c == code) return false;
+    const IVec n = node_of(k);
+    if (r.boxed && !strictly_inside(span, n)) return false;
+    bool near = false;
+    neighbours(n, [&](std::size_t m) { near = near || r.border[cells_[m]]; });
+    return near;
+  };
+  // The first round looks at every node; a later one only at the neighbours of the nodes the
+  // round before changed, the only ones whose neighbourhood changed (each other target next
+  // to a border was changed already). So the cost is a scan plus the changed nodes' rings.
+  std::vector<std::size_t> hit, next;
+  for (std::size_t k = 0; k < cells_.size(); ++k)
+    if (takes(k)) hit.push_back(k);
+  for (int round = 1; !hit.empty(); ++round) {
     for (std::size_t k : hit) cells_[k] = code;
+    if (round == r.times) break;
+    next.clear();
+    for (std::size_t k : hit) neighbours(node_of(k), [&](std::size_t m) { next.push_back(m); });
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    hit.clear();
+    for (std::size_t k : next)
+      if (takes(k)) hit.push_back(k);
   }
 }
 
