@@ -9,8 +9,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "../csv_rows.hpp"
-#include "wavetank/solver/case_builder.hpp"
+#include "../save_dt_case.hpp"
 #include "wavetank/solver/output_times.hpp"
 #include "wavetank/solver/run.hpp"
 
@@ -64,11 +63,7 @@ TEST(OutputTimes, TheTableOfDualSPHysicsTimeOutExample) {
 }
 
 TEST(OutputTimes, ARunWritesItsRowsOnTheTable) {
-  TankSpec s;
-  s.dp = 0.02;
-  s.tank = {0.4, 0.0, 0.3};
-  s.fluid = {0.4, 0.0, 0.16};
-  Case c = make_tank_case(s);
+  Case c = test::small_still_tank();
   c.parameters.time_out = 0.5;
   c.parameters.time_out_table = example_table().time_out_table;
   const fs::path out = fs::path(testing::TempDir()) / "wavetank_output_times";
