@@ -48,6 +48,30 @@ TEST(CaseErrors, UnsupportedGenCaseCommand) {
   expect_error(s, {line_of(s, "<drawwave"), "<drawwave>", "not supported"});
 }
 
+// <redraw*> with what GenCase would not read: each error names the line, the attribute and
+// what is expected.
+TEST(CaseErrors, RedrawNearAndRedrawBoxNameTheirBadAttributes) {
+  const struct {
+    const char* command;
+    const char* says;
+  } bad[] = {
+      {R"(<redrawnear targettp="wall" bordertp="bound" />)", "expected void, bound or fluid"},
+      {R"(<redrawnear targettp="void" />)", "attribute 'bordertp'"},
+      {R"(<redrawnear times="0" targettp="void" bordertp="bound" />)", "expected 1 to 1000"},
+      {R"(<redrawnear targettp="void" targetmk="2" bordertp="bound" />)", "a void node has no mk"},
+      {R"(<redrawnear targettp="void" bordertp="fluid" bordermk="-1" />)", "must be >= 0"},
+      {R"(<redrawbox mkfluid="0" mkbound="1"><point x="0" y="0" z="0" /></redrawbox>)",
+       "one of mkfluid or mkbound"},
+  };
+  for (const auto& b : bad) {
+    CaseText t = base();
+    t.commands += std::string("\n<setmkbound mk=\"1\" />\n") + b.command;
+    const std::string s = t.str();
+    const std::string first = std::string(b.command).substr(0, 12);
+    expect_error(s, {line_of(s, first), b.says});
+  }
+}
+
 TEST(CaseErrors, BadExpressionNamesTheAttribute) {
   CaseText t = base();
   t.commands +=
