@@ -348,10 +348,18 @@ TEST(PipelineEndToEnd, TrimmedCampaignReportAndMetrics) {
   const auto& fb = js["waves"]["C"]["free_buoy"];
   EXPECT_GT(fb["heave"]["theory_campaign_x_vs_tracked"]["skill"].get<double>(), 0.9);
   EXPECT_NEAR(fb["theory_x"].get<double>(), kXbSph, 1e-6);
-  EXPECT_GT(fb["heave"]["theory_vs_sph"]["correlation"].get<double>(), 0.97);
-  // The tracked buoy at kXb against the theory at kXbSph: 40 degrees apart.
-  EXPECT_NEAR(std::abs(fb["heave"]["theory_vs_tracked"]["phase_error_deg"].get<double>()),
-              360.0 * (kXbSph - kXb) / lw.wavelength, 5.0);
+  // The synthetic SPH buoy stays at kXbSph while the theory drifts from there (about 5 cm by
+  // 10 s under wave C: up to 20 degrees of phase, cos 20 = 0.94), so 0.9; the theory at the
+  // campaign's x, 40 degrees away and drifting too, would correlate about 0.6.
+  EXPECT_GT(fb["heave"]["theory_vs_sph"]["correlation"].get<double>(), 0.9);
+  // The tracked buoy at kXb against the theory at kXbSph and at kXb: the theory drifts (with
+  // the Stokes drift less the return current) from either start alike, so the two phase
+  // errors differ by the starts' 2 pi (kXbSph - kXb) / L = 40 degrees.
+  const double pe_sph_x =
+      std::abs(fb["heave"]["theory_vs_tracked"]["phase_error_deg"].get<double>());
+  const double pe_campaign_x =
+      std::abs(fb["heave"]["theory_campaign_x_vs_tracked"]["phase_error_deg"].get<double>());
+  EXPECT_NEAR(pe_sph_x - pe_campaign_x, 360.0 * (kXbSph - kXb) / lw.wavelength, 5.0);
   // Moored: the line's peak, and its peaks per period (one snap of 1.5 (0.02 + kTension) in
   // every period).
   const auto& ten = js["waves"]["C"]["moored_buoy"]["tension"]["line0_fairlead"];
